@@ -1,0 +1,393 @@
+//! Branch-and-bound closest point between a helix and a point (Sections V-A to V-C).
+//!
+//! For a helix `t_φ` and a point `p` (both in the helix's start tip frame) we seek the
+//! global minimum of `f(d) = ‖t_φ(d) − p‖` over an insertion interval `[d_lo, d_hi]`.
+//! In the helix's cylindrical coordinates `p = (r_p, θ_p, z_p)` and the helix point is
+//! `(a, q d, d sin θ)`, so
+//!
+//! ```text
+//! f²(d) = (r_p − a)² + 4 a r_p sin²((q d − θ_p)/2) + (d sin θ − z_p)².
+//! ```
+//!
+//! * **Initial intervals (Section V-B).** (a) Half a turn about the parameter where the
+//!   helix reaches `z = z_p`: `|q d* − q z_p / sin θ| ≤ π`, corrected for the bounds of the
+//!   insertion interval (a full-turn shift toward `z_p` must stay inside it) and for
+//!   `b = a tan θ → 0`, where any one full turn suffices. (b) The sphere/cylinder bound:
+//!   if `U` is the distance to any known point (of this or any other proposal), a better
+//!   point must satisfy `|z* − z_p| ≤ sqrt(U² − (r_p − a)²)`, and none exists when
+//!   `U < |r_p − a|`.
+//! * **Lower bound (Section V-C, eq. (6)).** The distance from `p` to the cylindrical
+//!   patch `{a} × [q d₀, q d₁] × [d₀ sin θ, d₁ sin θ]`, clamping the angle (modulo 2π) and
+//!   `z` separately.
+//! * **Search.** Depth-first, nearest child first; a node is pruned when its lower bound
+//!   is within `tol` of the best value found. Each split evaluates the midpoint, and small
+//!   nodes are polished by a few safeguarded Newton steps, which only tightens the upper
+//!   bound. The returned distance is therefore within `tol` of the true global minimum.
+
+use crate::helix::Helix;
+use nalgebra::Point3;
+use std::f64::consts::{PI, TAU};
+
+/// The closest point found on a helix: the distance and the insertion length `d*`.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct ClosestPoint {
+    /// `‖t_φ(d*) − p‖`, in the unit of the helix radius.
+    pub distance: f64,
+    /// The insertion length `d*` at which it is attained.
+    pub insertion: f64,
+}
+
+/// Counters of the branch-and-bound search, accumulated across calls.
+#[derive(Debug, Clone, Copy, Default, PartialEq, Eq)]
+pub struct SearchStats {
+    /// Branch-and-bound nodes (intervals) examined.
+    pub nodes: u64,
+    /// Helix searches that survived the initial-interval bounds.
+    pub searched: u64,
+    /// Helix searches pruned before any node was examined.
+    pub pruned: u64,
+}
+
+impl SearchStats {
+    /// Adds `other`'s counters to `self`.
+    pub fn add(&mut self, other: &SearchStats) {
+        self.nodes += other.nodes;
+        self.searched += other.searched;
+        self.pruned += other.pruned;
+    }
+}
+
+/// A point expressed relative to one helix: the data every bound and evaluation needs.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct HelixQuery {
+    rho: f64,
+    angle: f64,
+    z: f64,
+    a: f64,
+    q: f64,
+    s: f64,
+    /// `(r_p − a)²`, the part of `f²` no insertion length can reduce.
+    radial_sq: f64,
+    /// `4 a r_p`.
+    k: f64,
+}
+
+/// Safety cap on the search depth: intervals are never split below this width relative
+/// to the initial interval (2⁻⁶⁰), so the search always terminates, even with `tol = 0`.
+const MAX_DEPTH: u32 = 60;
+
+impl HelixQuery {
+    /// Prepares the query of point `p` (in the helix's start tip frame) against `helix`.
+    pub fn new(helix: &Helix, p: &Point3<f64>) -> Self {
+        let c = helix.cylindrical(p);
+        let a = helix.helix_radius();
+        Self {
+            rho: c.rho,
+            angle: c.angle,
+            z: c.z,
+            a,
+            q: helix.angular_rate(),
+            s: helix.axial_rate(),
+            radial_sq: (c.rho - a) * (c.rho - a),
+            k: 4.0 * a * c.rho,
+        }
+    }
+
+    /// `f²(d)`: the squared distance from the helix point at insertion `d` to the point.
+    #[inline]
+    pub fn distance_sq(&self, d: f64) -> f64 {
+        let h = (0.5 * (self.q * d - self.angle)).sin();
+        let dz = d * self.s - self.z;
+        self.radial_sq + self.k * h * h + dz * dz
+    }
+
+    /// `f(d)`.
+    #[inline]
+    pub fn distance(&self, d: f64) -> f64 {
+        self.distance_sq(d).sqrt()
+    }
+
+    /// The eq. (6) lower bound on `f²` over `d ∈ [d0, d1]`.
+    #[inline]
+    pub fn lower_bound_sq(&self, d0: f64, d1: f64) -> f64 {
+        let len = self.q * (d1 - d0);
+        let ang = if len >= TAU {
+            0.0
+        } else {
+            let delta = (self.angle - self.q * d0).rem_euclid(TAU);
+            if delta <= len {
+                0.0
+            } else {
+                (delta - len).min(TAU - delta)
+            }
+        };
+        let h = (0.5 * ang).sin();
+        let (z0, z1) = if self.s >= 0.0 {
+            (d0 * self.s, d1 * self.s)
+        } else {
+            (d1 * self.s, d0 * self.s)
+        };
+        let dz = if self.z < z0 {
+            z0 - self.z
+        } else if self.z > z1 {
+            self.z - z1
+        } else {
+            0.0
+        };
+        self.radial_sq + self.k * h * h + dz * dz
+    }
+
+    /// The Section V-B initial interval within `[lo, hi]` that must contain every point
+    /// closer than `upper` (pass `f64::INFINITY` for no bound), or `None` if no point of
+    /// the helix in `[lo, hi]` can be closer than `upper`.
+    pub fn initial_interval(&self, lo: f64, hi: f64, upper: f64) -> Option<(f64, f64)> {
+        if lo > hi {
+            return None;
+        }
+        let period = TAU / self.q;
+        // (a) Half a turn about d_c = z_p / sin θ, kept valid under the bounds [lo, hi].
+        let (mut d0, mut d1) = if self.s != 0.0 {
+            let dc = self.z / self.s;
+            let half = PI / self.q;
+            (
+                lo.max((dc - half).min(hi - period)),
+                hi.min((dc + half).max(lo + period)),
+            )
+        } else {
+            (lo, hi.min(lo + period))
+        };
+        // (b) Sphere of radius `upper` about p against the helix's cylinder.
+        if upper.is_finite() {
+            let w2 = upper * upper - self.radial_sq;
+            if w2 < 0.0 {
+                return None;
+            }
+            let w = w2.sqrt();
+            if self.s != 0.0 {
+                let (e0, e1) = ((self.z - w) / self.s, (self.z + w) / self.s);
+                let (e0, e1) = if e0 <= e1 { (e0, e1) } else { (e1, e0) };
+                d0 = d0.max(e0);
+                d1 = d1.min(e1);
+            } else if self.z.abs() > w {
+                return None;
+            }
+        }
+        (d0 <= d1).then_some((d0, d1))
+    }
+
+    /// Up to three safeguarded Newton steps on `f²` from `d`, kept inside `[d0, d1]`.
+    /// Returns the best (insertion, f²) seen, starting from `(d, f²(d))`.
+    fn polish(&self, mut d: f64, mut best_sq: f64, d0: f64, d1: f64) -> (f64, f64) {
+        let mut best_d = d;
+        for _ in 0..3 {
+            let x = self.q * d - self.angle;
+            let (sx, cx) = x.sin_cos();
+            let dz = d * self.s - self.z;
+            // d/dd f² and d²/dd² f².
+            let g = 0.5 * self.k * self.q * sx + 2.0 * self.s * dz;
+            let h = 0.5 * self.k * self.q * self.q * cx + 2.0 * self.s * self.s;
+            if h <= 0.0 {
+                break;
+            }
+            let next = (d - g / h).clamp(d0, d1);
+            let v = self.distance_sq(next);
+            if v < best_sq {
+                best_sq = v;
+                best_d = next;
+                d = next;
+            } else {
+                break;
+            }
+        }
+        (best_d, best_sq)
+    }
+
+    /// Global minimum of `f` over `[lo, hi]`, searched only if it can beat `upper` by
+    /// more than `tol`.
+    ///
+    /// Returns `Some` with a point whose distance is below `upper` and within `tol` of
+    /// the true minimum over `[lo, hi]`, or `None` if no point is closer than
+    /// `upper − tol`. Node counts are added to `stats`.
+    pub fn closest(
+        &self,
+        lo: f64,
+        hi: f64,
+        upper: f64,
+        tol: f64,
+        stats: &mut SearchStats,
+    ) -> Option<ClosestPoint> {
+        let Some((d0, d1)) = self.initial_interval(lo, hi, upper) else {
+            stats.pruned += 1;
+            return None;
+        };
+        let lb0 = self.lower_bound_sq(d0, d1).sqrt();
+        if lb0 >= upper - tol {
+            stats.pruned += 1;
+            return None;
+        }
+        stats.searched += 1;
+        let mut best_sq = upper * upper;
+        let mut best_d = f64::NAN;
+        for d in [d0, d1] {
+            let v = self.distance_sq(d);
+            if v < best_sq {
+                best_sq = v;
+                best_d = d;
+            }
+        }
+        let polish_width = 0.25 * TAU / self.q;
+        // Depth-first stack of (d0, d1, lower bound, depth).
+        let mut stack: [(f64, f64, f64, u32); 2 * MAX_DEPTH as usize + 2] =
+            [(0.0, 0.0, 0.0, 0); 2 * MAX_DEPTH as usize + 2];
+        let mut top = 0usize;
+        stack[top] = (d0, d1, lb0, 0);
+        top += 1;
+        while top > 0 {
+            top -= 1;
+            let (a, b, lb, depth) = stack[top];
+            stats.nodes += 1;
+            let best = best_sq.sqrt();
+            if lb >= best - tol {
+                continue;
+            }
+            let mid = 0.5 * (a + b);
+            let mut v = self.distance_sq(mid);
+            let mut vd = mid;
+            if b - a <= polish_width {
+                (vd, v) = self.polish(mid, v, a, b);
+            }
+            if v < best_sq {
+                best_sq = v;
+                best_d = vd;
+            }
+            if depth >= MAX_DEPTH {
+                continue;
+            }
+            let best = best_sq.sqrt();
+            let l1 = self.lower_bound_sq(a, mid).sqrt();
+            let l2 = self.lower_bound_sq(mid, b).sqrt();
+            // Push the farther child first so the nearer one is explored first.
+            let (first, second) = if l1 <= l2 {
+                ((mid, b, l2), (a, mid, l1))
+            } else {
+                ((a, mid, l1), (mid, b, l2))
+            };
+            for (x0, x1, l) in [first, second] {
+                if l < best - tol {
+                    stack[top] = (x0, x1, l, depth + 1);
+                    top += 1;
+                }
+            }
+        }
+        if best_d.is_nan() {
+            None
+        } else {
+            Some(ClosestPoint {
+                distance: best_sq.sqrt(),
+                insertion: best_d,
+            })
+        }
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use proptest::prelude::*;
+
+    /// Dense brute-force minimum of f over [lo, hi]: the independent truth.
+    fn dense_min(h: &Helix, p: &Point3<f64>, lo: f64, hi: f64, n: usize) -> (f64, f64) {
+        let mut best = (f64::INFINITY, lo);
+        for i in 0..=n {
+            let d = lo + (hi - lo) * i as f64 / n as f64;
+            let v = (h.position(d) - p.coords).norm();
+            if v < best.0 {
+                best = (v, d);
+            }
+        }
+        best
+    }
+
+    #[test]
+    fn distance_formula_matches_cartesian() {
+        let h = Helix::new(1.0, 3.7).unwrap();
+        let p = Point3::new(0.3, -0.8, 2.1);
+        let q = HelixQuery::new(&h, &p);
+        for i in 0..100 {
+            let d = i as f64 * 0.07;
+            let want = (h.position(d) - p.coords).norm();
+            assert!((q.distance(d) - want).abs() < 1e-12);
+        }
+    }
+
+    proptest! {
+        #![proptest_config(ProptestConfig::with_cases(300))]
+
+        /// The eq. (6) patch bound never exceeds f anywhere in the interval.
+        #[test]
+        fn lower_bound_is_a_lower_bound(phi in -40.0f64..40.0, px in -3.0f64..3.0, py in -3.0f64..3.0,
+                                         pz in -1.0f64..6.0, d0 in 0.0f64..6.0, w in 0.0f64..3.0) {
+            let h = Helix::new(1.0, phi).unwrap();
+            let q = HelixQuery::new(&h, &Point3::new(px, py, pz));
+            let lb = q.lower_bound_sq(d0, d0 + w);
+            for i in 0..=200 {
+                let d = d0 + w * i as f64 / 200.0;
+                prop_assert!(lb <= q.distance_sq(d) + 1e-12);
+            }
+        }
+
+        /// Issue 2: branch and bound is global. It is never worse than dense sampling by
+        /// more than the tolerance, on random helices, points and intervals (incl. φ = 0
+        /// and huge |φ|).
+        #[test]
+        fn branch_and_bound_matches_dense_sampling(
+            theta in -1.5707f64..1.5707, r in 0.3f64..3.0,
+            px in -4.0f64..4.0, py in -4.0f64..4.0, pz in -2.0f64..7.0,
+            lo in 0.0f64..2.0, len in 0.0f64..8.0, circle in proptest::bool::weighted(0.1)
+        ) {
+            let theta = if circle { 0.0 } else { theta };
+            let h = Helix::from_slope(r, theta).unwrap();
+            let p = Point3::new(px, py, pz) * r;
+            let (lo, hi) = (lo * r, (lo + len) * r);
+            let q = HelixQuery::new(&h, &p);
+            let tol = 1e-7 * r;
+            let mut stats = SearchStats::default();
+            let got = q.closest(lo, hi, f64::INFINITY, tol, &mut stats).expect("unbounded search finds a point");
+            prop_assert!(got.insertion >= lo && got.insertion <= hi);
+            prop_assert!(((h.position(got.insertion) - p.coords).norm() - got.distance).abs() < 1e-9);
+            let (dense, _) = dense_min(&h, &p, lo, hi, 20_000);
+            prop_assert!(got.distance <= dense + tol, "bb {} > dense {}", got.distance, dense);
+        }
+    }
+
+    #[test]
+    fn upper_bound_prunes_and_never_misses_better_points() {
+        let h = Helix::new(1.0, 2.0).unwrap();
+        let p = Point3::new(0.5, -0.5, 3.0);
+        let q = HelixQuery::new(&h, &p);
+        let mut st = SearchStats::default();
+        let best = q.closest(0.0, 10.0, f64::INFINITY, 1e-9, &mut st).unwrap();
+        // With an upper bound just above the optimum, we still find it.
+        let again = q
+            .closest(0.0, 10.0, best.distance + 1e-3, 1e-9, &mut st)
+            .unwrap();
+        assert!((again.distance - best.distance).abs() < 1e-9);
+        // With an upper bound below the optimum, nothing is returned.
+        assert!(q
+            .closest(0.0, 10.0, best.distance - 1e-3, 1e-9, &mut st)
+            .is_none());
+    }
+
+    #[test]
+    fn respects_lower_insertion_bound() {
+        // The target is behind the tip: the best admissible point is d = 0 (the tip).
+        let h = Helix::new(1.0, 0.5).unwrap();
+        let p = Point3::new(0.0, 0.0, -1.0);
+        let q = HelixQuery::new(&h, &p);
+        let got = q
+            .closest(0.0, 3.0, f64::INFINITY, 1e-9, &mut SearchStats::default())
+            .unwrap();
+        assert!(got.insertion.abs() < 1e-9);
+        assert!((got.distance - 1.0).abs() < 1e-9);
+    }
+}

@@ -1,0 +1,40 @@
+//! # needlesteer-math
+//!
+//! The pure mathematics of the paper (Hauser et al., RSS 2009, "Feedback Control for
+//! Steering Needles Through 3D Deformable Tissue Using Helical Paths"): no I/O, no RNG.
+//!
+//! ## Units and frames
+//! * Lengths are in any consistent unit; the rest of needlesteer uses units of the
+//!   curvature radius `r` (so `r = 1` by default).
+//! * Twist rates `φ` are in radians per unit of insertion length.
+//! * The **tip frame** has `z` forward (the insertion direction) and `y` the bevel
+//!   direction. With no twist the needle bends toward `-y` with curvature `1/r` (a
+//!   rotation about the tip `x` axis).
+//! * A [`Pose`] maps tip-frame coordinates to world coordinates: its rotation matrix has
+//!   the tip axes as columns.
+//!
+//! ## Modules
+//! * [`kinematics`]: the body-frame screw `V̂` of Section III-B and its exact exponential.
+//! * [`helix`]: the closed-form constant-twist helix of Section IV-B (eq. (5), with the
+//!   erratum: the angle argument is `(d/r) sec θ = q d`, and `a = r cos²θ = 1/(r q²)`).
+//! * [`closest_point`]: the branch-and-bound closest point of Section V-A to V-C.
+#![warn(missing_docs)]
+
+pub mod closest_point;
+pub mod error;
+pub mod helix;
+pub mod kinematics;
+
+pub use closest_point::{ClosestPoint, HelixQuery, SearchStats};
+pub use error::MathError;
+pub use helix::Helix;
+pub use kinematics::{screw_exp, Pose};
+
+/// Returns `Ok(value)` if `value` is finite, else a [`MathError::NonFiniteInput`] naming it.
+pub fn check_finite(name: &'static str, value: f64) -> Result<f64, MathError> {
+    if value.is_finite() {
+        Ok(value)
+    } else {
+        Err(MathError::NonFiniteInput { name, value })
+    }
+}
