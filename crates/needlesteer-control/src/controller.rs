@@ -1,0 +1,529 @@
+//! The propose / select / execute loop of Section IV-A.
+//!
+//! Every call to [`Controller::step`] takes the imaged tip pose and target, expresses the
+//! target in the tip frame, and searches every proposal (constant-twist helices, plus the
+//! alternating-twist maneuver) for the closest point with branch and bound. If the best
+//! closest distance does not improve on the current distance by more than `ε`, the
+//! controller stops ([`Termination::Converged`]); otherwise it commands the first
+//! twist rate of the best proposal for one refresh distance.
+//!
+//! Choices the paper leaves open (see `ERRATA.md`), made explicit here:
+//! * **Termination.** Stop when `‖p‖ − f* ≤ ε`, where `‖p‖` is the current tip–target
+//!   distance and `f*` the best predicted closest distance.
+//! * **Step length.** [`StepPolicy::ClampToClosest`] (default) inserts
+//!   `min(refresh, d*)`, so the needle stops at the predicted closest point instead of
+//!   overshooting it; [`StepPolicy::FullRefresh`] always inserts the refresh distance.
+//!   A maneuver step also ends where the maneuver switches twist.
+//! * **Maneuver phase.** Kept across iterations while the maneuver stays selected;
+//!   reset when a helix is selected.
+//! * **Temporal coherence (Section V-A).** The previously selected proposal is searched
+//!   first, then the helices nearest it in twist, so its closest point becomes the
+//!   initial upper bound that prunes the rest.
+
+use crate::{ControlError, Maneuver, ProposalSet};
+use nalgebra::Point3;
+use needlesteer_math::{ClosestPoint, HelixQuery, Pose, SearchStats};
+use std::time::Instant;
+
+/// How far to insert each iteration (see the module documentation).
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Default)]
+pub enum StepPolicy {
+    /// Insert `min(refresh, d*)`: never past the predicted closest point (default).
+    #[default]
+    ClampToClosest,
+    /// Always insert the full refresh distance (one reading of the paper).
+    FullRefresh,
+}
+
+/// Controller parameters. Lengths are in the unit of `radius` (default `r = 1`).
+#[derive(Debug, Clone, PartialEq)]
+pub struct ControllerConfig {
+    /// Curvature radius `r` of the needle model (> 0).
+    pub radius: f64,
+    /// Maximum twist rate `φ_max`, rad per unit length (paper: `10π rad / r`).
+    pub max_twist: f64,
+    /// Number of constant-twist helices `n` (paper: 100).
+    pub helices: usize,
+    /// Refresh distance: insertion per iteration (paper: `2 % r`).
+    pub refresh: f64,
+    /// Termination threshold `ε` (paper: `0.2 % r`).
+    pub epsilon: f64,
+    /// Include the alternating-twist maneuver at `φ_max` (Section IV-D).
+    pub maneuver: bool,
+    /// Branch-and-bound tolerance on the closest distance (default `1e-6 r`).
+    pub tolerance: f64,
+    /// How far to insert each iteration.
+    pub step_policy: StepPolicy,
+    /// Longest insertion any proposal may predict, or `None` for unbounded.
+    pub horizon: Option<f64>,
+}
+
+impl Default for ControllerConfig {
+    fn default() -> Self {
+        Self::for_radius(1.0)
+    }
+}
+
+impl ControllerConfig {
+    /// The paper's reference controller (Section VI-A) for a needle of radius `radius`:
+    /// `φ_max = 10π / r`, 100 helices, refresh `0.02 r`, `ε = 0.002 r`, maneuver on.
+    pub fn for_radius(radius: f64) -> Self {
+        Self {
+            radius,
+            max_twist: 10.0 * std::f64::consts::PI / radius,
+            helices: 100,
+            refresh: 0.02 * radius,
+            epsilon: 0.002 * radius,
+            maneuver: true,
+            tolerance: 1e-6 * radius,
+            step_policy: StepPolicy::ClampToClosest,
+            horizon: None,
+        }
+    }
+
+    /// Checks every value, naming the first bad one.
+    pub fn validate(&self) -> Result<(), ControlError> {
+        let positive = |name: &'static str, value: f64| {
+            if value.is_finite() && value > 0.0 {
+                Ok(())
+            } else {
+                Err(ControlError::InvalidConfig {
+                    name,
+                    value,
+                    expected: "a finite number > 0",
+                })
+            }
+        };
+        positive("radius", self.radius)?;
+        positive("refresh", self.refresh)?;
+        positive("epsilon", self.epsilon)?;
+        positive("tolerance", self.tolerance)?;
+        if !(self.max_twist.is_finite() && self.max_twist >= 0.0) {
+            return Err(ControlError::InvalidConfig {
+                name: "max_twist",
+                value: self.max_twist,
+                expected: "a finite twist rate >= 0",
+            });
+        }
+        if self.helices == 0 {
+            return Err(ControlError::InvalidConfig {
+                name: "helices",
+                value: 0.0,
+                expected: "at least 1",
+            });
+        }
+        if let Some(h) = self.horizon {
+            positive("horizon", h)?;
+        }
+        Ok(())
+    }
+}
+
+/// What the imaging system reports at a refresh: the tip pose and the target, in world
+/// coordinates (same length unit as the controller).
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct Estimate {
+    /// Estimated tip pose (tip frame → world).
+    pub tip: Pose,
+    /// Estimated target position `p_g`.
+    pub target: Point3<f64>,
+}
+
+/// The command for the robot: insert `insertion` while twisting at `twist_rate`.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct Command {
+    /// Twist rate at the base, rad per unit insertion.
+    pub twist_rate: f64,
+    /// Insertion length for this iteration.
+    pub insertion: f64,
+}
+
+/// Which proposal was selected.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub enum Selected {
+    /// No proposal beats staying put (only when terminating).
+    None,
+    /// Constant-twist helix number `index` of the proposal set, twist rate `twist`.
+    Helix {
+        /// Index into [`ProposalSet::helices`].
+        index: usize,
+        /// Its twist rate.
+        twist: f64,
+    },
+    /// The alternating-twist maneuver, entered at `phase` (insertion into its cycle).
+    Maneuver {
+        /// Phase at the start of this iteration.
+        phase: f64,
+    },
+}
+
+/// Why a trial ended.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+#[non_exhaustive]
+pub enum Termination {
+    /// No proposal improves the distance by more than `ε` (Section IV-A).
+    Converged,
+    /// The iteration limit of the caller was reached.
+    IterationLimit,
+    /// The insertion-length limit of the caller was reached.
+    LengthLimit,
+}
+
+impl Termination {
+    /// A stable lower-case name (`"converged"`, `"iteration_limit"`, `"length_limit"`).
+    pub fn as_str(&self) -> &'static str {
+        match self {
+            Termination::Converged => "converged",
+            Termination::IterationLimit => "iteration_limit",
+            Termination::LengthLimit => "length_limit",
+        }
+    }
+}
+
+/// Instrumentation of one controller iteration.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct StepReport {
+    /// Current tip–target distance `‖p‖`.
+    pub current_distance: f64,
+    /// Best predicted closest distance `f*` over all proposals.
+    pub predicted_distance: f64,
+    /// Insertion `d*` at which the best proposal is closest.
+    pub predicted_insertion: f64,
+    /// The selected proposal.
+    pub selected: Selected,
+    /// Branch-and-bound counters for this iteration.
+    pub stats: SearchStats,
+    /// Wall-clock time of this iteration, in seconds.
+    pub elapsed_s: f64,
+}
+
+/// The outcome of one iteration.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub enum Step {
+    /// Execute `command`, then call [`Controller::step`] again.
+    Insert {
+        /// What to execute.
+        command: Command,
+        /// Instrumentation.
+        report: StepReport,
+    },
+    /// The controller has terminated.
+    Done {
+        /// Why.
+        termination: Termination,
+        /// Instrumentation of the final iteration.
+        report: StepReport,
+    },
+}
+
+impl Step {
+    /// The instrumentation of this iteration.
+    pub fn report(&self) -> &StepReport {
+        match self {
+            Step::Insert { report, .. } | Step::Done { report, .. } => report,
+        }
+    }
+}
+
+/// The model-predictive helical controller. Holds the proposal set and the state that
+/// carries over between iterations (previous selection, maneuver phase).
+#[derive(Debug, Clone)]
+pub struct Controller {
+    config: ControllerConfig,
+    proposals: ProposalSet,
+    maneuver: Option<Maneuver>,
+    previous: Selected,
+    phase: Option<f64>,
+}
+
+impl Controller {
+    /// A controller with `config`, validated.
+    pub fn new(config: ControllerConfig) -> Result<Self, ControlError> {
+        config.validate()?;
+        let proposals = ProposalSet::new(config.radius, config.max_twist, config.helices)?;
+        let maneuver = if config.maneuver && config.max_twist > 0.0 {
+            Some(Maneuver::new(config.radius, config.max_twist)?)
+        } else {
+            None
+        };
+        Ok(Self {
+            config,
+            proposals,
+            maneuver,
+            previous: Selected::None,
+            phase: None,
+        })
+    }
+
+    /// The configuration.
+    pub fn config(&self) -> &ControllerConfig {
+        &self.config
+    }
+
+    /// The constant-twist proposal set.
+    pub fn proposals(&self) -> &ProposalSet {
+        &self.proposals
+    }
+
+    /// Forgets the state of the previous trial.
+    pub fn reset(&mut self) {
+        self.previous = Selected::None;
+        self.phase = None;
+    }
+
+    /// Propose and select (Sections IV-A and V): the best proposal for target `p` given
+    /// in the current tip frame. Returns the selection and its closest point; if nothing
+    /// beats the tip itself, `Selected::None` with distance `‖p‖` at insertion 0.
+    pub fn select(&self, p: &Point3<f64>, stats: &mut SearchStats) -> (Selected, ClosestPoint) {
+        let cfg = &self.config;
+        let horizon = cfg.horizon.unwrap_or(f64::INFINITY);
+        let mut best = ClosestPoint {
+            distance: p.coords.norm(),
+            insertion: 0.0,
+        };
+        let mut selected = Selected::None;
+        let phase = self.phase.unwrap_or(0.0);
+        let mut try_maneuver = |best: &mut ClosestPoint, selected: &mut Selected, st: &mut _| {
+            if let Some(m) = &self.maneuver {
+                if let Some(c) = m.closest(phase, p, horizon, best.distance, cfg.tolerance, st) {
+                    *best = c;
+                    *selected = Selected::Maneuver { phase };
+                }
+            }
+        };
+        if matches!(self.previous, Selected::Maneuver { .. }) {
+            try_maneuver(&mut best, &mut selected, stats);
+        }
+        let helices = self.proposals.helices();
+        let n = helices.len();
+        let start = match self.previous {
+            Selected::Helix { index, .. } => index.min(n - 1),
+            _ => n / 2,
+        };
+        // Visit helices outward from the previous selection: start, start+1, start-1, …
+        for k in 0..2 * n {
+            let offset = k.div_ceil(2);
+            let index = if k % 2 == 1 {
+                start + offset
+            } else {
+                match start.checked_sub(offset) {
+                    Some(i) => i,
+                    None => continue,
+                }
+            };
+            if index >= n || (k % 2 == 1 && offset == 0) {
+                continue;
+            }
+            let h = &helices[index];
+            let q = HelixQuery::new(h, p);
+            if let Some(c) = q.closest(0.0, horizon, best.distance, cfg.tolerance, stats) {
+                best = c;
+                selected = Selected::Helix {
+                    index,
+                    twist: h.twist(),
+                };
+            }
+        }
+        if !matches!(self.previous, Selected::Maneuver { .. }) {
+            try_maneuver(&mut best, &mut selected, stats);
+        }
+        (selected, best)
+    }
+
+    /// One controller iteration from the imaged `estimate` (Section IV-A).
+    pub fn step(&mut self, estimate: &Estimate) -> Result<Step, ControlError> {
+        let start = Instant::now();
+        check_estimate(estimate)?;
+        let p = estimate.tip.inverse_transform_point(&estimate.target);
+        let current = p.coords.norm();
+        let mut stats = SearchStats::default();
+        let (selected, best) = self.select(&p, &mut stats);
+        let mut report = StepReport {
+            current_distance: current,
+            predicted_distance: best.distance,
+            predicted_insertion: best.insertion,
+            selected,
+            stats,
+            elapsed_s: 0.0,
+        };
+        if current - best.distance <= self.config.epsilon || selected == Selected::None {
+            self.previous = Selected::None;
+            self.phase = None;
+            report.elapsed_s = start.elapsed().as_secs_f64();
+            return Ok(Step::Done {
+                termination: Termination::Converged,
+                report,
+            });
+        }
+        let mut insertion = match self.config.step_policy {
+            StepPolicy::ClampToClosest => self.config.refresh.min(best.insertion),
+            StepPolicy::FullRefresh => self.config.refresh,
+        };
+        let twist_rate = match selected {
+            Selected::Maneuver { phase } => {
+                let m = self.maneuver.as_ref().expect("maneuver selected");
+                let (twist, left) = m.segment_at(phase);
+                insertion = insertion.min(left);
+                self.phase = Some(m.wrap(phase + insertion));
+                twist
+            }
+            Selected::Helix { twist, .. } => {
+                self.phase = None;
+                twist
+            }
+            Selected::None => unreachable!("handled above"),
+        };
+        self.previous = selected;
+        report.elapsed_s = start.elapsed().as_secs_f64();
+        Ok(Step::Insert {
+            command: Command {
+                twist_rate,
+                insertion,
+            },
+            report,
+        })
+    }
+}
+
+fn check_estimate(e: &Estimate) -> Result<(), ControlError> {
+    let t = &e.tip;
+    let values = t
+        .translation
+        .vector
+        .iter()
+        .map(|v| ("tip position", *v))
+        .chain(t.rotation.coords.iter().map(|v| ("tip orientation", *v)))
+        .chain(e.target.coords.iter().map(|v| ("target", *v)));
+    for (name, value) in values {
+        if !value.is_finite() {
+            return Err(ControlError::NonFiniteInput { name, value });
+        }
+    }
+    Ok(())
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use needlesteer_math::kinematics::advance;
+
+    fn run(config: ControllerConfig, target: Point3<f64>) -> (f64, usize, Termination) {
+        let mut c = Controller::new(config).unwrap();
+        let mut tip = Pose::identity();
+        for i in 0..5000 {
+            match c.step(&Estimate { tip, target }).unwrap() {
+                Step::Insert { command, .. } => {
+                    tip = advance(&tip, 1.0, command.twist_rate, command.insertion)
+                }
+                Step::Done { termination, .. } => {
+                    return (
+                        (tip.translation.vector - target.coords).norm(),
+                        i,
+                        termination,
+                    )
+                }
+            }
+        }
+        panic!("did not terminate")
+    }
+
+    #[test]
+    fn reaches_a_point_on_a_proposal_helix() {
+        // A target exactly on helix 37: the controller must get within ε of it.
+        let cfg = ControllerConfig::default();
+        let set = ProposalSet::new(1.0, cfg.max_twist, cfg.helices).unwrap();
+        let target = Point3::from(set.helices()[37].position(2.5));
+        let (err, _, term) = run(cfg, target);
+        assert_eq!(term, Termination::Converged);
+        assert!(err < 1e-3, "{err}");
+    }
+
+    #[test]
+    fn selection_is_the_global_minimum_over_the_proposal_set() {
+        // Independent truth: dense sampling of every helix.
+        let c = Controller::new(ControllerConfig {
+            maneuver: false,
+            helices: 15,
+            ..Default::default()
+        })
+        .unwrap();
+        for p in [
+            Point3::new(0.0, -1.0, 2.0),
+            Point3::new(1.0, 0.5, 3.0),
+            Point3::new(-0.2, 2.0, 4.0),
+        ] {
+            let (_, best) = c.select(&p, &mut SearchStats::default());
+            let mut dense = p.coords.norm();
+            for h in c.proposals().helices() {
+                for k in 0..=60_000 {
+                    let d = 10.0 * k as f64 / 60_000.0;
+                    dense = dense.min((h.position(d) - p.coords).norm());
+                }
+            }
+            assert!(
+                best.distance <= dense + 1e-6,
+                "{} vs {dense}",
+                best.distance
+            );
+        }
+    }
+
+    #[test]
+    fn maneuver_keeps_its_phase() {
+        // A target straight ahead is best reached by the maneuver; while it is executed
+        // the commanded twist must alternate sign after each full turn.
+        let mut c = Controller::new(ControllerConfig::default()).unwrap();
+        let target = Point3::new(0.0, 0.0, 3.0);
+        let mut tip = Pose::identity();
+        let mut twists = Vec::new();
+        for _ in 0..200 {
+            match c.step(&Estimate { tip, target }).unwrap() {
+                Step::Insert { command, report } => {
+                    if matches!(report.selected, Selected::Maneuver { .. }) {
+                        twists.push(command.twist_rate);
+                    }
+                    tip = advance(&tip, 1.0, command.twist_rate, command.insertion);
+                }
+                Step::Done { .. } => break,
+            }
+        }
+        assert!(twists.iter().any(|t| *t > 0.0) && twists.iter().any(|t| *t < 0.0));
+    }
+
+    #[test]
+    fn rejects_bad_config_and_estimates() {
+        for cfg in [
+            ControllerConfig {
+                radius: 0.0,
+                ..Default::default()
+            },
+            ControllerConfig {
+                refresh: -1.0,
+                ..Default::default()
+            },
+            ControllerConfig {
+                epsilon: f64::NAN,
+                ..Default::default()
+            },
+            ControllerConfig {
+                helices: 0,
+                ..Default::default()
+            },
+            ControllerConfig {
+                max_twist: f64::INFINITY,
+                ..Default::default()
+            },
+        ] {
+            assert!(Controller::new(cfg).is_err());
+        }
+        let mut c = Controller::new(ControllerConfig::default()).unwrap();
+        let bad = Estimate {
+            tip: Pose::identity(),
+            target: Point3::new(f64::NAN, 0.0, 1.0),
+        };
+        assert!(matches!(
+            c.step(&bad),
+            Err(ControlError::NonFiniteInput { name: "target", .. })
+        ));
+    }
+}

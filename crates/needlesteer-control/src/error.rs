@@ -1,0 +1,30 @@
+//! The error type of the controller layer.
+
+use needlesteer_math::MathError;
+
+/// Errors raised by the controller for invalid configuration or input.
+#[derive(Debug, Clone, PartialEq, thiserror::Error)]
+#[non_exhaustive]
+pub enum ControlError {
+    /// A configuration value is out of range.
+    #[error("invalid {name} = {value}: {expected}")]
+    InvalidConfig {
+        /// The configuration key.
+        name: &'static str,
+        /// The value that was given.
+        value: f64,
+        /// What was expected.
+        expected: &'static str,
+    },
+    /// An estimate (tip pose or target) contained NaN or infinity.
+    #[error("{name} must be finite, got {value}")]
+    NonFiniteInput {
+        /// Which input.
+        name: &'static str,
+        /// The offending value.
+        value: f64,
+    },
+    /// An error from the math layer.
+    #[error(transparent)]
+    Math(#[from] MathError),
+}

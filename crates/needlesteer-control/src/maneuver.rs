@@ -1,0 +1,238 @@
+//! The alternating-twist maneuver of Section IV-D.
+//!
+//! One cycle is a full turn of the helix with twist `+φ` (insertion `2π r cos θ`)
+//! followed by a full turn with `−φ`, where `θ = atan(r φ)`. After each full turn the tip
+//! is displaced by `(±2π r sin θ cos²θ, 0, 2π r sin²θ cos θ)` with its orientation
+//! unchanged, so a cycle moves the tip by `(0, 0, 4π r sin²θ cos θ)` over an insertion of
+//! `4π r cos θ`: nearly straight ahead, filling the wedge-shaped gap of the constant-twist
+//! reachable set along `z`. The proposal is an endless repetition of cycles, truncated by
+//! the search horizon and by distance bounds.
+//!
+//! The maneuver has a **phase**: the insertion already executed within the current
+//! cycle, in `[0, 4π r cos θ)`. The controller keeps it across iterations while it keeps
+//! selecting the maneuver, so the executed path really alternates (if it restarted every
+//! refresh, the executed path would just be the `+φ` helix).
+
+use crate::ControlError;
+use nalgebra::{Point3, Vector3};
+use needlesteer_math::{ClosestPoint, Helix, HelixQuery, Pose, SearchStats};
+
+/// Safety cap on the number of maneuver segments examined in one search.
+const MAX_SEGMENTS: usize = 100_000;
+
+/// The alternating-twist maneuver at twist rate `±φ` (Section IV-D).
+#[derive(Debug, Clone)]
+pub struct Maneuver {
+    plus: Helix,
+    minus: Helix,
+    turn: f64,
+}
+
+impl Maneuver {
+    /// The maneuver for radius `r` and twist rate `twist > 0` (rad per unit length).
+    pub fn new(radius: f64, twist: f64) -> Result<Self, ControlError> {
+        if !(twist.is_finite() && twist > 0.0) {
+            return Err(ControlError::InvalidConfig {
+                name: "maneuver twist",
+                value: twist,
+                expected: "a finite twist rate > 0",
+            });
+        }
+        let plus = Helix::new(radius, twist)?;
+        let minus = Helix::new(radius, -twist)?;
+        Ok(Self {
+            plus,
+            minus,
+            turn: plus.turn_length(),
+        })
+    }
+
+    /// Insertion length of one full cycle, `4π r cos θ`.
+    pub fn cycle_length(&self) -> f64 {
+        2.0 * self.turn
+    }
+
+    /// Net displacement of one cycle in the tip frame, `(0, 0, 4π r sin²θ cos θ)`.
+    pub fn cycle_displacement(&self) -> Vector3<f64> {
+        self.plus.position(self.turn) + self.minus.position(self.turn)
+    }
+
+    /// Wraps a phase into `[0, cycle_length)`.
+    pub fn wrap(&self, phase: f64) -> f64 {
+        let p = phase.rem_euclid(self.cycle_length());
+        if self.cycle_length() - p < 1e-12 * self.turn {
+            0.0
+        } else {
+            p
+        }
+    }
+
+    /// The twist rate in force at `phase` and the insertion left before it switches.
+    pub fn segment_at(&self, phase: f64) -> (f64, f64) {
+        let p = self.wrap(phase);
+        // A phase within rounding of the switch point belongs to the next segment, so
+        // the remaining length is never (numerically) zero.
+        if p < self.turn * (1.0 - 1e-12) {
+            (self.plus.twist(), self.turn - p)
+        } else {
+            (self.minus.twist(), self.cycle_length() - p)
+        }
+    }
+
+    /// The helix in force at `phase`.
+    fn helix_at(&self, phase: f64) -> (&Helix, &Helix) {
+        if self.wrap(phase) < self.turn * (1.0 - 1e-12) {
+            (&self.plus, &self.minus)
+        } else {
+            (&self.minus, &self.plus)
+        }
+    }
+
+    /// Tip position (in the current tip frame) after inserting `d ≥ 0` along the
+    /// maneuver from `phase`.
+    pub fn position(&self, phase: f64, d: f64) -> Vector3<f64> {
+        let (first, second) = self.helix_at(phase);
+        let (_, len0) = self.segment_at(phase);
+        if d <= len0 {
+            return first.position(d);
+        }
+        let f1: Pose = first.frame(len0);
+        let rest = d - len0;
+        let cycles = (rest / self.cycle_length()).floor();
+        let within = rest - cycles * self.cycle_length();
+        let mut local = self.cycle_displacement() * cycles;
+        local += if within <= self.turn {
+            second.position(within)
+        } else {
+            second.position(self.turn) + first.position(within - self.turn)
+        };
+        f1 * Point3::from(local) - Point3::origin()
+    }
+
+    /// The closest point of the maneuver trajectory from `phase` to `p` (tip frame),
+    /// over insertions in `[0, horizon]`, if one beats `upper` by more than `tol`.
+    /// The returned insertion is measured along the whole maneuver.
+    pub fn closest(
+        &self,
+        phase: f64,
+        p: &Point3<f64>,
+        horizon: f64,
+        upper: f64,
+        tol: f64,
+        stats: &mut SearchStats,
+    ) -> Option<ClosestPoint> {
+        let (first, second) = self.helix_at(phase);
+        let (_, len0) = self.segment_at(phase);
+        let mut best: Option<ClosestPoint> = None;
+        let mut upper = upper;
+        let q0 = HelixQuery::new(first, p);
+        if let Some(c) = q0.closest(0.0, len0.min(horizon), upper, tol, stats) {
+            upper = c.distance;
+            best = Some(c);
+        }
+        // Later segments are full turns: pure translations in the frame at the end of
+        // the first segment.
+        let f1: Pose = first.frame(len0);
+        let p1 = f1.inverse_transform_point(p);
+        let mut offset = Vector3::zeros();
+        let mut start = len0;
+        let mut helix = second;
+        for _ in 0..MAX_SEGMENTS {
+            if start >= horizon {
+                break;
+            }
+            let local = p1 - offset;
+            // Every point of this and all later segments has z ≥ offset.z − turn, and
+            // offset.z only grows: stop once that is beyond the target's reach.
+            if offset.z - self.turn > p1.z + upper {
+                break;
+            }
+            // The segment lies in the ball of radius `turn` about its start.
+            if local.coords.norm() - self.turn < upper - tol {
+                let q = HelixQuery::new(helix, &local);
+                let hi = self.turn.min(horizon - start);
+                if let Some(c) = q.closest(0.0, hi, upper, tol, stats) {
+                    upper = c.distance;
+                    best = Some(ClosestPoint {
+                        distance: c.distance,
+                        insertion: start + c.insertion,
+                    });
+                }
+            } else {
+                stats.pruned += 1;
+            }
+            offset += helix.position(self.turn);
+            start += self.turn;
+            helix = if std::ptr::eq(helix, &self.plus) {
+                &self.minus
+            } else {
+                &self.plus
+            };
+        }
+        best
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use needlesteer_math::kinematics::advance;
+
+    /// The maneuver trajectory agrees with integrating the screw exponential segment by
+    /// segment, and one cycle returns the orientation with the Section IV-D displacement.
+    #[test]
+    fn position_matches_screw_integration() {
+        let m = Maneuver::new(1.0, 10.0 * std::f64::consts::PI).unwrap();
+        let phase = 0.3 * m.cycle_length();
+        let mut pose = Pose::identity();
+        let mut ph = phase;
+        let mut d = 0.0;
+        while d < 3.0 {
+            let (tw, left) = m.segment_at(ph);
+            let step = left.min(0.01);
+            pose = advance(&pose, 1.0, tw, step);
+            ph += step;
+            d += step;
+            let want = m.position(phase, d);
+            assert!((pose.translation.vector - want).norm() < 1e-9, "d={d}");
+        }
+        let th = (10.0f64 * std::f64::consts::PI).atan();
+        let disp = m.cycle_displacement();
+        let want_z = 4.0 * std::f64::consts::PI * th.sin().powi(2) * th.cos();
+        assert!((disp - Vector3::new(0.0, 0.0, want_z)).norm() < 1e-12);
+        assert!((m.cycle_length() - 4.0 * std::f64::consts::PI * th.cos()).abs() < 1e-12);
+    }
+
+    /// The maneuver's closest point agrees with dense sampling of its trajectory.
+    #[test]
+    fn closest_matches_dense_sampling() {
+        let m = Maneuver::new(1.0, 4.0).unwrap();
+        for (i, p) in [
+            Point3::new(0.1, -0.05, 2.0),
+            Point3::new(-0.3, 0.2, 4.5),
+            Point3::new(0.0, 0.0, 0.7),
+        ]
+        .iter()
+        .enumerate()
+        {
+            let phase = i as f64 * 0.4;
+            let mut st = SearchStats::default();
+            let got = m
+                .closest(phase, p, 8.0, f64::INFINITY, 1e-9, &mut st)
+                .unwrap();
+            let mut dense = f64::INFINITY;
+            for k in 0..=80_000 {
+                let d = 8.0 * k as f64 / 80_000.0;
+                dense = dense.min((m.position(phase, d) - p.coords).norm());
+            }
+            assert!(
+                got.distance <= dense + 1e-9,
+                "{} vs {}",
+                got.distance,
+                dense
+            );
+            let at = (m.position(phase, got.insertion) - p.coords).norm();
+            assert!((at - got.distance).abs() < 1e-9);
+        }
+    }
+}

@@ -1,0 +1,91 @@
+//! The proposal set `P` of constant-twist helices (Sections IV-A and V-A).
+//!
+//! `n` twist rates evenly spaced in the slope `θ = atan(r φ)` over
+//! `[−atan(r φ_max), atan(r φ_max)]`, which covers the reachable set more uniformly than
+//! even spacing in `φ` (Section V-A). The endpoints are exactly `±φ_max`.
+
+use crate::ControlError;
+use needlesteer_math::Helix;
+
+/// A fixed set of constant-twist helices, all relative to the current tip frame.
+#[derive(Debug, Clone)]
+pub struct ProposalSet {
+    helices: Vec<Helix>,
+}
+
+impl ProposalSet {
+    /// `n ≥ 1` helices for radius `r` (> 0) with twist rates in `[−max_twist, max_twist]`
+    /// (rad per unit length, ≥ 0), evenly spaced in `θ`. With `n = 1` the only helix is
+    /// `φ = 0`.
+    pub fn new(radius: f64, max_twist: f64, n: usize) -> Result<Self, ControlError> {
+        if n == 0 {
+            return Err(ControlError::InvalidConfig {
+                name: "helices",
+                value: 0.0,
+                expected: "at least 1",
+            });
+        }
+        if !(max_twist.is_finite() && max_twist >= 0.0) {
+            return Err(ControlError::InvalidConfig {
+                name: "max_twist",
+                value: max_twist,
+                expected: "a finite twist rate >= 0",
+            });
+        }
+        let theta_max = (radius * max_twist).atan();
+        let helices = (0..n)
+            .map(|i| {
+                if n == 1 {
+                    return Helix::new(radius, 0.0);
+                }
+                if i == 0 {
+                    return Helix::new(radius, -max_twist);
+                }
+                if i == n - 1 {
+                    return Helix::new(radius, max_twist);
+                }
+                let t = -theta_max + 2.0 * theta_max * i as f64 / (n - 1) as f64;
+                Helix::from_slope(radius, t)
+            })
+            .collect::<Result<Vec<_>, _>>()?;
+        Ok(Self { helices })
+    }
+
+    /// The helices, in increasing twist rate.
+    pub fn helices(&self) -> &[Helix] {
+        &self.helices
+    }
+
+    /// Number of helices.
+    pub fn len(&self) -> usize {
+        self.helices.len()
+    }
+
+    /// Whether the set is empty (never true for a constructed set).
+    pub fn is_empty(&self) -> bool {
+        self.helices.is_empty()
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn evenly_spaced_in_slope_with_exact_endpoints() {
+        let set = ProposalSet::new(1.0, 10.0 * std::f64::consts::PI, 100).unwrap();
+        let h = set.helices();
+        assert_eq!(h.len(), 100);
+        assert_eq!(h[0].twist(), -10.0 * std::f64::consts::PI);
+        assert_eq!(h[99].twist(), 10.0 * std::f64::consts::PI);
+        let dt = h[1].slope() - h[0].slope();
+        for w in h.windows(2) {
+            assert!((w[1].slope() - w[0].slope() - dt).abs() < 1e-12);
+        }
+        assert!(ProposalSet::new(1.0, 1.0, 0).is_err());
+        assert_eq!(
+            ProposalSet::new(1.0, 1.0, 1).unwrap().helices()[0].twist(),
+            0.0
+        );
+    }
+}
