@@ -22,7 +22,11 @@
 
 use crate::{ControlError, Maneuver, ProposalSet};
 use nalgebra::Point3;
-use needlesteer_math::{ClosestPoint, HelixQuery, Pose, SearchStats};
+use needlesteer_math::{ClosestPoint, Helix, HelixQuery, Pose, SearchStats};
+
+/// Golden-section iterations of the continuous twist refinement (the bracket shrinks by
+/// 0.618 per iteration: 24 iterations take the paper's 100-helix spacing to ~1e-6 rad).
+const REFINE_ITERATIONS: usize = 24;
 use std::time::Instant;
 
 /// How far to insert each iteration (see the module documentation).
@@ -56,6 +60,9 @@ pub struct ControllerConfig {
     pub step_policy: StepPolicy,
     /// Longest insertion any proposal may predict, or `None` for unbounded.
     pub horizon: Option<f64>,
+    /// Refine the selected helix's twist continuously between its neighbours (an
+    /// extension of the paper; `false` gives the paper's discrete selection).
+    pub refine: bool,
 }
 
 impl Default for ControllerConfig {
@@ -78,6 +85,7 @@ impl ControllerConfig {
             tolerance: 1e-6 * radius,
             step_policy: StepPolicy::ClampToClosest,
             horizon: None,
+            refine: true,
         }
     }
 
@@ -277,22 +285,53 @@ impl Controller {
     pub fn select(&self, p: &Point3<f64>, stats: &mut SearchStats) -> (Selected, ClosestPoint) {
         let cfg = &self.config;
         let horizon = cfg.horizon.unwrap_or(f64::INFINITY);
+        let tol = cfg.tolerance;
         let mut best = ClosestPoint {
             distance: p.coords.norm(),
             insertion: 0.0,
         };
         let mut selected = Selected::None;
         let phase = self.phase.unwrap_or(0.0);
-        let mut try_maneuver = |best: &mut ClosestPoint, selected: &mut Selected, st: &mut _| {
-            if let Some(m) = &self.maneuver {
-                if let Some(c) = m.closest(phase, p, horizon, best.distance, cfg.tolerance, st) {
+        let search_helix = |h: &Helix, best: &mut ClosestPoint, st: &mut SearchStats| -> bool {
+            let Some(q) = HelixQuery::within(h, p, best.distance - tol) else {
+                st.pruned += 1;
+                return false;
+            };
+            match q.closest(0.0, horizon, best.distance, tol, st) {
+                Some(c) => {
                     *best = c;
-                    *selected = Selected::Maneuver { phase };
+                    true
                 }
+                None => false,
             }
         };
-        if matches!(self.previous, Selected::Maneuver { .. }) {
-            try_maneuver(&mut best, &mut selected, stats);
+        let search_maneuver = |best: &mut ClosestPoint, st: &mut SearchStats| -> bool {
+            let Some(m) = &self.maneuver else {
+                return false;
+            };
+            match m.closest(phase, p, horizon, best.distance, tol, st) {
+                Some(c) => {
+                    *best = c;
+                    true
+                }
+                None => false,
+            }
+        };
+        // Temporal coherence: the previous selection first, as the initial upper bound.
+        match self.previous {
+            Selected::Maneuver { .. } => {
+                if search_maneuver(&mut best, stats) {
+                    selected = Selected::Maneuver { phase };
+                }
+            }
+            Selected::Helix { index, twist } => {
+                if let Ok(h) = Helix::new(cfg.radius, twist) {
+                    if search_helix(&h, &mut best, stats) {
+                        selected = Selected::Helix { index, twist };
+                    }
+                }
+            }
+            Selected::None => {}
         }
         let helices = self.proposals.helices();
         let n = helices.len();
@@ -311,23 +350,88 @@ impl Controller {
                     None => continue,
                 }
             };
-            if index >= n || (k % 2 == 1 && offset == 0) {
+            if index >= n {
                 continue;
             }
             let h = &helices[index];
-            let q = HelixQuery::new(h, p);
-            if let Some(c) = q.closest(0.0, horizon, best.distance, cfg.tolerance, stats) {
-                best = c;
+            if search_helix(h, &mut best, stats) {
                 selected = Selected::Helix {
                     index,
                     twist: h.twist(),
                 };
             }
         }
-        if !matches!(self.previous, Selected::Maneuver { .. }) {
-            try_maneuver(&mut best, &mut selected, stats);
+        if !matches!(self.previous, Selected::Maneuver { .. }) && search_maneuver(&mut best, stats)
+        {
+            selected = Selected::Maneuver { phase };
+        }
+        if let (true, Selected::Helix { index, .. }) = (cfg.refine, selected) {
+            if let Some((twist, c)) = self.refine(index, p, &best, stats) {
+                best = c;
+                selected = Selected::Helix { index, twist };
+            }
         }
         (selected, best)
+    }
+
+    /// Continuous refinement of the twist rate between the neighbours of helix `index`
+    /// (golden-section search on `g(θ) = min_d ‖t_θ(d) − p‖` over `[θ_{i−1}, θ_{i+1}]`,
+    /// each `g` evaluated globally by branch and bound). Returns a twist and closest point
+    /// only if it beats `best`; the result is never worse than the discrete selection.
+    fn refine(
+        &self,
+        index: usize,
+        p: &Point3<f64>,
+        best: &ClosestPoint,
+        stats: &mut SearchStats,
+    ) -> Option<(f64, ClosestPoint)> {
+        let cfg = &self.config;
+        let helices = self.proposals.helices();
+        let lo = helices[index.saturating_sub(1)].slope();
+        let hi = helices[(index + 1).min(helices.len() - 1)].slope();
+        if hi <= lo {
+            return None;
+        }
+        let horizon = cfg.horizon.unwrap_or(f64::INFINITY);
+        let mut found: Option<(f64, ClosestPoint)> = None;
+        // Each evaluation is a local minimisation in d from the best insertion so far:
+        // the closest point moves continuously with θ inside one bracket.
+        let mut d_start = best.insertion;
+        let mut eval = |theta: f64, found: &mut Option<(f64, ClosestPoint)>| -> f64 {
+            let Ok(h) = Helix::from_slope(cfg.radius, theta) else {
+                return f64::INFINITY;
+            };
+            stats.nodes += 1;
+            let c = HelixQuery::new(&h, p).local_min(d_start, 0.0, horizon, 9);
+            let current = found.map_or(best.distance, |f| f.1.distance);
+            if c.distance < current {
+                *found = Some((h.twist(), c));
+                d_start = c.insertion;
+            }
+            c.distance
+        };
+        const INV_PHI: f64 = 0.618_033_988_749_894_8;
+        let (mut a, mut b) = (lo, hi);
+        let mut c = b - INV_PHI * (b - a);
+        let mut d = a + INV_PHI * (b - a);
+        let mut fc = eval(c, &mut found);
+        let mut fd = eval(d, &mut found);
+        for _ in 0..REFINE_ITERATIONS {
+            if fc < fd {
+                b = d;
+                d = c;
+                fd = fc;
+                c = b - INV_PHI * (b - a);
+                fc = eval(c, &mut found);
+            } else {
+                a = c;
+                c = d;
+                fc = fd;
+                d = a + INV_PHI * (b - a);
+                fd = eval(d, &mut found);
+            }
+        }
+        found.filter(|f| f.1.distance < best.distance)
     }
 
     /// One controller iteration from the imaged `estimate` (Section IV-A).

@@ -79,18 +79,35 @@ const MAX_DEPTH: u32 = 60;
 impl HelixQuery {
     /// Prepares the query of point `p` (in the helix's start tip frame) against `helix`.
     pub fn new(helix: &Helix, p: &Point3<f64>) -> Self {
-        let c = helix.cylindrical(p);
+        Self::within(helix, p, f64::INFINITY).expect("an infinite bound admits every helix")
+    }
+
+    /// Like [`HelixQuery::new`], but returns `None` without computing the angle when no
+    /// point of the helix can be closer than `upper`: every helix point is at distance
+    /// `a` from the axis, so the distance is at least `|r_p − a|`.
+    #[inline]
+    pub fn within(helix: &Helix, p: &Point3<f64>, upper: f64) -> Option<Self> {
         let a = helix.helix_radius();
-        Self {
-            rho: c.rho,
-            angle: c.angle,
-            z: c.z,
+        let (s, c) = (helix.axial_rate(), helix.cos_slope());
+        // p − h_o projected on h_x, h_y, h_z (see `Helix::cylindrical`).
+        let x = p.y + a;
+        let y = -s * p.x + c * p.z;
+        let z = c * p.x + s * p.z;
+        let rho = (x * x + y * y).sqrt();
+        let radial = (rho - a).abs();
+        if radial >= upper {
+            return None;
+        }
+        Some(Self {
+            rho,
+            angle: y.atan2(x),
+            z,
             a,
             q: helix.angular_rate(),
-            s: helix.axial_rate(),
-            radial_sq: (c.rho - a) * (c.rho - a),
-            k: 4.0 * a * c.rho,
-        }
+            s,
+            radial_sq: radial * radial,
+            k: 4.0 * a * rho,
+        })
     }
 
     /// `f²(d)`: the squared distance from the helix point at insertion `d` to the point.
@@ -175,6 +192,45 @@ impl HelixQuery {
         (d0 <= d1).then_some((d0, d1))
     }
 
+    /// Evaluates the node `[d0, d1]`: returns `(lower bound on f², m, f²(m))` with
+    /// `m` the midpoint. The bound is the larger of the eq. (6) patch bound and a
+    /// second-order Taylor bound about `m`: with `g = (f²)'(m)` and `L` a lower bound of
+    /// `(f²)''` over the node (`(f²)'' = (k/2) q² cos(q d − θ_p) + 2 sin²θ`, with the
+    /// cosine minimised over the node's angle range), `f²(m + t) ≥ f²(m) + g t + L t²/2`
+    /// for `|t| ≤ h = (d1 − d0)/2` by Taylor's theorem. The patch bound converges
+    /// linearly in the node width, the Taylor bound quadratically; together they keep
+    /// the node count logarithmic in `1/tol` even at flat minima.
+    #[inline]
+    fn node(&self, d0: f64, d1: f64) -> (f64, f64, f64) {
+        let patch = self.lower_bound_sq(d0, d1);
+        let m = 0.5 * (d0 + d1);
+        let h = 0.5 * (d1 - d0);
+        let x = self.q * m - self.angle;
+        let (sx, cx) = x.sin_cos();
+        let dz = m * self.s - self.z;
+        let fm = self.radial_sq + 0.5 * self.k * (1.0 - cx) + dz * dz;
+        let qh = self.q * h;
+        if qh > 1.0 {
+            return (patch, m, fm);
+        }
+        // min cos over [x - qh, x + qh] (qh ≤ 1 < π): -1 if it contains an odd multiple
+        // of π, else the smaller endpoint value.
+        let xr = (x + PI).rem_euclid(TAU) - PI; // in [-π, π)
+        let cmin = if xr.abs() + qh >= PI {
+            -1.0
+        } else {
+            (xr - qh).cos().min((xr + qh).cos())
+        };
+        let g = 0.5 * self.k * self.q * sx + 2.0 * self.s * dz;
+        let l = 0.5 * self.k * self.q * self.q * cmin + 2.0 * self.s * self.s;
+        let drop = if l > 0.0 && g.abs() <= l * h {
+            -0.5 * g * g / l
+        } else {
+            -g.abs() * h + 0.5 * l * h * h
+        };
+        (patch.max(fm + drop), m, fm)
+    }
+
     /// Up to three safeguarded Newton steps on `f²` from `d`, kept inside `[d0, d1]`.
     /// Returns the best (insertion, f²) seen, starting from `(d, f²(d))`.
     fn polish(&self, mut d: f64, mut best_sq: f64, d0: f64, d1: f64) -> (f64, f64) {
@@ -202,6 +258,25 @@ impl HelixQuery {
         (best_d, best_sq)
     }
 
+    /// A local minimum of `f` near `start`: up to `iterations` safeguarded Newton steps
+    /// on `f²`, kept inside `[lo, hi]`. Not global (use [`HelixQuery::closest`] for
+    /// that); it never returns a point worse than `start`.
+    pub fn local_min(&self, start: f64, lo: f64, hi: f64, iterations: usize) -> ClosestPoint {
+        let d = start.clamp(lo, hi);
+        let mut best = (d, self.distance_sq(d));
+        for _ in 0..iterations.div_ceil(3) {
+            let next = self.polish(best.0, best.1, lo, hi);
+            if next.1 >= best.1 {
+                break;
+            }
+            best = next;
+        }
+        ClosestPoint {
+            distance: best.1.sqrt(),
+            insertion: best.0,
+        }
+    }
+
     /// Global minimum of `f` over `[lo, hi]`, searched only if it can beat `upper` by
     /// more than `tol`.
     ///
@@ -220,25 +295,28 @@ impl HelixQuery {
             stats.pruned += 1;
             return None;
         };
-        let lb0 = self.lower_bound_sq(d0, d1).sqrt();
-        if lb0 >= upper - tol {
+        let (lb0, m0, f0) = self.node(d0, d1);
+        if lb0.max(0.0).sqrt() >= upper - tol {
             stats.pruned += 1;
             return None;
         }
         stats.searched += 1;
         let mut best_sq = upper * upper;
         let mut best_d = f64::NAN;
-        for d in [d0, d1] {
-            let v = self.distance_sq(d);
+        for (d, v) in [
+            (d0, self.distance_sq(d0)),
+            (d1, self.distance_sq(d1)),
+            (m0, f0),
+        ] {
             if v < best_sq {
                 best_sq = v;
                 best_d = d;
             }
         }
         let polish_width = 0.25 * TAU / self.q;
-        // Depth-first stack of (d0, d1, lower bound, depth).
-        let mut stack: [(f64, f64, f64, u32); 2 * MAX_DEPTH as usize + 2] =
-            [(0.0, 0.0, 0.0, 0); 2 * MAX_DEPTH as usize + 2];
+        // Depth-first stack of (d0, d1, lower bound on f², depth).
+        let mut stack: [(f64, f64, f64, u32); MAX_DEPTH as usize + 2] =
+            [(0.0, 0.0, 0.0, 0); MAX_DEPTH as usize + 2];
         let mut top = 0usize;
         stack[top] = (d0, d1, lb0, 0);
         top += 1;
@@ -246,26 +324,27 @@ impl HelixQuery {
             top -= 1;
             let (a, b, lb, depth) = stack[top];
             stats.nodes += 1;
-            let best = best_sq.sqrt();
-            if lb >= best - tol {
+            let cut = best_sq.sqrt() - tol;
+            if lb.max(0.0).sqrt() >= cut || depth >= MAX_DEPTH {
                 continue;
             }
             let mid = 0.5 * (a + b);
-            let mut v = self.distance_sq(mid);
-            let mut vd = mid;
             if b - a <= polish_width {
-                (vd, v) = self.polish(mid, v, a, b);
+                let (pd, pv) = self.polish(mid, self.distance_sq(mid), a, b);
+                if pv < best_sq {
+                    best_sq = pv;
+                    best_d = pd;
+                }
             }
-            if v < best_sq {
-                best_sq = v;
-                best_d = vd;
+            let (l1, m1, v1) = self.node(a, mid);
+            let (l2, m2, v2) = self.node(mid, b);
+            for (d, v) in [(m1, v1), (m2, v2)] {
+                if v < best_sq {
+                    best_sq = v;
+                    best_d = d;
+                }
             }
-            if depth >= MAX_DEPTH {
-                continue;
-            }
-            let best = best_sq.sqrt();
-            let l1 = self.lower_bound_sq(a, mid).sqrt();
-            let l2 = self.lower_bound_sq(mid, b).sqrt();
+            let cut = best_sq.sqrt() - tol;
             // Push the farther child first so the nearer one is explored first.
             let (first, second) = if l1 <= l2 {
                 ((mid, b, l2), (a, mid, l1))
@@ -273,7 +352,7 @@ impl HelixQuery {
                 ((a, mid, l1), (mid, b, l2))
             };
             for (x0, x1, l) in [first, second] {
-                if l < best - tol {
+                if l.max(0.0).sqrt() < cut {
                     stack[top] = (x0, x1, l, depth + 1);
                     top += 1;
                 }
@@ -333,6 +412,20 @@ mod tests {
             for i in 0..=200 {
                 let d = d0 + w * i as f64 / 200.0;
                 prop_assert!(lb <= q.distance_sq(d) + 1e-12);
+            }
+        }
+
+        /// The combined (patch + Taylor) node bound never exceeds f in the node.
+        #[test]
+        fn node_bound_is_a_lower_bound(phi in -40.0f64..40.0, px in -3.0f64..3.0, py in -3.0f64..3.0,
+                                       pz in -1.0f64..6.0, d0 in 0.0f64..6.0, w in 0.0f64..1.0) {
+            let h = Helix::new(1.0, phi).unwrap();
+            let q = HelixQuery::new(&h, &Point3::new(px, py, pz));
+            let w = w / h.angular_rate();
+            let (lb, _, _) = q.node(d0, d0 + w);
+            for i in 0..=200 {
+                let d = d0 + w * i as f64 / 200.0;
+                prop_assert!(lb <= q.distance_sq(d) + 1e-12, "lb {} f2 {}", lb, q.distance_sq(d));
             }
         }
 

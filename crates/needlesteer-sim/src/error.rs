@@ -1,0 +1,22 @@
+//! The error type of the simulator layer.
+
+use needlesteer_control::ControlError;
+
+/// Errors raised by the simulators.
+#[derive(Debug, Clone, PartialEq, thiserror::Error)]
+#[non_exhaustive]
+pub enum SimError {
+    /// A parameter is out of range.
+    #[error("invalid {name} = {value}: {expected}")]
+    InvalidParameter {
+        /// The parameter.
+        name: &'static str,
+        /// The value given.
+        value: f64,
+        /// What was expected.
+        expected: &'static str,
+    },
+    /// An error from the controller.
+    #[error(transparent)]
+    Control(#[from] ControlError),
+}

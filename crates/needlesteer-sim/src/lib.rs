@@ -1,0 +1,26 @@
+//! # needlesteer-sim
+//!
+//! Simulators that close the loop around the controller.
+//!
+//! * [`tissue`]: the rigid-tissue simulator. It executes each command with the exact
+//!   kinematic model of Section III-B (the screw exponential), with its own true curvature
+//!   radius, and images the exact tip pose and target.
+//! * [`trial`]: runs one closed-loop trial and records the trace, per-step timing and
+//!   branch-and-bound node counts.
+//!
+//! ## Units and frames
+//! Lengths are in the controller's unit (default: units of the curvature radius `r`).
+//! World coordinates: the needle starts at the origin, heading `+z`, bevel `+y`, unless a
+//! start pose is given.
+//!
+//! Randomness: every simulator entry point takes `&mut impl Rng`, so each trial can draw
+//! from its own seeded generator. The exact model draws nothing.
+#![warn(missing_docs)]
+
+pub mod error;
+pub mod tissue;
+pub mod trial;
+
+pub use error::SimError;
+pub use tissue::RigidTissue;
+pub use trial::{run_trial, TraceRow, TrialConfig, TrialResult};

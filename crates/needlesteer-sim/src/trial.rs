@@ -1,0 +1,171 @@
+//! One closed-loop trial: image, step the controller, execute, repeat.
+
+use crate::{RigidTissue, SimError};
+use needlesteer_control::{Controller, Step, Termination};
+use rand::Rng;
+
+/// Limits and tracing of a trial. Lengths in the controller's unit.
+#[derive(Debug, Clone, PartialEq)]
+pub struct TrialConfig {
+    /// Stop with [`Termination::IterationLimit`] after this many iterations.
+    pub max_iterations: usize,
+    /// Stop with [`Termination::LengthLimit`] once this much has been inserted.
+    pub max_insertion: f64,
+    /// Longest executed sub-step between trace rows (default `0.005 r`).
+    pub trace_spacing: f64,
+    /// Record the trace (tip path) at all.
+    pub record_trace: bool,
+}
+
+impl TrialConfig {
+    /// Defaults for a needle of radius `radius`: 100 000 iterations, `100 r` of
+    /// insertion, trace rows every `0.005 r`, trace off.
+    pub fn for_radius(radius: f64) -> Self {
+        Self {
+            max_iterations: 100_000,
+            max_insertion: 100.0 * radius,
+            trace_spacing: 0.005 * radius,
+            record_trace: false,
+        }
+    }
+}
+
+/// A row of the executed tip path.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct TraceRow {
+    /// Inserted length so far.
+    pub s: f64,
+    /// True tip position.
+    pub x: f64,
+    /// True tip position.
+    pub y: f64,
+    /// True tip position.
+    pub z: f64,
+    /// Twist rate being executed (rad per unit length).
+    pub twist: f64,
+    /// Controller iteration that commanded it.
+    pub iteration: usize,
+}
+
+/// The outcome of a trial.
+#[derive(Debug, Clone, PartialEq)]
+pub struct TrialResult {
+    /// Final true tip–target distance.
+    pub final_error: f64,
+    /// Controller iterations that commanded an insertion.
+    pub iterations: usize,
+    /// Total inserted length.
+    pub inserted_length: f64,
+    /// Why the trial ended.
+    pub termination: Termination,
+    /// Wall time of every controller call, seconds (including the final one).
+    pub step_times_s: Vec<f64>,
+    /// Branch-and-bound nodes of every controller call.
+    pub step_nodes: Vec<u64>,
+    /// The executed path (empty unless tracing is on). Starts with the start pose.
+    pub trace: Vec<TraceRow>,
+}
+
+/// Runs `controller` (reset first) against `tissue` until it terminates or a limit of
+/// `config` is reached.
+pub fn run_trial(
+    controller: &mut Controller,
+    tissue: &mut RigidTissue,
+    config: &TrialConfig,
+    rng: &mut impl Rng,
+) -> Result<TrialResult, SimError> {
+    if !(config.trace_spacing.is_finite() && config.trace_spacing > 0.0) {
+        return Err(SimError::InvalidParameter {
+            name: "trace_spacing",
+            value: config.trace_spacing,
+            expected: "a finite number > 0",
+        });
+    }
+    controller.reset();
+    let mut trace = Vec::new();
+    let row = |t: &RigidTissue, twist: f64, iteration: usize| {
+        let p = t.tip.translation.vector;
+        TraceRow {
+            s: t.inserted,
+            x: p.x,
+            y: p.y,
+            z: p.z,
+            twist,
+            iteration,
+        }
+    };
+    if config.record_trace {
+        trace.push(row(tissue, 0.0, 0));
+    }
+    let mut times = Vec::new();
+    let mut nodes = Vec::new();
+    let mut iterations = 0;
+    let termination = loop {
+        if iterations >= config.max_iterations {
+            break Termination::IterationLimit;
+        }
+        if tissue.inserted >= config.max_insertion {
+            break Termination::LengthLimit;
+        }
+        let estimate = tissue.image(rng);
+        let step = controller.step(&estimate)?;
+        times.push(step.report().elapsed_s);
+        nodes.push(step.report().stats.nodes);
+        match step {
+            Step::Done { termination, .. } => break termination,
+            Step::Insert { mut command, .. } => {
+                iterations += 1;
+                command.insertion = command
+                    .insertion
+                    .min(config.max_insertion - tissue.inserted);
+                let it = iterations;
+                tissue.execute(&command, config.trace_spacing, rng, |t| {
+                    if config.record_trace {
+                        trace.push(row(t, command.twist_rate, it));
+                    }
+                });
+            }
+        }
+    };
+    Ok(TrialResult {
+        final_error: tissue.error(),
+        iterations,
+        inserted_length: tissue.inserted,
+        termination,
+        step_times_s: times,
+        step_nodes: nodes,
+        trace,
+    })
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use nalgebra::Point3;
+    use needlesteer_control::ControllerConfig;
+    use needlesteer_math::Pose;
+    use rand::SeedableRng;
+
+    #[test]
+    fn trace_rows_are_dense_and_follow_the_exact_model() {
+        let mut c = Controller::new(ControllerConfig::default()).unwrap();
+        let mut t = RigidTissue::new(Pose::identity(), Point3::new(0.5, -1.0, 3.0), 1.0).unwrap();
+        let mut rng = rand_pcg::Pcg64::seed_from_u64(1);
+        let cfg = TrialConfig {
+            record_trace: true,
+            ..TrialConfig::for_radius(1.0)
+        };
+        let r = run_trial(&mut c, &mut t, &cfg, &mut rng).unwrap();
+        assert_eq!(r.termination, Termination::Converged);
+        for w in r.trace.windows(2) {
+            assert!(w[1].s - w[0].s <= 0.005 + 1e-12);
+            // Unit-speed kinematics: chord length never exceeds arc length.
+            let chord =
+                ((w[1].x - w[0].x).powi(2) + (w[1].y - w[0].y).powi(2) + (w[1].z - w[0].z).powi(2))
+                    .sqrt();
+            assert!(chord <= w[1].s - w[0].s + 1e-12);
+        }
+        assert!((r.trace.last().unwrap().s - r.inserted_length).abs() < 1e-12);
+        assert_eq!(r.step_times_s.len(), r.iterations + 1);
+    }
+}
