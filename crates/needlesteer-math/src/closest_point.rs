@@ -434,11 +434,11 @@ mod tests {
         /// and huge |φ|).
         #[test]
         fn branch_and_bound_matches_dense_sampling(
-            theta in -1.5707f64..1.5707, r in 0.3f64..3.0,
+            theta_frac in -0.99995f64..0.99995, r in 0.3f64..3.0,
             px in -4.0f64..4.0, py in -4.0f64..4.0, pz in -2.0f64..7.0,
             lo in 0.0f64..2.0, len in 0.0f64..8.0, circle in proptest::bool::weighted(0.1)
         ) {
-            let theta = if circle { 0.0 } else { theta };
+            let theta = if circle { 0.0 } else { theta_frac * std::f64::consts::FRAC_PI_2 };
             let h = Helix::from_slope(r, theta).unwrap();
             let p = Point3::new(px, py, pz) * r;
             let (lo, hi) = (lo * r, (lo + len) * r);

@@ -23,4 +23,4 @@ pub mod trial;
 
 pub use error::SimError;
 pub use tissue::RigidTissue;
-pub use trial::{run_trial, TraceRow, TrialConfig, TrialResult};
+pub use trial::{region_r_grid, run_trial, trial_rng, TraceRow, TrialConfig, TrialResult};

@@ -1,8 +1,44 @@
 //! One closed-loop trial: image, step the controller, execute, repeat.
 
 use crate::{RigidTissue, SimError};
+use nalgebra::Point3;
 use needlesteer_control::{Controller, Step, Termination};
-use rand::Rng;
+use rand::{Rng, SeedableRng};
+use rand_pcg::Pcg64;
+
+/// The portable generator of trial `index` under `master` seed: PCG-64 seeded from a
+/// SplitMix64 mix of both, so every trial's stream is fixed by (master seed, trial index)
+/// alone, whatever the thread count or the order trials run in.
+pub fn trial_rng(master: u64, index: u64) -> Pcg64 {
+    let mut x = master ^ index.wrapping_mul(0x9E37_79B9_7F4A_7C15);
+    let mut next = || {
+        x = x.wrapping_add(0x9E37_79B9_7F4A_7C15);
+        let mut z = x;
+        z = (z ^ (z >> 30)).wrapping_mul(0xBF58_476D_1CE4_E5B9);
+        z = (z ^ (z >> 27)).wrapping_mul(0x94D0_49BB_1331_11EB);
+        z ^ (z >> 31)
+    };
+    let mut seed = [0u8; 32];
+    for chunk in seed.chunks_mut(8) {
+        chunk.copy_from_slice(&next().to_le_bytes());
+    }
+    Pcg64::from_seed(seed)
+}
+
+/// Cell centres of an `n × n` grid over the paper's region R (Section VI-A):
+/// `x = 0`, `y ∈ [−3r, 3r]`, `z ∈ [1.5r, 6r]`, for curvature radius `radius`. Ordered
+/// by `y` then `z`.
+pub fn region_r_grid(n: usize, radius: f64) -> Vec<Point3<f64>> {
+    let mut out = Vec::with_capacity(n * n);
+    for i in 0..n {
+        for j in 0..n {
+            let y = -3.0 + 6.0 * (i as f64 + 0.5) / n as f64;
+            let z = 1.5 + 4.5 * (j as f64 + 0.5) / n as f64;
+            out.push(Point3::new(0.0, y * radius, z * radius));
+        }
+    }
+    out
+}
 
 /// Limits and tracing of a trial. Lengths in the controller's unit.
 #[derive(Debug, Clone, PartialEq)]
@@ -141,16 +177,15 @@ pub fn run_trial(
 #[cfg(test)]
 mod tests {
     use super::*;
-    use nalgebra::Point3;
     use needlesteer_control::ControllerConfig;
     use needlesteer_math::Pose;
-    use rand::SeedableRng;
+    use rand::RngCore;
 
     #[test]
     fn trace_rows_are_dense_and_follow_the_exact_model() {
         let mut c = Controller::new(ControllerConfig::default()).unwrap();
         let mut t = RigidTissue::new(Pose::identity(), Point3::new(0.5, -1.0, 3.0), 1.0).unwrap();
-        let mut rng = rand_pcg::Pcg64::seed_from_u64(1);
+        let mut rng = trial_rng(1, 0);
         let cfg = TrialConfig {
             record_trace: true,
             ..TrialConfig::for_radius(1.0)
@@ -167,5 +202,26 @@ mod tests {
         }
         assert!((r.trace.last().unwrap().s - r.inserted_length).abs() < 1e-12);
         assert_eq!(r.step_times_s.len(), r.iterations + 1);
+    }
+
+    #[test]
+    fn trial_rngs_are_distinct_and_reproducible() {
+        let a: Vec<u64> = (0..4).map(|i| trial_rng(7, i).next_u64()).collect();
+        let b: Vec<u64> = (0..4).map(|i| trial_rng(7, i).next_u64()).collect();
+        assert_eq!(a, b);
+        for i in 0..4 {
+            for j in 0..i {
+                assert_ne!(a[i], a[j]);
+            }
+        }
+        assert_ne!(trial_rng(8, 0).next_u64(), a[0]);
+    }
+
+    #[test]
+    fn region_r_grid_is_cell_centres() {
+        let g = region_r_grid(2, 2.0);
+        assert_eq!(g.len(), 4);
+        assert_eq!(g[0], Point3::new(0.0, -3.0, 5.25));
+        assert_eq!(g[3], Point3::new(0.0, 3.0, 9.75));
     }
 }

@@ -1,0 +1,145 @@
+//! Command-line arguments. Lengths are in units of `--radius` (default 1, so the unit is
+//! the curvature radius r); twist rates are in rad per that unit.
+
+use clap::{Args, Parser, Subcommand, ValueEnum};
+use std::path::PathBuf;
+
+/// Closed-loop steering of bevel-tip flexible needles along helical paths
+/// (Hauser et al., RSS 2009).
+///
+/// Frames: the needle starts at the origin heading +z with the bevel along +y; with no
+/// twist it bends toward -y. Lengths are in units of --radius (default 1: units of the
+/// curvature radius r). Twist rates are in rad per length unit.
+#[derive(Debug, Parser)]
+#[command(name = "needlesteer", version, about, long_about)]
+pub struct Cli {
+    #[command(subcommand)]
+    pub command: Command,
+}
+
+#[derive(Debug, Subcommand)]
+pub enum Command {
+    /// Run a demonstration: one readable trial and a small accuracy sweep over region R.
+    Demo(DemoArgs),
+    /// Tip frame after inserting --distance at constant --twist from the identity.
+    Helix(HelixArgs),
+    /// Run closed-loop rigid-tissue trials toward one target or a file of targets.
+    Steer(SteerArgs),
+    /// Measure controller-iteration latency on a fixed, documented suite of trials.
+    Bench(BenchArgs),
+}
+
+#[derive(Debug, Args)]
+pub struct DemoArgs {
+    /// Cells per side of the accuracy sweep over region R (x = 0, y in [-3r, 3r],
+    /// z in [1.5r, 6r]).
+    #[arg(long, default_value_t = 10, value_parser = clap::value_parser!(u32).range(1..=200))]
+    pub grid: u32,
+}
+
+#[derive(Debug, Args)]
+pub struct HelixArgs {
+    /// Twist rate phi, rad per length unit.
+    #[arg(long, value_name = "PHI", allow_negative_numbers = true, value_parser = finite)]
+    pub twist: f64,
+    /// Insertion distance d >= 0, length units.
+    #[arg(long, value_name = "D", allow_negative_numbers = true, value_parser = finite)]
+    pub distance: f64,
+    /// Curvature radius r > 0, length units.
+    #[arg(long, value_name = "R", default_value_t = 1.0, allow_negative_numbers = true, value_parser = finite)]
+    pub radius: f64,
+    /// Print one JSON line: {"position":[x,y,z],"rotation":[[..],[..],[..]]}.
+    #[arg(long)]
+    pub json: bool,
+}
+
+/// Controller options shared by `steer` and `bench`.
+#[derive(Debug, Args, Clone)]
+pub struct ControllerArgs {
+    /// Curvature radius r > 0, length units.
+    #[arg(long, value_name = "R", default_value_t = 1.0, allow_negative_numbers = true, value_parser = finite)]
+    pub radius: f64,
+    /// Maximum twist rate phi_max >= 0, rad per length unit [default: 10*pi/R].
+    #[arg(long, value_name = "PHI", allow_negative_numbers = true, value_parser = finite)]
+    pub max_twist: Option<f64>,
+    /// Number of constant-twist helices (>= 1).
+    #[arg(long, value_name = "N", default_value_t = 100)]
+    pub helices: usize,
+    /// Refresh distance > 0: insertion per controller iteration [default: 0.02*R].
+    #[arg(long, value_name = "S", allow_negative_numbers = true, value_parser = finite)]
+    pub refresh: Option<f64>,
+    /// Termination threshold epsilon > 0 [default: 0.002*R].
+    #[arg(long, value_name = "E", allow_negative_numbers = true, value_parser = finite)]
+    pub epsilon: Option<f64>,
+    /// Disable the alternating-twist maneuver (Section IV-D).
+    #[arg(long)]
+    pub no_maneuver: bool,
+    /// The paper's discrete selection: no continuous refinement of the twist rate.
+    #[arg(long)]
+    pub no_refine: bool,
+    /// Always insert the full refresh distance, even past the predicted closest point.
+    #[arg(long)]
+    pub full_refresh: bool,
+}
+
+#[derive(Debug, Args)]
+pub struct SteerArgs {
+    /// Target X,Y,Z in length units (world frame = initial tip frame).
+    #[arg(
+        long,
+        value_name = "X,Y,Z",
+        allow_hyphen_values = true,
+        conflicts_with = "targets",
+        required_unless_present = "targets"
+    )]
+    pub target: Option<String>,
+    /// CSV file of targets, one `x,y,z` per line (an `x,y,z` header and `#` comments are
+    /// allowed). Validated before anything runs.
+    #[arg(long, value_name = "FILE.csv")]
+    pub targets: Option<PathBuf>,
+    #[command(flatten)]
+    pub controller: ControllerArgs,
+    /// Print one JSON line per target.
+    #[arg(long)]
+    pub json: bool,
+    /// Write the executed tip path as CSV (s,x,y,z,twist,iteration), a row at least every
+    /// 0.005*R of insertion. Single --target only.
+    #[arg(long, value_name = "FILE.csv", conflicts_with = "targets")]
+    pub trace: Option<PathBuf>,
+    /// Master seed of the per-trial random generators (the exact model draws nothing).
+    #[arg(long, default_value_t = 0)]
+    pub seed: u64,
+}
+
+#[derive(Debug, Clone, Copy, ValueEnum)]
+pub enum Suite {
+    /// Unbounded workspace: a 10 x 10 grid of cell centres over region R
+    /// (x = 0, y in [-3r, 3r], z in [1.5r, 6r]), default controller, every iteration timed.
+    Unbounded,
+}
+
+#[derive(Debug, Args)]
+pub struct BenchArgs {
+    /// Which fixed suite of trials to time.
+    #[arg(long, value_enum, default_value = "unbounded")]
+    pub suite: Suite,
+    /// Print one JSON line: {"iterations":N,"mean_us":..,"p50_us":..,"p99_us":..,"max_us":..}.
+    #[arg(long)]
+    pub json: bool,
+    /// Repeat the suite this many times (more samples for the tail).
+    #[arg(long, default_value_t = 1, value_parser = clap::value_parser!(u32).range(1..=1000))]
+    pub repeat: u32,
+}
+
+/// A float that must be finite (rejects NaN and infinities by name).
+pub fn finite(s: &str) -> Result<f64, String> {
+    let v: f64 = s
+        .trim()
+        .parse()
+        .map_err(|_| format!("'{s}' is not a number"))?;
+    if v.is_finite() {
+        Ok(v)
+    } else {
+        Err(format!("'{s}' is not finite"))
+    }
+}

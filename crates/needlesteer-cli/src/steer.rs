@@ -1,0 +1,299 @@
+//! The `demo`, `helix` and `steer` commands.
+
+use crate::args::{ControllerArgs, DemoArgs, HelixArgs, SteerArgs};
+use crate::input_error;
+use anyhow::{Context, Result};
+use nalgebra::Point3;
+use needlesteer_control::{Controller, ControllerConfig, StepPolicy};
+use needlesteer_math::{Helix, Pose};
+use needlesteer_sim::{region_r_grid, run_trial, trial_rng, RigidTissue, TrialConfig, TrialResult};
+use serde::Serialize;
+use std::io::Write;
+use std::path::Path;
+
+/// Builds and validates the controller configuration, naming the bad flag.
+pub fn controller_config(a: &ControllerArgs) -> Result<ControllerConfig> {
+    let r = a.radius;
+    if r <= 0.0 {
+        return Err(input_error!("invalid --radius {r}: expected a number > 0"));
+    }
+    let mut c = ControllerConfig::for_radius(r);
+    if let Some(v) = a.max_twist {
+        if v < 0.0 {
+            return Err(input_error!(
+                "invalid --max-twist {v}: expected a twist rate >= 0"
+            ));
+        }
+        c.max_twist = v;
+    }
+    if a.helices == 0 {
+        return Err(input_error!("invalid --helices 0: expected at least 1"));
+    }
+    c.helices = a.helices;
+    if let Some(v) = a.refresh {
+        if v <= 0.0 {
+            return Err(input_error!("invalid --refresh {v}: expected a length > 0"));
+        }
+        c.refresh = v;
+    }
+    if let Some(v) = a.epsilon {
+        if v <= 0.0 {
+            return Err(input_error!("invalid --epsilon {v}: expected a length > 0"));
+        }
+        c.epsilon = v;
+    }
+    c.maneuver = !a.no_maneuver;
+    c.refine = !a.no_refine;
+    if a.full_refresh {
+        c.step_policy = StepPolicy::FullRefresh;
+    }
+    c.validate().map_err(|e| input_error!("{e}"))?;
+    Ok(c)
+}
+
+/// Parses `X,Y,Z` into a point, naming the flag and value on error.
+pub fn parse_point(s: &str, what: &str) -> Result<Point3<f64>> {
+    let parts: Vec<&str> = s.split(',').map(str::trim).collect();
+    if parts.len() != 3 {
+        return Err(input_error!(
+            "invalid {what} '{s}': expected X,Y,Z (three numbers)"
+        ));
+    }
+    let mut v = [0.0; 3];
+    for (slot, p) in v.iter_mut().zip(&parts) {
+        *slot = p
+            .parse::<f64>()
+            .ok()
+            .filter(|x| x.is_finite())
+            .ok_or_else(|| input_error!("invalid {what} '{s}': '{p}' is not a finite number"))?;
+    }
+    Ok(Point3::new(v[0], v[1], v[2]))
+}
+
+/// Reads and validates a targets CSV (one `x,y,z` per line; blank lines, `#` comments
+/// and an `x,y,z` header are skipped). Nothing runs until the whole file is valid.
+pub fn read_targets(path: &Path) -> Result<Vec<Point3<f64>>> {
+    let text = std::fs::read_to_string(path)
+        .map_err(|e| input_error!("cannot read --targets '{}': {e}", path.display()))?;
+    let mut out = Vec::new();
+    for (i, line) in text.lines().enumerate() {
+        let t = line.trim();
+        if t.is_empty() || t.starts_with('#') || (out.is_empty() && t.replace(' ', "") == "x,y,z") {
+            continue;
+        }
+        let p = parse_point(t, &format!("{} line {}", path.display(), i + 1))?;
+        out.push(p);
+    }
+    if out.is_empty() {
+        return Err(input_error!(
+            "--targets '{}' holds no targets",
+            path.display()
+        ));
+    }
+    Ok(out)
+}
+
+/// One JSON line of `steer --json`.
+#[derive(Serialize)]
+struct TrialJson {
+    target: [f64; 3],
+    final_error: f64,
+    final_error_pct_r: f64,
+    iterations: usize,
+    inserted_length: f64,
+    termination: &'static str,
+    mean_step_us: f64,
+    max_step_us: f64,
+    nodes: u64,
+}
+
+fn trial_json(target: &Point3<f64>, r: &TrialResult, radius: f64) -> TrialJson {
+    let n = r.step_times_s.len().max(1) as f64;
+    TrialJson {
+        target: [target.x, target.y, target.z],
+        final_error: r.final_error,
+        final_error_pct_r: 100.0 * r.final_error / radius,
+        iterations: r.iterations,
+        inserted_length: r.inserted_length,
+        termination: r.termination.as_str(),
+        mean_step_us: 1e6 * r.step_times_s.iter().sum::<f64>() / n,
+        max_step_us: 1e6 * r.step_times_s.iter().cloned().fold(0.0, f64::max),
+        nodes: r.step_nodes.iter().sum(),
+    }
+}
+
+/// Runs one rigid-tissue trial from the identity pose toward `target`.
+pub fn run_one(
+    controller: &mut Controller,
+    target: Point3<f64>,
+    seed: u64,
+    index: u64,
+    trace: bool,
+) -> Result<TrialResult> {
+    let radius = controller.config().radius;
+    let mut tissue = RigidTissue::new(Pose::identity(), target, radius)?;
+    let mut cfg = TrialConfig::for_radius(radius);
+    cfg.record_trace = trace;
+    let mut rng = trial_rng(seed, index);
+    Ok(run_trial(controller, &mut tissue, &cfg, &mut rng)?)
+}
+
+/// `needlesteer helix`.
+pub fn helix(a: &HelixArgs) -> Result<()> {
+    if a.radius <= 0.0 {
+        return Err(input_error!(
+            "invalid --radius {}: expected a number > 0",
+            a.radius
+        ));
+    }
+    if a.distance < 0.0 {
+        return Err(input_error!(
+            "invalid --distance {}: expected a length >= 0",
+            a.distance
+        ));
+    }
+    let h = Helix::new(a.radius, a.twist).map_err(|e| input_error!("{e}"))?;
+    let f = h.frame(a.distance);
+    let p = f.translation.vector;
+    let m = f.rotation.to_rotation_matrix().into_inner();
+    let rows: Vec<[f64; 3]> = (0..3).map(|i| [m[(i, 0)], m[(i, 1)], m[(i, 2)]]).collect();
+    if a.json {
+        let v = serde_json::json!({ "position": [p.x, p.y, p.z], "rotation": rows });
+        println!("{v}");
+    } else {
+        println!(
+            "helix r = {} , phi = {} rad/unit: slope theta = {:.6} rad, helix radius a = {:.6}, pitch b = {:.6} per rad",
+            a.radius,
+            a.twist,
+            h.slope(),
+            h.helix_radius(),
+            h.pitch()
+        );
+        println!(
+            "tip after d = {}: position [{:.9}, {:.9}, {:.9}]",
+            a.distance, p.x, p.y, p.z
+        );
+        for (name, col) in ["x", "y (bevel)", "z (forward)"].iter().zip(0..3) {
+            println!(
+                "  tip {name:11} axis [{:.9}, {:.9}, {:.9}]",
+                m[(0, col)],
+                m[(1, col)],
+                m[(2, col)]
+            );
+        }
+    }
+    Ok(())
+}
+
+fn write_trace(path: &Path, r: &TrialResult) -> Result<()> {
+    // Write beside the destination, then rename: no partial file looks complete.
+    let tmp = path.with_extension("csv.partial");
+    let io = |e: std::io::Error| input_error!("cannot write --trace '{}': {e}", path.display());
+    {
+        let mut w = csv::Writer::from_path(&tmp)
+            .map_err(|e| input_error!("cannot write --trace '{}': {e}", path.display()))?;
+        w.write_record(["s", "x", "y", "z", "twist", "iteration"])?;
+        for row in &r.trace {
+            w.write_record(&[
+                row.s.to_string(),
+                row.x.to_string(),
+                row.y.to_string(),
+                row.z.to_string(),
+                row.twist.to_string(),
+                row.iteration.to_string(),
+            ])?;
+        }
+        w.flush().map_err(io)?;
+    }
+    std::fs::rename(&tmp, path).map_err(io)?;
+    Ok(())
+}
+
+/// `needlesteer steer`.
+pub fn steer(a: &SteerArgs) -> Result<()> {
+    let cfg = controller_config(&a.controller)?;
+    let targets = match (&a.target, &a.targets) {
+        (Some(t), _) => vec![parse_point(t, "--target")?],
+        (None, Some(path)) => read_targets(path)?,
+        (None, None) => return Err(input_error!("give --target X,Y,Z or --targets FILE.csv")),
+    };
+    let radius = cfg.radius;
+    let mut controller = Controller::new(cfg)?;
+    let stdout = std::io::stdout();
+    let mut out = stdout.lock();
+    for (i, target) in targets.iter().enumerate() {
+        let r = run_one(
+            &mut controller,
+            *target,
+            a.seed,
+            i as u64,
+            a.trace.is_some(),
+        )?;
+        if let Some(path) = &a.trace {
+            write_trace(path, &r)?;
+        }
+        if a.json {
+            writeln!(
+                out,
+                "{}",
+                serde_json::to_string(&trial_json(target, &r, radius))?
+            )?;
+        } else {
+            let j = trial_json(target, &r, radius);
+            writeln!(
+                out,
+                "target [{}, {}, {}]: {} after {} iterations, inserted {:.4}; final error {:.6} ({:.3} % r); controller {:.1} us/iteration mean, {:.1} us max",
+                target.x, target.y, target.z, j.termination, j.iterations, j.inserted_length,
+                j.final_error, j.final_error_pct_r, j.mean_step_us, j.max_step_us
+            )?;
+        }
+    }
+    Ok(())
+}
+
+/// `needlesteer demo`: one readable trial and a small sweep over region R.
+pub fn demo(a: &DemoArgs) -> Result<()> {
+    let cfg = ControllerConfig::default();
+    println!(
+        "needlesteer demo: rigid tissue, exact kinematic model, r = 1 (lengths in units of r)"
+    );
+    println!(
+        "controller: {} helices, phi_max = {:.4} rad/r, refresh {} r, epsilon {} r, maneuver on, twist refinement on",
+        cfg.helices, cfg.max_twist, cfg.refresh, cfg.epsilon
+    );
+    let mut controller = Controller::new(cfg).context("default controller")?;
+    let target = Point3::new(0.5, -1.5, 4.0);
+    let r = run_one(&mut controller, target, 0, 0, false)?;
+    let j = trial_json(&target, &r, 1.0);
+    println!(
+        "\none trial: target (0.5, -1.5, 4.0) r from the tip at the origin heading +z, bevel +y"
+    );
+    println!(
+        "  {} after {} iterations and {:.3} r of insertion; final error {:.4} % r; {:.1} us per iteration (mean)",
+        j.termination, j.iterations, j.inserted_length, j.final_error_pct_r, j.mean_step_us
+    );
+    let n = a.grid as usize;
+    let grid = region_r_grid(n, 1.0);
+    let t0 = std::time::Instant::now();
+    let mut errors = Vec::with_capacity(grid.len());
+    let mut times = Vec::new();
+    for (i, t) in grid.iter().enumerate() {
+        let r = run_one(&mut controller, *t, 0, i as u64, false)?;
+        errors.push(100.0 * r.final_error);
+        times.extend(r.step_times_s);
+    }
+    let mean = errors.iter().sum::<f64>() / errors.len() as f64;
+    let sd = (errors.iter().map(|e| (e - mean).powi(2)).sum::<f64>() / errors.len() as f64).sqrt();
+    let max = errors.iter().cloned().fold(0.0, f64::max);
+    let stats = crate::bench::latency(&mut times);
+    println!(
+        "\nsweep: {n} x {n} targets over region R (x = 0, y in [-3, 3] r, z in [1.5, 6] r), {:.1} s",
+        t0.elapsed().as_secs_f64()
+    );
+    println!("  final error: mean {mean:.3} % r, std {sd:.3}, max {max:.3}   (paper, Table I reference: 0.2 (0.2) % r)");
+    println!(
+        "  controller iteration: median {:.1} us, p99 {:.1} us, max {:.1} us over {} iterations",
+        stats.p50_us, stats.p99_us, stats.max_us, stats.iterations
+    );
+    Ok(())
+}
