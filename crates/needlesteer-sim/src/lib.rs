@@ -24,3 +24,8 @@ pub mod trial;
 pub use error::SimError;
 pub use tissue::RigidTissue;
 pub use trial::{region_r_grid, run_trial, trial_rng, TraceRow, TrialConfig, TrialResult};
+
+/// The README's Rust examples, compiled and run as doctests.
+#[cfg(doctest)]
+#[doc = include_str!("../../../README.md")]
+pub struct ReadmeDoctests;

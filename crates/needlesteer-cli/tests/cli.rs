@@ -1,0 +1,229 @@
+//! The `needlesteer` command line, exercised as a user would (issue 2).
+
+use std::process::{Command, Output};
+
+fn run(args: &[&str]) -> Output {
+    Command::new(env!("CARGO_BIN_EXE_needlesteer"))
+        .args(args)
+        .output()
+        .expect("binary runs")
+}
+
+fn stdout(o: &Output) -> String {
+    String::from_utf8_lossy(&o.stdout).into_owned()
+}
+
+fn json(o: &Output) -> serde_json::Value {
+    serde_json::from_str(stdout(o).trim()).expect("one JSON line")
+}
+
+fn tmp(name: &str) -> std::path::PathBuf {
+    let dir = std::env::temp_dir().join(format!("needlesteer-cli-{}", std::process::id()));
+    std::fs::create_dir_all(&dir).unwrap();
+    dir.join(name)
+}
+
+/// The `helix` JSON is the screw exponential `exp(d V̂)`, computed here independently as
+/// the series of the 4×4 matrix exponential (scaling and squaring).
+#[test]
+fn helix_json_matches_matrix_exponential() {
+    for (phi, d, r) in [
+        (3.0, 2.0, 1.0),
+        (-7.5, 4.0, 1.0),
+        (0.0, 1.0, 2.0),
+        (40.0, 9.0, 1.0),
+    ] {
+        let o = run(&[
+            "helix",
+            "--twist",
+            &phi.to_string(),
+            "--distance",
+            &d.to_string(),
+            "--radius",
+            &r.to_string(),
+            "--json",
+        ]);
+        assert!(o.status.success());
+        let v = json(&o);
+        let m = nalgebra::Matrix4::new(
+            0.0,
+            -phi,
+            0.0,
+            0.0, //
+            phi,
+            0.0,
+            -1.0 / r,
+            0.0, //
+            0.0,
+            1.0 / r,
+            0.0,
+            1.0, //
+            0.0,
+            0.0,
+            0.0,
+            0.0,
+        ) * d;
+        // exp by scaling and squaring of a Taylor series.
+        let s = 2f64.powi(16);
+        let a = m / s;
+        let mut term = nalgebra::Matrix4::<f64>::identity();
+        let mut e = term;
+        for k in 1..20 {
+            term = term * a / k as f64;
+            e += term;
+        }
+        for _ in 0..16 {
+            e = e * e;
+        }
+        for i in 0..3 {
+            let p = v["position"][i].as_f64().unwrap();
+            assert!(
+                (p - e[(i, 3)]).abs() < 1e-9,
+                "position {i}: {p} vs {}",
+                e[(i, 3)]
+            );
+            for j in 0..3 {
+                let q = v["rotation"][i][j].as_f64().unwrap();
+                assert!((q - e[(i, j)]).abs() < 1e-9);
+            }
+        }
+    }
+}
+
+#[test]
+fn steer_json_reports_a_converged_trial() {
+    let o = run(&["steer", "--target", "0,-1.5,4", "--json"]);
+    assert!(o.status.success(), "{}", String::from_utf8_lossy(&o.stderr));
+    let v = json(&o);
+    assert_eq!(v["termination"], "converged");
+    assert!(v["final_error"].as_f64().unwrap() < 0.01);
+    assert!(v["iterations"].as_u64().unwrap() > 10);
+    assert!(v["inserted_length"].as_f64().unwrap() > 4.0);
+}
+
+#[test]
+fn steer_targets_file_prints_one_line_per_target_in_order() {
+    let path = tmp("targets.csv");
+    std::fs::write(&path, "x,y,z\n0,-1,3\n# a comment\n\n0,1,4\n0.5,-2,5\n").unwrap();
+    let o = run(&["steer", "--targets", path.to_str().unwrap(), "--json"]);
+    assert!(o.status.success());
+    let lines: Vec<serde_json::Value> = stdout(&o)
+        .lines()
+        .map(|l| serde_json::from_str(l).unwrap())
+        .collect();
+    assert_eq!(lines.len(), 3);
+    assert_eq!(lines[1]["target"][2].as_f64(), Some(4.0));
+    assert_eq!(lines[2]["target"][0].as_f64(), Some(0.5));
+}
+
+#[test]
+fn steer_trace_has_header_and_dense_rows() {
+    let path = tmp("trace.csv");
+    let o = run(&[
+        "steer",
+        "--target",
+        "0.5,-1,3",
+        "--trace",
+        path.to_str().unwrap(),
+    ]);
+    assert!(o.status.success());
+    let text = std::fs::read_to_string(&path).unwrap();
+    let mut lines = text.lines();
+    let header: Vec<&str> = lines.next().unwrap().split(',').collect();
+    for col in ["s", "x", "y", "z", "twist"] {
+        assert!(header.contains(&col), "missing {col}");
+    }
+    let s: Vec<f64> = lines
+        .map(|l| l.split(',').next().unwrap().parse().unwrap())
+        .collect();
+    assert!(s.len() > 100);
+    for w in s.windows(2) {
+        assert!(w[1] - w[0] <= 0.005 + 1e-9);
+    }
+    assert!(!path.with_extension("csv.partial").exists());
+}
+
+/// Bad input: one line on stderr naming the value, exit code 2, never a panic.
+#[test]
+fn bad_input_exits_2_with_one_line() {
+    let missing = tmp("does-not-exist.csv");
+    let bad_csv = tmp("bad.csv");
+    std::fs::write(&bad_csv, "0,0,1\n0,zero,2\n").unwrap();
+    let cases: Vec<(Vec<&str>, &str)> = vec![
+        (vec!["helix", "--twist", "NaN", "--distance", "1"], "NaN"),
+        (vec!["helix", "--twist", "1", "--distance", "inf"], "inf"),
+        (vec!["helix", "--twist", "1", "--distance", "-1"], "-1"),
+        (
+            vec!["helix", "--twist", "1", "--distance", "1", "--radius", "0"],
+            "0",
+        ),
+        (
+            vec!["helix", "--twist", "1", "--distance", "1", "--radius", "-2"],
+            "-2",
+        ),
+        (vec!["steer", "--target", "0,0,1", "--radius", "-1"], "-1"),
+        (
+            vec!["steer", "--target", "0,0,1", "--helices", "0"],
+            "helices",
+        ),
+        (
+            vec!["steer", "--target", "0,0,1", "--refresh", "0"],
+            "refresh",
+        ),
+        (
+            vec!["steer", "--target", "0,0,1", "--refresh", "-0.1"],
+            "-0.1",
+        ),
+        (
+            vec!["steer", "--target", "0,0,1", "--epsilon", "0"],
+            "epsilon",
+        ),
+        (
+            vec!["steer", "--target", "0,0,1", "--max-twist", "-3"],
+            "-3",
+        ),
+        (vec!["steer", "--target", "1,2"], "1,2"),
+        (vec!["steer", "--target", "a,b,c"], "a,b,c"),
+        (vec!["steer", "--target", "0,nan,1"], "nan"),
+        (
+            vec!["steer", "--targets", missing.to_str().unwrap()],
+            "does-not-exist",
+        ),
+        (
+            vec!["steer", "--targets", bad_csv.to_str().unwrap()],
+            "line 2",
+        ),
+        (vec!["bench", "--suite", "nonsense"], "nonsense"),
+    ];
+    for (args, needle) in cases {
+        let o = run(&args);
+        let err = String::from_utf8_lossy(&o.stderr);
+        assert_eq!(o.status.code(), Some(2), "{args:?}: {err}");
+        assert_eq!(err.trim_end().lines().count(), 1, "{args:?}: {err}");
+        assert!(err.contains(needle), "{args:?}: {err}");
+        assert!(!err.contains("panicked"));
+        // A bad targets file runs nothing.
+        assert!(stdout(&o).is_empty(), "{args:?} printed output");
+    }
+}
+
+#[test]
+fn bench_prints_latency_json() {
+    let o = run(&["bench", "--suite", "unbounded", "--json"]);
+    assert!(o.status.success());
+    let v = json(&o);
+    for k in ["iterations", "mean_us", "p50_us", "p99_us", "max_us"] {
+        assert!(v[k].as_f64().unwrap() > 0.0, "{k}");
+    }
+    assert!(v["p50_us"].as_f64() <= v["p99_us"].as_f64());
+    assert!(v["p99_us"].as_f64() <= v["max_us"].as_f64());
+}
+
+#[test]
+fn demo_prints_a_readable_summary() {
+    let o = run(&["demo", "--grid", "3"]);
+    assert!(o.status.success());
+    let s = stdout(&o);
+    assert!(s.contains("final error"));
+    assert!(s.contains("% r"));
+}
