@@ -80,6 +80,21 @@ pub struct ControllerArgs {
     /// Always insert the full refresh distance, even past the predicted closest point.
     #[arg(long)]
     pub full_refresh: bool,
+    /// Workspace bounds `box:XMIN,XMAX,YMIN,YMAX,ZMIN,ZMAX` [default: all of R^3]. The
+    /// start (the origin) must lie in it; it may lie on a face.
+    #[arg(
+        long,
+        value_name = "box:XMIN,XMAX,YMIN,YMAX,ZMIN,ZMAX",
+        allow_hyphen_values = true
+    )]
+    pub workspace: Option<String>,
+    /// An obstacle (repeatable): `sphere:X,Y,Z,RADIUS`, `box:XMIN,XMAX,YMIN,YMAX,ZMIN,ZMAX`
+    /// or `capsule:X1,Y1,Z1,X2,Y2,Z2,RADIUS` (a vessel).
+    #[arg(long, value_name = "SHAPE:VALUES", allow_hyphen_values = true)]
+    pub obstacle: Vec<String>,
+    /// Clearance to keep from obstacles, length units [default: 0].
+    #[arg(long, value_name = "M", allow_negative_numbers = true, value_parser = finite)]
+    pub margin: Option<f64>,
 }
 
 #[derive(Debug, Args)]
@@ -116,6 +131,12 @@ pub enum Suite {
     /// Unbounded workspace: a 10 x 10 grid of cell centres over region R
     /// (x = 0, y in [-3r, 3r], z in [1.5r, 6r]), default controller, every iteration timed.
     Unbounded,
+    /// The same grid in the Table I box [-3r,3r] x [-3r,3r] x [0,6r].
+    Box,
+    /// The box with 10 spherical obstacles of radius 0.3r at fixed positions (see
+    /// `needlesteer_control::workspace::bench_obstacles`); targets inside an obstacle are
+    /// skipped.
+    Obstacles,
 }
 
 #[derive(Debug, Args)]
@@ -126,6 +147,10 @@ pub struct BenchArgs {
     /// Print one JSON line: {"iterations":N,"mean_us":..,"p50_us":..,"p99_us":..,"max_us":..}.
     #[arg(long)]
     pub json: bool,
+    /// Times each iteration this many times from the same state and keeps the fastest,
+    /// filtering out preemption by the OS (1 = single-shot timing).
+    #[arg(long, default_value_t = 3, value_parser = clap::value_parser!(u32).range(1..=100))]
+    pub samples: u32,
     /// Repeat the suite this many times (more samples for the tail).
     #[arg(long, default_value_t = 1, value_parser = clap::value_parser!(u32).range(1..=1000))]
     pub repeat: u32,

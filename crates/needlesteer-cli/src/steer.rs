@@ -4,7 +4,7 @@ use crate::args::{ControllerArgs, DemoArgs, HelixArgs, SteerArgs};
 use crate::input_error;
 use anyhow::{Context, Result};
 use nalgebra::Point3;
-use needlesteer_control::{Controller, ControllerConfig, StepPolicy};
+use needlesteer_control::{Controller, ControllerConfig, StepPolicy, Workspace};
 use needlesteer_math::{Helix, Pose};
 use needlesteer_sim::{region_r_grid, run_trial, trial_rng, RigidTissue, TrialConfig, TrialResult};
 use serde::Serialize;
@@ -42,6 +42,14 @@ pub fn controller_config(a: &ControllerArgs) -> Result<ControllerConfig> {
         }
         c.epsilon = v;
     }
+    if let Some(m) = a.margin {
+        if m < 0.0 {
+            return Err(input_error!(
+                "invalid --margin {m}: expected a clearance >= 0"
+            ));
+        }
+        c.margin = m;
+    }
     c.maneuver = !a.no_maneuver;
     c.refine = !a.no_refine;
     if a.full_refresh {
@@ -51,22 +59,93 @@ pub fn controller_config(a: &ControllerArgs) -> Result<ControllerConfig> {
     Ok(c)
 }
 
-/// Parses `X,Y,Z` into a point, naming the flag and value on error.
-pub fn parse_point(s: &str, what: &str) -> Result<Point3<f64>> {
+/// Parses `N` comma-separated finite numbers, naming the flag and value on error.
+fn parse_numbers(s: &str, n: usize, what: &str, form: &str) -> Result<Vec<f64>> {
+    parse_values(s, s, n, what, form)
+}
+
+/// Like [`parse_numbers`] for the part `s` of the whole value `shown` (e.g. after a
+/// `sphere:` prefix), quoting `shown` in errors.
+fn parse_values(s: &str, shown: &str, n: usize, what: &str, form: &str) -> Result<Vec<f64>> {
     let parts: Vec<&str> = s.split(',').map(str::trim).collect();
-    if parts.len() != 3 {
+    if parts.len() != n {
+        return Err(input_error!("invalid {what} '{shown}': expected {form}"));
+    }
+    parts
+        .iter()
+        .map(|p| {
+            p.parse::<f64>()
+                .ok()
+                .filter(|x| x.is_finite())
+                .ok_or_else(|| {
+                    input_error!("invalid {what} '{shown}': '{p}' is not a finite number")
+                })
+        })
+        .collect()
+}
+
+/// Parses `--workspace` and `--obstacle` into a workspace, and checks that the start
+/// (the origin) is admissible.
+pub fn workspace(a: &ControllerArgs) -> Result<Workspace> {
+    let box_form = "box:XMIN,XMAX,YMIN,YMAX,ZMIN,ZMAX";
+    let corners = |v: &[f64]| (Point3::new(v[0], v[2], v[4]), Point3::new(v[1], v[3], v[5]));
+    let mut ws = match &a.workspace {
+        None => Workspace::unbounded(),
+        Some(spec) => {
+            let Some(body) = spec.strip_prefix("box:") else {
+                return Err(input_error!(
+                    "invalid --workspace '{spec}': expected {box_form}"
+                ));
+            };
+            let v = parse_values(body, spec, 6, "--workspace", box_form)?;
+            let (lo, hi) = corners(&v);
+            Workspace::boxed(lo, hi)
+                .map_err(|e| input_error!("invalid --workspace '{spec}': {e}"))?
+        }
+    };
+    for spec in &a.obstacle {
+        let bad =
+            |e: needlesteer_control::ControlError| input_error!("invalid --obstacle '{spec}': {e}");
+        ws = if let Some(body) = spec.strip_prefix("sphere:") {
+            let v = parse_values(body, spec, 4, "--obstacle", "sphere:X,Y,Z,RADIUS")?;
+            ws.with_sphere(Point3::new(v[0], v[1], v[2]), v[3])
+                .map_err(bad)?
+        } else if let Some(body) = spec.strip_prefix("box:") {
+            let v = parse_values(body, spec, 6, "--obstacle", box_form)?;
+            let (lo, hi) = corners(&v);
+            ws.with_box(lo, hi).map_err(bad)?
+        } else if let Some(body) = spec.strip_prefix("capsule:") {
+            let v = parse_values(
+                body,
+                spec,
+                7,
+                "--obstacle",
+                "capsule:X1,Y1,Z1,X2,Y2,Z2,RADIUS",
+            )?;
+            ws.with_capsule(
+                Point3::new(v[0], v[1], v[2]),
+                Point3::new(v[3], v[4], v[5]),
+                v[6],
+            )
+            .map_err(bad)?
+        } else {
+            return Err(input_error!(
+                "invalid --obstacle '{spec}': expected sphere:X,Y,Z,RADIUS, {box_form} or capsule:X1,Y1,Z1,X2,Y2,Z2,RADIUS"
+            ));
+        };
+    }
+    let c = ws.clearance(&Point3::origin());
+    if c < 0.0 {
         return Err(input_error!(
-            "invalid {what} '{s}': expected X,Y,Z (three numbers)"
+            "the start pose (the origin) is outside the workspace or inside an obstacle (clearance {c})"
         ));
     }
-    let mut v = [0.0; 3];
-    for (slot, p) in v.iter_mut().zip(&parts) {
-        *slot = p
-            .parse::<f64>()
-            .ok()
-            .filter(|x| x.is_finite())
-            .ok_or_else(|| input_error!("invalid {what} '{s}': '{p}' is not a finite number"))?;
-    }
+    Ok(ws)
+}
+
+/// Parses `X,Y,Z` into a point, naming the flag and value on error.
+pub fn parse_point(s: &str, what: &str) -> Result<Point3<f64>> {
+    let v = parse_numbers(s, 3, what, "X,Y,Z (three numbers)")?;
     Ok(Point3::new(v[0], v[1], v[2]))
 }
 
@@ -105,6 +184,9 @@ struct TrialJson {
     mean_step_us: f64,
     max_step_us: f64,
     nodes: u64,
+    collided: bool,
+    /// `null` for an unbounded workspace.
+    min_clearance: Option<f64>,
 }
 
 fn trial_json(target: &Point3<f64>, r: &TrialResult, radius: f64) -> TrialJson {
@@ -119,6 +201,8 @@ fn trial_json(target: &Point3<f64>, r: &TrialResult, radius: f64) -> TrialJson {
         mean_step_us: 1e6 * r.step_times_s.iter().sum::<f64>() / n,
         max_step_us: 1e6 * r.step_times_s.iter().cloned().fold(0.0, f64::max),
         nodes: r.step_nodes.iter().sum(),
+        collided: r.collided,
+        min_clearance: r.min_clearance.is_finite().then_some(r.min_clearance),
     }
 }
 
@@ -131,7 +215,8 @@ pub fn run_one(
     trace: bool,
 ) -> Result<TrialResult> {
     let radius = controller.config().radius;
-    let mut tissue = RigidTissue::new(Pose::identity(), target, radius)?;
+    let mut tissue = RigidTissue::new(Pose::identity(), target, radius)?
+        .with_workspace(controller.workspace().clone());
     let mut cfg = TrialConfig::for_radius(radius);
     cfg.record_trace = trace;
     let mut rng = trial_rng(seed, index);
@@ -218,7 +303,8 @@ pub fn steer(a: &SteerArgs) -> Result<()> {
         (None, None) => return Err(input_error!("give --target X,Y,Z or --targets FILE.csv")),
     };
     let radius = cfg.radius;
-    let mut controller = Controller::new(cfg)?;
+    let ws = workspace(&a.controller)?;
+    let mut controller = Controller::new(cfg)?.with_workspace(ws);
     let stdout = std::io::stdout();
     let mut out = stdout.lock();
     for (i, target) in targets.iter().enumerate() {
@@ -246,6 +332,17 @@ pub fn steer(a: &SteerArgs) -> Result<()> {
                 target.x, target.y, target.z, j.termination, j.iterations, j.inserted_length,
                 j.final_error, j.final_error_pct_r, j.mean_step_us, j.max_step_us
             )?;
+            if let Some(c) = j.min_clearance {
+                writeln!(
+                    out,
+                    "  workspace: min clearance {c:.6}{}",
+                    if j.collided {
+                        " -- COLLIDED"
+                    } else {
+                        ", no collision"
+                    }
+                )?;
+            }
         }
     }
     Ok(())

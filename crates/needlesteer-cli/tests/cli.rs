@@ -194,6 +194,73 @@ fn bad_input_exits_2_with_one_line() {
             "line 2",
         ),
         (vec!["bench", "--suite", "nonsense"], "nonsense"),
+        // Issue 3: invalid shapes and a start outside the workspace.
+        (
+            vec![
+                "steer",
+                "--target",
+                "0,0,1",
+                "--obstacle",
+                "sphere:0,0,2,-1",
+            ],
+            "sphere radius",
+        ),
+        (
+            vec!["steer", "--target", "0,0,1", "--obstacle", "sphere:0,0,2"],
+            "sphere:0,0,2",
+        ),
+        (
+            vec!["steer", "--target", "0,0,1", "--obstacle", "cone:0,0,2,1"],
+            "cone",
+        ),
+        (
+            vec![
+                "steer",
+                "--target",
+                "0,0,1",
+                "--obstacle",
+                "capsule:0,1,1,0,1,2,0",
+            ],
+            "capsule radius",
+        ),
+        (
+            vec![
+                "steer",
+                "--target",
+                "0,0,1",
+                "--workspace",
+                "box:1,-1,-1,1,0,6",
+            ],
+            "inverted",
+        ),
+        (
+            vec![
+                "steer",
+                "--target",
+                "0,0,1",
+                "--workspace",
+                "box:1,2,1,2,1,2",
+            ],
+            "outside",
+        ),
+        (
+            vec![
+                "steer",
+                "--target",
+                "0,0,1",
+                "--obstacle",
+                "sphere:0,0,0,0.5",
+            ],
+            "inside an obstacle",
+        ),
+        (
+            vec!["steer", "--target", "0,0,1", "--workspace", "ball:0,0,0,1"],
+            "ball",
+        ),
+        (
+            vec!["steer", "--target", "0,0,1", "--margin", "-1"],
+            "--margin",
+        ),
     ];
     for (args, needle) in cases {
         let o = run(&args);
@@ -209,14 +276,43 @@ fn bad_input_exits_2_with_one_line() {
 
 #[test]
 fn bench_prints_latency_json() {
-    let o = run(&["bench", "--suite", "unbounded", "--json"]);
-    assert!(o.status.success());
-    let v = json(&o);
-    for k in ["iterations", "mean_us", "p50_us", "p99_us", "max_us"] {
-        assert!(v[k].as_f64().unwrap() > 0.0, "{k}");
+    for suite in ["unbounded", "box", "obstacles"] {
+        let o = run(&["bench", "--suite", suite, "--json", "--samples", "1"]);
+        assert!(o.status.success(), "{suite}");
+        let v = json(&o);
+        for k in ["iterations", "mean_us", "p50_us", "p99_us", "max_us"] {
+            assert!(v[k].as_f64().unwrap() > 0.0, "{suite} {k}");
+        }
+        assert!(v["p50_us"].as_f64() <= v["p99_us"].as_f64());
+        assert!(v["p99_us"].as_f64() <= v["max_us"].as_f64());
     }
-    assert!(v["p50_us"].as_f64() <= v["p99_us"].as_f64());
-    assert!(v["p99_us"].as_f64() <= v["max_us"].as_f64());
+}
+
+/// Issue 3: the JSON line reports collision and clearance along the executed path.
+#[test]
+fn steer_in_a_workspace_reports_clearance() {
+    let o = run(&[
+        "steer",
+        "--target",
+        "0,0,4",
+        "--workspace",
+        "box:-3,3,-3,3,0,6",
+        "--obstacle",
+        "sphere:0,0,2,0.4",
+        "--obstacle",
+        "capsule:-1,1,3,1,1,3,0.2",
+        "--obstacle",
+        "box:1,2,-1,1,1,2",
+        "--json",
+    ]);
+    assert!(o.status.success(), "{}", String::from_utf8_lossy(&o.stderr));
+    let v = json(&o);
+    assert_eq!(v["collided"], false);
+    let c = v["min_clearance"].as_f64().unwrap();
+    assert!(c >= 0.0);
+    // Unbounded: no clearance to report.
+    let v = json(&run(&["steer", "--target", "0,-1,3", "--json"]));
+    assert!(v["min_clearance"].is_null());
 }
 
 #[test]

@@ -20,7 +20,7 @@
 //!   first, then the helices nearest it in twist, so its closest point becomes the
 //!   initial upper bound that prunes the rest.
 
-use crate::{ControlError, Maneuver, ProposalSet};
+use crate::{ControlError, Maneuver, ProposalSet, Workspace};
 use nalgebra::Point3;
 use needlesteer_math::{ClosestPoint, Helix, HelixQuery, Pose, SearchStats};
 
@@ -63,6 +63,8 @@ pub struct ControllerConfig {
     /// Refine the selected helix's twist continuously between its neighbours (an
     /// extension of the paper; `false` gives the paper's discrete selection).
     pub refine: bool,
+    /// Clearance every admitted proposal keeps from the obstacles (default 0).
+    pub margin: f64,
 }
 
 impl Default for ControllerConfig {
@@ -86,6 +88,7 @@ impl ControllerConfig {
             step_policy: StepPolicy::ClampToClosest,
             horizon: None,
             refine: true,
+            margin: 0.0,
         }
     }
 
@@ -122,6 +125,13 @@ impl ControllerConfig {
         }
         if let Some(h) = self.horizon {
             positive("horizon", h)?;
+        }
+        if !(self.margin.is_finite() && self.margin >= 0.0) {
+            return Err(ControlError::InvalidConfig {
+                name: "margin",
+                value: self.margin,
+                expected: "a finite clearance >= 0",
+            });
         }
         Ok(())
     }
@@ -175,15 +185,20 @@ pub enum Termination {
     IterationLimit,
     /// The insertion-length limit of the caller was reached.
     LengthLimit,
+    /// Every proposal is truncated to zero length by the workspace (Section V-D), or
+    /// the tip is outside it: the controller stops rather than collide.
+    Blocked,
 }
 
 impl Termination {
-    /// A stable lower-case name (`"converged"`, `"iteration_limit"`, `"length_limit"`).
+    /// A stable lower-case name (`"converged"`, `"iteration_limit"`, `"length_limit"`,
+    /// `"blocked"`).
     pub fn as_str(&self) -> &'static str {
         match self {
             Termination::Converged => "converged",
             Termination::IterationLimit => "iteration_limit",
             Termination::LengthLimit => "length_limit",
+            Termination::Blocked => "blocked",
         }
     }
 }
@@ -240,6 +255,7 @@ pub struct Controller {
     config: ControllerConfig,
     proposals: ProposalSet,
     maneuver: Option<Maneuver>,
+    workspace: Workspace,
     previous: Selected,
     phase: Option<f64>,
 }
@@ -258,9 +274,22 @@ impl Controller {
             config,
             proposals,
             maneuver,
+            workspace: Workspace::unbounded(),
             previous: Selected::None,
             phase: None,
         })
+    }
+
+    /// The same controller, restricted to `workspace` (Section V-D): every proposal is
+    /// truncated where it could leave the bounds or touch an obstacle.
+    pub fn with_workspace(mut self, workspace: Workspace) -> Self {
+        self.workspace = workspace;
+        self
+    }
+
+    /// The workspace the controller keeps the needle in.
+    pub fn workspace(&self) -> &Workspace {
+        &self.workspace
     }
 
     /// The configuration.
@@ -280,12 +309,20 @@ impl Controller {
     }
 
     /// Propose and select (Sections IV-A and V): the best proposal for target `p` given
-    /// in the current tip frame. Returns the selection and its closest point; if nothing
-    /// beats the tip itself, `Selected::None` with distance `‖p‖` at insertion 0.
-    pub fn select(&self, p: &Point3<f64>, stats: &mut SearchStats) -> (Selected, ClosestPoint) {
+    /// in the frame of the tip at world pose `tip`. Returns the selection and its closest
+    /// point; if nothing beats the tip itself, `Selected::None` with distance `‖p‖` at
+    /// insertion 0. Every proposal is first truncated to the workspace (Section V-D).
+    pub fn select(
+        &self,
+        tip: &Pose,
+        p: &Point3<f64>,
+        stats: &mut SearchStats,
+    ) -> (Selected, ClosestPoint) {
         let cfg = &self.config;
         let horizon = cfg.horizon.unwrap_or(f64::INFINITY);
         let tol = cfg.tolerance;
+        let ws = &self.workspace;
+        let bounded = !ws.is_unbounded();
         let mut best = ClosestPoint {
             distance: p.coords.norm(),
             insertion: 0.0,
@@ -297,7 +334,18 @@ impl Controller {
                 st.pruned += 1;
                 return false;
             };
-            match q.closest(0.0, horizon, best.distance, tol, st) {
+            let hi = if bounded {
+                // Truncate only helices that could still win, over [0, d̄].
+                let Some((_, d_bar)) = q.candidate_interval(0.0, horizon, best.distance, tol)
+                else {
+                    st.pruned += 1;
+                    return false;
+                };
+                ws.truncate(tip, h, 0.0, d_bar, cfg.epsilon, cfg.margin, &mut st.boxes)
+            } else {
+                horizon
+            };
+            match q.closest(0.0, hi, best.distance, tol, st) {
                 Some(c) => {
                     *best = c;
                     true
@@ -309,7 +357,21 @@ impl Controller {
             let Some(m) = &self.maneuver else {
                 return false;
             };
-            match m.closest(phase, p, horizon, best.distance, tol, st) {
+            let mut boxes = 0;
+            let mut limit = |start: &Pose, h: &Helix, len: f64| {
+                ws.truncate(
+                    &(tip * start),
+                    h,
+                    0.0,
+                    len,
+                    cfg.epsilon,
+                    cfg.margin,
+                    &mut boxes,
+                )
+            };
+            let found = m.closest(phase, p, horizon, best.distance, tol, st, &mut limit);
+            st.boxes += boxes;
+            match found {
                 Some(c) => {
                     *best = c;
                     true
@@ -366,7 +428,7 @@ impl Controller {
             selected = Selected::Maneuver { phase };
         }
         if let (true, Selected::Helix { index, .. }) = (cfg.refine, selected) {
-            if let Some((twist, c)) = self.refine(index, p, &best, stats) {
+            if let Some((twist, c)) = self.refine(index, tip, p, &best, stats) {
                 best = c;
                 selected = Selected::Helix { index, twist };
             }
@@ -381,6 +443,7 @@ impl Controller {
     fn refine(
         &self,
         index: usize,
+        tip: &Pose,
         p: &Point3<f64>,
         best: &ClosestPoint,
         stats: &mut SearchStats,
@@ -431,52 +494,107 @@ impl Controller {
                 fd = eval(d, &mut found);
             }
         }
-        found.filter(|f| f.1.distance < best.distance)
+        let (twist, mut c) = found?;
+        if !self.workspace.is_unbounded() {
+            // One truncation of the final candidate (Section V-D); if it is cut short,
+            // keep its best point within the admitted length.
+            let h = Helix::new(cfg.radius, twist).ok()?;
+            let d = self.workspace.truncate(
+                tip,
+                &h,
+                0.0,
+                c.insertion,
+                cfg.epsilon,
+                cfg.margin,
+                &mut stats.boxes,
+            );
+            if d < c.insertion {
+                c = HelixQuery::new(&h, p).local_min(d, 0.0, d, 0);
+            }
+        }
+        (c.distance < best.distance).then_some((twist, c))
     }
 
     /// One controller iteration from the imaged `estimate` (Section IV-A).
     pub fn step(&mut self, estimate: &Estimate) -> Result<Step, ControlError> {
         let start = Instant::now();
         check_estimate(estimate)?;
-        let p = estimate.tip.inverse_transform_point(&estimate.target);
+        let tip = estimate.tip;
+        let p = tip.inverse_transform_point(&estimate.target);
         let current = p.coords.norm();
         let mut stats = SearchStats::default();
-        let (selected, best) = self.select(&p, &mut stats);
         let mut report = StepReport {
             current_distance: current,
-            predicted_distance: best.distance,
-            predicted_insertion: best.insertion,
-            selected,
+            predicted_distance: current,
+            predicted_insertion: 0.0,
+            selected: Selected::None,
             stats,
             elapsed_s: 0.0,
         };
+        let ws = &self.workspace;
+        if !ws.admits(&Point3::from(tip.translation.vector)) {
+            return Ok(self.finish(Termination::Blocked, report, start));
+        }
+        let (selected, best) = self.select(&tip, &p, &mut stats);
+        report.predicted_distance = best.distance;
+        report.predicted_insertion = best.insertion;
+        report.selected = selected;
+        report.stats = stats;
         if current - best.distance <= self.config.epsilon || selected == Selected::None {
-            self.previous = Selected::None;
-            self.phase = None;
-            report.elapsed_s = start.elapsed().as_secs_f64();
-            return Ok(Step::Done {
-                termination: Termination::Converged,
-                report,
-            });
+            let termination = if self.can_move(&tip, &mut report.stats) {
+                Termination::Converged
+            } else {
+                Termination::Blocked
+            };
+            return Ok(self.finish(termination, report, start));
         }
         let mut insertion = match self.config.step_policy {
             StepPolicy::ClampToClosest => self.config.refresh.min(best.insertion),
             StepPolicy::FullRefresh => self.config.refresh,
         };
+        let (eps, margin) = (self.config.epsilon, self.config.margin);
         let twist_rate = match selected {
             Selected::Maneuver { phase } => {
                 let m = self.maneuver.as_ref().expect("maneuver selected");
                 let (twist, left) = m.segment_at(phase);
                 insertion = insertion.min(left);
+                if !ws.is_unbounded() {
+                    let h = Helix::new(self.config.radius, twist)?;
+                    insertion = ws.truncate(
+                        &tip,
+                        &h,
+                        0.0,
+                        insertion,
+                        eps,
+                        margin,
+                        &mut report.stats.boxes,
+                    );
+                }
                 self.phase = Some(m.wrap(phase + insertion));
                 twist
             }
             Selected::Helix { twist, .. } => {
+                if !ws.is_unbounded() {
+                    // Never command past the truncated length (Section V-D).
+                    let h = Helix::new(self.config.radius, twist)?;
+                    insertion = ws.truncate(
+                        &tip,
+                        &h,
+                        0.0,
+                        insertion,
+                        eps,
+                        margin,
+                        &mut report.stats.boxes,
+                    );
+                }
                 self.phase = None;
                 twist
             }
             Selected::None => unreachable!("handled above"),
         };
+        if insertion <= 0.0 {
+            return Ok(self.finish(Termination::Blocked, report, start));
+        }
         self.previous = selected;
         report.elapsed_s = start.elapsed().as_secs_f64();
         Ok(Step::Insert {
@@ -486,6 +604,39 @@ impl Controller {
             },
             report,
         })
+    }
+
+    /// Ends the trial: clears the carried state and stamps the time.
+    fn finish(&mut self, termination: Termination, mut report: StepReport, start: Instant) -> Step {
+        self.previous = Selected::None;
+        self.phase = None;
+        report.elapsed_s = start.elapsed().as_secs_f64();
+        Step::Done {
+            termination,
+            report,
+        }
+    }
+
+    /// Whether any proposal admits a positive insertion from `tip` (always true in an
+    /// unbounded workspace). Distinguishes `Blocked` from `Converged`.
+    fn can_move(&self, tip: &Pose, stats: &mut SearchStats) -> bool {
+        let ws = &self.workspace;
+        if ws.is_unbounded() {
+            return true;
+        }
+        let (r, eps, margin) = (self.config.refresh, self.config.epsilon, self.config.margin);
+        let helix_moves = self
+            .proposals
+            .helices()
+            .iter()
+            .any(|h| ws.truncate(tip, h, 0.0, r, eps, margin, &mut stats.boxes) > 0.0);
+        helix_moves
+            || self.maneuver.as_ref().is_some_and(|m| {
+                let mut limit = |start: &Pose, h: &Helix, len: f64| {
+                    ws.truncate(&(tip * start), h, 0.0, len, eps, margin, &mut stats.boxes)
+                };
+                m.admissible_length(self.phase.unwrap_or(0.0), r, &mut limit) > 0.0
+            })
     }
 }
 
@@ -556,7 +707,7 @@ mod tests {
             Point3::new(1.0, 0.5, 3.0),
             Point3::new(-0.2, 2.0, 4.0),
         ] {
-            let (_, best) = c.select(&p, &mut SearchStats::default());
+            let (_, best) = c.select(&Pose::identity(), &p, &mut SearchStats::default());
             let mut dense = p.coords.norm();
             for h in c.proposals().helices() {
                 for k in 0..=60_000 {

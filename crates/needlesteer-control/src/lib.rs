@@ -37,6 +37,7 @@ pub mod controller;
 pub mod error;
 pub mod maneuver;
 pub mod proposal;
+pub mod workspace;
 
 pub use controller::{
     Command, Controller, ControllerConfig, Estimate, Selected, Step, StepPolicy, StepReport,
@@ -45,3 +46,4 @@ pub use controller::{
 pub use error::ControlError;
 pub use maneuver::Maneuver;
 pub use proposal::ProposalSet;
+pub use workspace::{Shape, Workspace};

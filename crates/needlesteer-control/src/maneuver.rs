@@ -112,6 +112,11 @@ impl Maneuver {
     /// The closest point of the maneuver trajectory from `phase` to `p` (tip frame),
     /// over insertions in `[0, horizon]`, if one beats `upper` by more than `tol`.
     /// The returned insertion is measured along the whole maneuver.
+    ///
+    /// `limit(start, helix, len)` truncates each segment (Section V-D): given the
+    /// segment's start pose in the tip frame, its helix and its length, it returns the
+    /// admissible length `≤ len`. The maneuver ends at the first truncated segment.
+    #[allow(clippy::too_many_arguments)]
     pub fn closest(
         &self,
         phase: f64,
@@ -120,15 +125,21 @@ impl Maneuver {
         upper: f64,
         tol: f64,
         stats: &mut SearchStats,
+        limit: &mut dyn FnMut(&Pose, &Helix, f64) -> f64,
     ) -> Option<ClosestPoint> {
         let (first, second) = self.helix_at(phase);
         let (_, len0) = self.segment_at(phase);
         let mut best: Option<ClosestPoint> = None;
         let mut upper = upper;
+        let want0 = len0.min(horizon);
+        let l0 = limit(&Pose::identity(), first, want0);
         let q0 = HelixQuery::new(first, p);
-        if let Some(c) = q0.closest(0.0, len0.min(horizon), upper, tol, stats) {
+        if let Some(c) = q0.closest(0.0, l0, upper, tol, stats) {
             upper = c.distance;
             best = Some(c);
+        }
+        if l0 < want0 {
+            return best;
         }
         // Later segments are full turns: pure translations in the frame at the end of
         // the first segment.
@@ -147,11 +158,13 @@ impl Maneuver {
             if offset.z - self.turn > p1.z + upper {
                 break;
             }
+            let want = self.turn.min(horizon - start);
+            let seg_start = f1 * nalgebra::Translation3::from(offset);
+            let len = limit(&seg_start, helix, want);
             // The segment lies in the ball of radius `turn` about its start.
             if local.coords.norm() - self.turn < upper - tol {
                 let q = HelixQuery::new(helix, &local);
-                let hi = self.turn.min(horizon - start);
-                if let Some(c) = q.closest(0.0, hi, upper, tol, stats) {
+                if let Some(c) = q.closest(0.0, len, upper, tol, stats) {
                     upper = c.distance;
                     best = Some(ClosestPoint {
                         distance: c.distance,
@@ -160,6 +173,9 @@ impl Maneuver {
                 }
             } else {
                 stats.pruned += 1;
+            }
+            if len < want {
+                break;
             }
             offset += helix.position(self.turn);
             start += self.turn;
@@ -170,6 +186,41 @@ impl Maneuver {
             };
         }
         best
+    }
+
+    /// The admissible length of the maneuver from `phase` (Section V-D), up to
+    /// `horizon`, with each segment truncated by `limit` as in [`Maneuver::closest`].
+    pub fn admissible_length(
+        &self,
+        phase: f64,
+        horizon: f64,
+        limit: &mut dyn FnMut(&Pose, &Helix, f64) -> f64,
+    ) -> f64 {
+        let (first, second) = self.helix_at(phase);
+        let (_, len0) = self.segment_at(phase);
+        let want0 = len0.min(horizon);
+        let l0 = limit(&Pose::identity(), first, want0);
+        if l0 < want0 || len0 >= horizon {
+            return l0;
+        }
+        let mut pose: Pose = first.frame(len0);
+        let mut start = len0;
+        let mut helix = second;
+        for _ in 0..MAX_SEGMENTS {
+            let want = self.turn.min(horizon - start);
+            let len = limit(&pose, helix, want);
+            start += len;
+            if len < want || start >= horizon {
+                break;
+            }
+            pose *= nalgebra::Translation3::from(helix.position(self.turn));
+            helix = if std::ptr::eq(helix, &self.plus) {
+                &self.minus
+            } else {
+                &self.plus
+            };
+        }
+        start
     }
 }
 
@@ -218,7 +269,15 @@ mod tests {
             let phase = i as f64 * 0.4;
             let mut st = SearchStats::default();
             let got = m
-                .closest(phase, p, 8.0, f64::INFINITY, 1e-9, &mut st)
+                .closest(
+                    phase,
+                    p,
+                    8.0,
+                    f64::INFINITY,
+                    1e-9,
+                    &mut st,
+                    &mut |_, _, l| l,
+                )
                 .unwrap();
             let mut dense = f64::INFINITY;
             for k in 0..=80_000 {

@@ -46,6 +46,8 @@ pub struct SearchStats {
     pub searched: u64,
     /// Helix searches pruned before any node was examined.
     pub pruned: u64,
+    /// Interval bounding boxes examined by workspace truncation (Section V-D).
+    pub boxes: u64,
 }
 
 impl SearchStats {
@@ -54,6 +56,7 @@ impl SearchStats {
         self.nodes += other.nodes;
         self.searched += other.searched;
         self.pruned += other.pruned;
+        self.boxes += other.boxes;
     }
 }
 
@@ -229,6 +232,15 @@ impl HelixQuery {
             -g.abs() * h + 0.5 * l * h * h
         };
         (patch.max(fm + drop), m, fm)
+    }
+
+    /// The initial interval within `[lo, hi]` (Section V-B) if its lower bound can beat
+    /// `upper` by more than `tol`; `None` if this helix cannot. Used to skip work (such
+    /// as workspace truncation) for helices that would be pruned anyway.
+    pub fn candidate_interval(&self, lo: f64, hi: f64, upper: f64, tol: f64) -> Option<(f64, f64)> {
+        let (d0, d1) = self.initial_interval(lo, hi, upper)?;
+        let (lb, _, _) = self.node(d0, d1);
+        (lb.max(0.0).sqrt() < upper - tol).then_some((d0, d1))
     }
 
     /// Up to three safeguarded Newton steps on `f²` from `d`, kept inside `[d0, d1]`.

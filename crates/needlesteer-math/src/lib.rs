@@ -18,16 +18,19 @@
 //! * [`helix`]: the closed-form constant-twist helix of Section IV-B (eq. (5), with the
 //!   erratum: the angle argument is `(d/r) sec θ = q d`, and `a = r cos²θ = 1/(r q²)`).
 //! * [`closest_point`]: the branch-and-bound closest point of Section V-A to V-C.
+//! * [`interval`]: conservative bounding boxes of helix segments (Section V-D).
 #![warn(missing_docs)]
 
 pub mod closest_point;
 pub mod error;
 pub mod helix;
+pub mod interval;
 pub mod kinematics;
 
 pub use closest_point::{ClosestPoint, HelixQuery, SearchStats};
 pub use error::MathError;
 pub use helix::Helix;
+pub use interval::Aabb;
 pub use kinematics::{screw_exp, Pose};
 
 /// Returns `Ok(value)` if `value` is finite, else a [`MathError::NonFiniteInput`] naming it.

@@ -3,7 +3,7 @@
 
 use crate::SimError;
 use nalgebra::Point3;
-use needlesteer_control::{Command, Estimate};
+use needlesteer_control::{Command, Estimate, Workspace};
 use needlesteer_math::{kinematics::advance, Pose};
 use rand::Rng;
 
@@ -12,7 +12,7 @@ use rand::Rng;
 /// Commands are executed with the screw exponential `exp(d V̂)` using the *true*
 /// curvature radius (which a perturbation study may set different from the
 /// controller's model). Imaging returns the exact tip pose and target.
-#[derive(Debug, Clone, PartialEq)]
+#[derive(Debug, Clone)]
 pub struct RigidTissue {
     /// True tip pose (tip frame → world).
     pub tip: Pose,
@@ -22,6 +22,8 @@ pub struct RigidTissue {
     pub radius: f64,
     /// Total length inserted so far.
     pub inserted: f64,
+    /// The true workspace (bounds and obstacles), for measuring clearance.
+    pub workspace: Workspace,
 }
 
 impl RigidTissue {
@@ -48,7 +50,21 @@ impl RigidTissue {
             target,
             radius,
             inserted: 0.0,
+            workspace: Workspace::unbounded(),
         })
+    }
+
+    /// The same tissue with true workspace `workspace`.
+    pub fn with_workspace(mut self, workspace: Workspace) -> Self {
+        self.workspace = workspace;
+        self
+    }
+
+    /// Signed clearance of the true tip from the workspace boundary and obstacles
+    /// (positive when admissible, `+∞` when unbounded).
+    pub fn clearance(&self) -> f64 {
+        self.workspace
+            .clearance(&Point3::from(self.tip.translation.vector))
     }
 
     /// The imaging system's report. Exact for this simulator; the generator is where

@@ -100,6 +100,11 @@ pub struct TrialResult {
     pub step_nodes: Vec<u64>,
     /// The executed path (empty unless tracing is on). Starts with the start pose.
     pub trace: Vec<TraceRow>,
+    /// Smallest signed clearance of the true tip from the workspace boundary and the
+    /// obstacles, over the start and every executed sub-step (`+∞` when unbounded).
+    pub min_clearance: f64,
+    /// Whether the true tip ever left the workspace or entered an obstacle.
+    pub collided: bool,
 }
 
 /// Runs `controller` (reset first) against `tissue` until it terminates or a limit of
@@ -135,6 +140,7 @@ pub fn run_trial(
     }
     let mut times = Vec::new();
     let mut nodes = Vec::new();
+    let mut min_clearance = tissue.clearance();
     let mut iterations = 0;
     let termination = loop {
         if iterations >= config.max_iterations {
@@ -156,6 +162,7 @@ pub fn run_trial(
                     .min(config.max_insertion - tissue.inserted);
                 let it = iterations;
                 tissue.execute(&command, config.trace_spacing, rng, |t| {
+                    min_clearance = min_clearance.min(t.clearance());
                     if config.record_trace {
                         trace.push(row(t, command.twist_rate, it));
                     }
@@ -171,6 +178,8 @@ pub fn run_trial(
         step_times_s: times,
         step_nodes: nodes,
         trace,
+        min_clearance,
+        collided: min_clearance < 0.0,
     })
 }
 
