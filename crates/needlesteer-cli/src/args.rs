@@ -27,6 +27,98 @@ pub enum Command {
     Steer(SteerArgs),
     /// Measure controller-iteration latency on a fixed, documented suite of trials.
     Bench(BenchArgs),
+    /// Run one of the paper's experiments: table1, table2, fig4, fig5 or fig7.
+    Experiment(ExperimentArgs),
+    /// Reproduce every rigid-tissue table and figure of the paper into DIR/REPORT.md.
+    Reproduce(ReproduceArgs),
+    /// Run a study described by a scenario file (TOML; see scenarios/).
+    Run(RunArgs),
+    /// Merge the partial results of sharded runs into the same outputs as one run.
+    Merge(MergeArgs),
+}
+
+#[derive(Debug, Clone, Copy, ValueEnum)]
+pub enum ExperimentName {
+    Table1,
+    Table2,
+    Fig4,
+    Fig5,
+    Fig7,
+}
+
+#[derive(Debug, Args)]
+pub struct ExperimentArgs {
+    /// Which experiment.
+    #[arg(value_enum)]
+    pub name: ExperimentName,
+    /// Cells per side of the target grid [default: the paper's 50].
+    #[arg(long, value_parser = clap::value_parser!(u32).range(1..=1000))]
+    pub grid: Option<u32>,
+    /// Master seed [default: the scenario files' 2009].
+    #[arg(long)]
+    pub seed: Option<u64>,
+    /// Print the rows as JSON: {"rows":[{"name":..,"mean_pct_r":..,..}]}.
+    #[arg(long)]
+    pub json: bool,
+    /// Output directory for CSVs, figures and partial results [default: out/NAME].
+    #[arg(long, value_name = "DIR")]
+    pub out: Option<PathBuf>,
+    /// Run only shard I of N (trials i with i mod N = I) and write a partial result.
+    #[arg(long, value_name = "I/N")]
+    pub shard: Option<String>,
+    /// Worker threads [default: all cores]. Results do not depend on it.
+    #[arg(long, value_parser = clap::value_parser!(u32).range(1..=1024))]
+    pub threads: Option<u32>,
+}
+
+#[derive(Debug, Args)]
+pub struct ReproduceArgs {
+    /// Output directory [default: out/reproduce].
+    #[arg(long, value_name = "DIR")]
+    pub out: Option<PathBuf>,
+    /// Coarse 10 x 10 grids: the whole report in well under a minute.
+    #[arg(long)]
+    pub quick: bool,
+    /// Master seed.
+    #[arg(long, default_value_t = 2009)]
+    pub seed: u64,
+    /// Worker threads [default: all cores]. Results do not depend on it.
+    #[arg(long, value_parser = clap::value_parser!(u32).range(1..=1024))]
+    pub threads: Option<u32>,
+}
+
+#[derive(Debug, Args)]
+pub struct RunArgs {
+    /// The scenario file.
+    pub scenario: PathBuf,
+    /// Output directory [default: out/<scenario file stem>].
+    #[arg(long, value_name = "DIR")]
+    pub out: Option<PathBuf>,
+    /// Override a grid's cell counts by N x N.
+    #[arg(long, value_parser = clap::value_parser!(u32).range(1..=1000))]
+    pub grid: Option<u32>,
+    /// Run only shard I of N and write a partial result.
+    #[arg(long, value_name = "I/N")]
+    pub shard: Option<String>,
+    /// Print the summary as JSON.
+    #[arg(long)]
+    pub json: bool,
+    /// Worker threads [default: all cores]. Results do not depend on it.
+    #[arg(long, value_parser = clap::value_parser!(u32).range(1..=1024))]
+    pub threads: Option<u32>,
+}
+
+#[derive(Debug, Args)]
+pub struct MergeArgs {
+    /// Partial results (partial-*.json) of every shard of one run.
+    #[arg(required = true)]
+    pub parts: Vec<PathBuf>,
+    /// Output directory.
+    #[arg(long, value_name = "DIR")]
+    pub out: PathBuf,
+    /// Print the rows as JSON.
+    #[arg(long)]
+    pub json: bool,
 }
 
 #[derive(Debug, Args)]

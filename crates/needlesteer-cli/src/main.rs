@@ -3,6 +3,7 @@
 mod args;
 mod bench;
 mod steer;
+mod study;
 
 use args::{Cli, Command};
 use clap::Parser;
@@ -56,6 +57,10 @@ fn main() -> ExitCode {
         Command::Helix(a) => steer::helix(&a),
         Command::Steer(a) => steer::steer(&a),
         Command::Bench(a) => bench::bench(&a),
+        Command::Experiment(a) => study::experiment(&a),
+        Command::Reproduce(a) => study::reproduce(&a),
+        Command::Run(a) => study::run(&a),
+        Command::Merge(a) => study::merge(&a),
     };
     match result {
         Ok(()) => ExitCode::SUCCESS,

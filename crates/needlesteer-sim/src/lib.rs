@@ -18,10 +18,14 @@
 #![warn(missing_docs)]
 
 pub mod error;
+pub mod perturbation;
 pub mod tissue;
 pub mod trial;
 
 pub use error::SimError;
+pub use perturbation::{
+    Deflection, DeflectionScaling, ParameterSource, Perturbations, PoseNoise, TargetNoise, TwistLag,
+};
 pub use tissue::RigidTissue;
 pub use trial::{region_r_grid, run_trial, trial_rng, TraceRow, TrialConfig, TrialResult};
 

@@ -1,6 +1,7 @@
 //! The rigid-tissue simulator: the true needle and target under the exact kinematic
 //! model (Section III-B).
 
+use crate::perturbation::{DeflectionScaling, Perturbations};
 use crate::SimError;
 use nalgebra::Point3;
 use needlesteer_control::{Command, Estimate, Workspace};
@@ -10,8 +11,9 @@ use rand::Rng;
 /// The true state of a needle in rigid tissue.
 ///
 /// Commands are executed with the screw exponential `exp(d V̂)` using the *true*
-/// curvature radius (which a perturbation study may set different from the
-/// controller's model). Imaging returns the exact tip pose and target.
+/// curvature radius `radius` (set it different from the controller's model for the
+/// curvature-error study of Section VI-B 4). The [`Perturbations`] add imaging noise,
+/// Wiener-process deflections and twist lag; with none, imaging is exact.
 #[derive(Debug, Clone)]
 pub struct RigidTissue {
     /// True tip pose (tip frame → world).
@@ -24,6 +26,12 @@ pub struct RigidTissue {
     pub inserted: f64,
     /// The true workspace (bounds and obstacles), for measuring clearance.
     pub workspace: Workspace,
+    /// Perturbation models (none by default).
+    pub perturbations: Perturbations,
+    /// Base twist angle `θ_b` (twist lag model), radians.
+    pub base_angle: f64,
+    /// Tip twist angle `θ_t` (twist lag model), radians.
+    pub tip_angle: f64,
 }
 
 impl RigidTissue {
@@ -51,7 +59,16 @@ impl RigidTissue {
             radius,
             inserted: 0.0,
             workspace: Workspace::unbounded(),
+            perturbations: Perturbations::default(),
+            base_angle: 0.0,
+            tip_angle: 0.0,
         })
+    }
+
+    /// The same tissue with `perturbations`.
+    pub fn with_perturbations(mut self, perturbations: Perturbations) -> Self {
+        self.perturbations = perturbations;
+        self
     }
 
     /// The same tissue with true workspace `workspace`.
@@ -67,18 +84,49 @@ impl RigidTissue {
             .clearance(&Point3::from(self.tip.translation.vector))
     }
 
-    /// The imaging system's report. Exact for this simulator; the generator is where
-    /// imaging-noise models draw from.
-    pub fn image(&self, _rng: &mut impl Rng) -> Estimate {
+    /// The imaging system's report: the true tip pose and target, with the target and
+    /// pose noise models applied if present (Section VI-B 1, 2).
+    pub fn image(&self, rng: &mut impl Rng) -> Estimate {
+        let p = &self.perturbations;
         Estimate {
-            tip: self.tip,
-            target: self.target,
+            tip: match &p.pose_noise {
+                Some(n) => n.apply(&self.tip, rng),
+                None => self.tip,
+            },
+            target: match &p.target_noise {
+                Some(n) => n.apply(&self.target, rng),
+                None => self.target,
+            },
         }
     }
 
-    /// Inserts `distance` at constant `twist` with the exact model.
-    pub fn insert(&mut self, twist: f64, distance: f64) {
-        self.tip = advance(&self.tip, self.radius, twist, distance);
+    /// Inserts `distance` with base twist rate `twist`: the exact model, with twist lag
+    /// (the tip turns only once `|θ_b − θ_t| ≥ η L`, evaluated in pieces of at most
+    /// 0.02 rad of base twist) and then a deflection increment, if modelled.
+    pub fn insert(&mut self, twist: f64, distance: f64, rng: &mut impl Rng) {
+        match self.perturbations.twist_lag {
+            None => self.tip = advance(&self.tip, self.radius, twist, distance),
+            Some(lag) => {
+                let pieces = ((twist.abs() * distance) / 0.02).ceil().max(1.0) as usize;
+                let ds = distance / pieces as f64;
+                for k in 0..pieces {
+                    let l = self.inserted + ds * k as f64;
+                    let tip_twist = if (self.base_angle - self.tip_angle).abs() < lag.eta * l {
+                        0.0
+                    } else {
+                        twist
+                    };
+                    self.base_angle += twist * ds;
+                    self.tip_angle += tip_twist * ds;
+                    self.tip = advance(&self.tip, self.radius, tip_twist, ds);
+                }
+            }
+        }
+        if let Some(d) = &self.perturbations.deflection {
+            if d.scaling == DeflectionScaling::Wiener {
+                self.tip = d.apply(&self.tip, distance, rng);
+            }
+        }
         self.inserted += distance;
     }
 
@@ -88,14 +136,20 @@ impl RigidTissue {
         &mut self,
         command: &Command,
         max_substep: f64,
-        _rng: &mut impl Rng,
+        rng: &mut impl Rng,
         mut visit: impl FnMut(&Self),
     ) {
         let n = (command.insertion / max_substep).ceil().max(1.0) as usize;
         let ds = command.insertion / n as f64;
         for _ in 0..n {
-            self.insert(command.twist_rate, ds);
+            self.insert(command.twist_rate, ds, rng);
             visit(self);
+        }
+        if let Some(d) = self.perturbations.deflection {
+            if d.scaling == DeflectionScaling::PerRefreshLinear {
+                self.tip = d.apply_scaled(&self.tip, command.insertion / d.unit, rng);
+                visit(self);
+            }
         }
     }
 

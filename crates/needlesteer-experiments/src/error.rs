@@ -1,0 +1,60 @@
+//! The error type of the experiments layer.
+
+use needlesteer_control::ControlError;
+use needlesteer_sim::SimError;
+
+/// Errors of scenarios, sweeps, figures and reports.
+#[derive(Debug, thiserror::Error)]
+#[non_exhaustive]
+pub enum ExperimentError {
+    /// A scenario file is malformed or holds a bad value.
+    #[error("{origin}{}: {message}", line.map(|l| format!(" line {l}")).unwrap_or_default())]
+    Scenario {
+        /// Where the scenario came from (a path or a built-in name).
+        origin: String,
+        /// The line of the problem, when known.
+        line: Option<usize>,
+        /// What is wrong and what was expected.
+        message: String,
+    },
+    /// A shard specification is not `I/N` with `0 ≤ I < N`.
+    #[error("invalid shard '{0}': expected I/N with 0 <= I < N")]
+    InvalidShard(String),
+    /// Partial results do not fit together.
+    #[error("cannot merge: {0}")]
+    Merge(String),
+    /// An unknown experiment name.
+    #[error("unknown experiment '{0}': expected one of table1, table2, fig4, fig5, fig7")]
+    UnknownExperiment(String),
+    /// Drawing a figure failed.
+    #[error("figure {path}: {message}")]
+    Figure {
+        /// The figure's path.
+        path: String,
+        /// The backend's message.
+        message: String,
+    },
+    /// Reading or writing a file failed.
+    #[error("{path}: {source}")]
+    Io {
+        /// The file.
+        path: String,
+        /// The I/O error.
+        #[source]
+        source: std::io::Error,
+    },
+    /// (De)serialising results failed.
+    #[error("{path}: {message}")]
+    Format {
+        /// The file.
+        path: String,
+        /// What went wrong.
+        message: String,
+    },
+    /// From the controller.
+    #[error(transparent)]
+    Control(#[from] ControlError),
+    /// From the simulator.
+    #[error(transparent)]
+    Sim(#[from] SimError),
+}

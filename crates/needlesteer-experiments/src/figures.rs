@@ -1,0 +1,304 @@
+//! Figures (PNG, via plotters): Figure 7's accuracy heat maps, Figure 4's reachable set
+//! and Figure 5's alternating-twist maneuvers. Axes are in units of `r`.
+//!
+//! There is no fontconfig on our machines, so the repository ships DejaVu Sans
+//! (`assets/DejaVuSans.ttf`) and registers it with plotters as `sans-serif`.
+
+use crate::{ExperimentError, TrialRecord};
+use nalgebra::Vector3;
+use needlesteer_control::Maneuver;
+use needlesteer_math::Helix;
+use plotters::prelude::*;
+use std::path::Path;
+use std::sync::Once;
+
+/// The bundled font.
+static FONT: &[u8] = include_bytes!("../../../assets/DejaVuSans.ttf");
+
+fn register_font() {
+    static ONCE: Once = Once::new();
+    ONCE.call_once(|| {
+        // The bytes are a valid TrueType font shipped with the crate.
+        let _ = plotters::style::register_font("sans-serif", FontStyle::Normal, FONT);
+    });
+}
+
+fn fig_err(path: &Path, e: impl std::fmt::Display) -> ExperimentError {
+    ExperimentError::Figure {
+        path: path.display().to_string(),
+        message: e.to_string(),
+    }
+}
+
+/// Lower end of the heat-map scale, % r (errors below share the bottom colour).
+pub const HEAT_FLOOR_PCT: f64 = 0.01;
+
+/// Position of a final error (% r) on the logarithmic heat-map scale
+/// `[HEAT_FLOOR_PCT, cap]`, in `[0, 1]`.
+fn heat_level(v: f64, cap: f64) -> f64 {
+    let lo = HEAT_FLOOR_PCT.log10();
+    ((v.max(HEAT_FLOOR_PCT).log10() - lo) / (cap.log10() - lo)).clamp(0.0, 1.0)
+}
+
+/// Colour for a final error in % r (viridis, logarithmic).
+fn heat_color(v: f64, cap: f64) -> RGBColor {
+    ViridisRGB::get_color(heat_level(v, cap))
+}
+
+/// A heat map of final errors over a grid (Figure 7 style): horizontal axis `z`,
+/// vertical axis `−y`, colour in % r on a logarithmic scale from
+/// [`HEAT_FLOOR_PCT`] to `cap_pct`, with a colour bar. The red dot is the insertion point.
+/// `records` must be the full `n_y × n_z` grid in index order (y-major).
+pub fn accuracy_heatmap(
+    path: &Path,
+    title: &str,
+    records: &[TrialRecord],
+    shape: (usize, usize),
+    radius: f64,
+    cap_pct: f64,
+) -> Result<(), ExperimentError> {
+    register_font();
+    let (ny, nz) = shape;
+    if records.len() != ny * nz || records.is_empty() {
+        return Err(fig_err(path, "records do not fill the grid"));
+    }
+    let ys: Vec<f64> = records.iter().map(|r| r.y / radius).collect();
+    let zs: Vec<f64> = records.iter().map(|r| r.z / radius).collect();
+    let (ymin, ymax) = minmax(&ys);
+    let (zmin, zmax) = minmax(&zs);
+    let dy = if ny > 1 {
+        (ymax - ymin) / (ny - 1) as f64
+    } else {
+        1.0
+    };
+    let dz = if nz > 1 {
+        (zmax - zmin) / (nz - 1) as f64
+    } else {
+        1.0
+    };
+    let root = BitMapBackend::new(path, (760, 620)).into_drawing_area();
+    root.fill(&WHITE).map_err(|e| fig_err(path, e))?;
+    let (main, bar) = root.split_horizontally(640);
+    let mut chart = ChartBuilder::on(&main)
+        .caption(title, ("sans-serif", 22))
+        .margin(12)
+        .x_label_area_size(42)
+        .y_label_area_size(52)
+        .build_cartesian_2d(
+            (zmin - dz / 2.0)..(zmax + dz / 2.0),
+            (-ymax - dy / 2.0)..(-ymin + dy / 2.0),
+        )
+        .map_err(|e| fig_err(path, e))?;
+    chart
+        .configure_mesh()
+        .disable_mesh()
+        .x_desc("z (r)")
+        .y_desc("-y (r)")
+        .label_style(("sans-serif", 15))
+        .draw()
+        .map_err(|e| fig_err(path, e))?;
+    chart
+        .draw_series(records.iter().map(|r| {
+            let (z, my) = (r.z / radius, -r.y / radius);
+            let c = heat_color(100.0 * r.final_error / radius, cap_pct);
+            Rectangle::new(
+                [(z - dz / 2.0, my - dy / 2.0), (z + dz / 2.0, my + dy / 2.0)],
+                c.filled(),
+            )
+        }))
+        .map_err(|e| fig_err(path, e))?;
+    // The insertion point: the tip starts at the origin heading +z.
+    chart
+        .draw_series(std::iter::once(Circle::new((0.0, 0.0), 5, RED.filled())))
+        .map_err(|e| fig_err(path, e))?;
+    // Colour bar, logarithmic: the axis is log10 of the error in % r.
+    let (lo, hi) = (HEAT_FLOOR_PCT.log10(), cap_pct.log10());
+    let mut cb = ChartBuilder::on(&bar)
+        .margin_top(46)
+        .margin_bottom(54)
+        .margin_right(8)
+        .y_label_area_size(60)
+        .caption("% r", ("sans-serif", 16))
+        .build_cartesian_2d(0.0..1.0, lo..hi)
+        .map_err(|e| fig_err(path, e))?;
+    cb.configure_mesh()
+        .disable_mesh()
+        .disable_x_axis()
+        .y_labels(((hi - lo).round() as usize) + 1)
+        .label_style(("sans-serif", 14))
+        .y_label_formatter(&|v| {
+            let e = 10f64.powf(*v);
+            let s = if e < 0.1 {
+                format!("{e:.2}")
+            } else if e < 1.0 {
+                format!("{e:.1}")
+            } else {
+                format!("{e:.0}")
+            };
+            if (*v - hi).abs() < 1e-9 {
+                format!("≥{s}")
+            } else if (*v - lo).abs() < 1e-9 {
+                format!("≤{s}")
+            } else {
+                s
+            }
+        })
+        .draw()
+        .map_err(|e| fig_err(path, e))?;
+    let steps = 100;
+    cb.draw_series((0..steps).map(|k| {
+        let a = lo + (hi - lo) * k as f64 / steps as f64;
+        let b = lo + (hi - lo) * (k + 1) as f64 / steps as f64;
+        Rectangle::new(
+            [(0.0, a), (1.0, b)],
+            heat_color(10f64.powf(a), cap_pct).filled(),
+        )
+    }))
+    .map_err(|e| fig_err(path, e))?;
+    root.present().map_err(|e| fig_err(path, e))?;
+    Ok(())
+}
+
+fn minmax(v: &[f64]) -> (f64, f64) {
+    v.iter()
+        .fold((f64::INFINITY, f64::NEG_INFINITY), |(a, b), x| {
+            (a.min(*x), b.max(*x))
+        })
+}
+
+/// A simple camera for perspective views: yaw about the world `x` axis, then pitch.
+fn project(p: &Vector3<f64>, yaw: f64, pitch: f64) -> (f64, f64) {
+    let (sy, cy) = yaw.sin_cos();
+    let (sp, cp) = pitch.sin_cos();
+    // Rotate about y (yaw) then about x (pitch); view along -z of the camera.
+    let x1 = cy * p.z + sy * p.x;
+    let z1 = -sy * p.z + cy * p.x;
+    let y1 = cp * (-p.y) - sp * z1;
+    let depth = sp * (-p.y) + cp * z1;
+    let f = 12.0 / (12.0 + depth);
+    (x1 * f, y1 * f)
+}
+
+/// A panel: title, axis labels, projection.
+type View = (
+    &'static str,
+    &'static str,
+    &'static str,
+    Box<dyn Fn(&Vector3<f64>) -> (f64, f64)>,
+);
+
+/// Figure 4: the constant-twist reachable set `t_φ(d)` for `φ ∈ (−∞, ∞)` (sampled
+/// evenly in `θ = atan(r φ)`) and `d ∈ [0, 2πr]`, in the `z,−y` plane, the `z,x` plane
+/// and a perspective view. Curves of constant twist are drawn in colour by `θ`.
+pub fn reachable_set(path: &Path) -> Result<(), ExperimentError> {
+    register_font();
+    let root = BitMapBackend::new(path, (1500, 520)).into_drawing_area();
+    root.fill(&WHITE).map_err(|e| fig_err(path, e))?;
+    let panels = root.split_evenly((1, 3));
+    let n_twist = 60;
+    let n_d = 400;
+    let curves: Vec<(f64, Vec<Vector3<f64>>)> = (0..n_twist)
+        .map(|i| {
+            let theta = -1.55 + 3.1 * i as f64 / (n_twist - 1) as f64;
+            let h = Helix::from_slope(1.0, theta).expect("finite slope");
+            let pts = (0..=n_d)
+                .map(|k| h.position(std::f64::consts::TAU * k as f64 / n_d as f64))
+                .collect();
+            (theta, pts)
+        })
+        .collect();
+    let views: [View; 3] = [
+        ("z, -y plane", "z (r)", "-y (r)", Box::new(|p| (p.z, -p.y))),
+        ("z, x plane", "z (r)", "x (r)", Box::new(|p| (p.z, p.x))),
+        ("perspective", "", "", Box::new(|p| project(p, 0.6, 0.35))),
+    ];
+    for (panel, (title, xl, yl, f)) in panels.iter().zip(views.iter()) {
+        let all: Vec<(f64, f64)> = curves.iter().flat_map(|(_, c)| c.iter().map(f)).collect();
+        let (x0, x1) = minmax(&all.iter().map(|p| p.0).collect::<Vec<_>>());
+        let (y0, y1) = minmax(&all.iter().map(|p| p.1).collect::<Vec<_>>());
+        let pad = 0.05 * (x1 - x0).max(y1 - y0);
+        let mut chart = ChartBuilder::on(panel)
+            .caption(*title, ("sans-serif", 20))
+            .margin(10)
+            .x_label_area_size(36)
+            .y_label_area_size(44)
+            .build_cartesian_2d((x0 - pad)..(x1 + pad), (y0 - pad)..(y1 + pad))
+            .map_err(|e| fig_err(path, e))?;
+        let mut mesh = chart.configure_mesh();
+        mesh.x_desc(*xl).y_desc(*yl).label_style(("sans-serif", 13));
+        if xl.is_empty() {
+            mesh.disable_axes().disable_mesh();
+        }
+        mesh.draw().map_err(|e| fig_err(path, e))?;
+        for (theta, c) in &curves {
+            let color = ViridisRGB::get_color((theta + 1.55) / 3.1);
+            chart
+                .draw_series(LineSeries::new(c.iter().map(f), color.stroke_width(1)))
+                .map_err(|e| fig_err(path, e))?;
+        }
+    }
+    root.present().map_err(|e| fig_err(path, e))?;
+    Ok(())
+}
+
+/// Figure 5: alternating-twist maneuvers (two cycles) for several twist rates, in the
+/// `z,x` and `z,−y` planes. Twist rates in rad/r.
+pub fn maneuvers(path: &Path, twists: &[f64]) -> Result<(), ExperimentError> {
+    register_font();
+    let root = BitMapBackend::new(path, (1100, 520)).into_drawing_area();
+    root.fill(&WHITE).map_err(|e| fig_err(path, e))?;
+    let panels = root.split_evenly((1, 2));
+    let paths: Vec<(f64, Vec<Vector3<f64>>)> = twists
+        .iter()
+        .map(|&phi| {
+            let m = Maneuver::new(1.0, phi).expect("positive twist");
+            let len = 2.0 * m.cycle_length();
+            let pts = (0..=800)
+                .map(|k| m.position(0.0, len * k as f64 / 800.0))
+                .collect();
+            (phi, pts)
+        })
+        .collect();
+    let palette = [BLUE, RED, GREEN, MAGENTA, CYAN, BLACK];
+    for (panel, (title, yl, sel)) in panels.iter().zip([
+        ("z, x plane", "x (r)", 0usize),
+        ("z, -y plane", "-y (r)", 1usize),
+    ]) {
+        let get = |p: &Vector3<f64>| (p.z, if sel == 0 { p.x } else { -p.y });
+        let all: Vec<(f64, f64)> = paths.iter().flat_map(|(_, c)| c.iter().map(get)).collect();
+        let (x0, x1) = minmax(&all.iter().map(|p| p.0).collect::<Vec<_>>());
+        let (y0, y1) = minmax(&all.iter().map(|p| p.1).collect::<Vec<_>>());
+        let pad = 0.05 * (x1 - x0).max(y1 - y0).max(1e-3);
+        let mut chart = ChartBuilder::on(panel)
+            .caption(title, ("sans-serif", 20))
+            .margin(10)
+            .x_label_area_size(36)
+            .y_label_area_size(50)
+            .build_cartesian_2d((x0 - pad)..(x1 + pad), (y0 - pad)..(y1 + pad))
+            .map_err(|e| fig_err(path, e))?;
+        chart
+            .configure_mesh()
+            .x_desc("z (r)")
+            .y_desc(yl)
+            .label_style(("sans-serif", 13))
+            .draw()
+            .map_err(|e| fig_err(path, e))?;
+        for (k, (phi, c)) in paths.iter().enumerate() {
+            let color = palette[k % palette.len()];
+            chart
+                .draw_series(LineSeries::new(c.iter().map(get), color.stroke_width(2)))
+                .map_err(|e| fig_err(path, e))?
+                .label(format!("φ = {phi:.2} rad/r"))
+                .legend(move |(x, y)| PathElement::new([(x, y), (x + 18, y)], color));
+        }
+        chart
+            .configure_series_labels()
+            .background_style(WHITE.mix(0.8))
+            .border_style(BLACK)
+            .label_font(("sans-serif", 13))
+            .draw()
+            .map_err(|e| fig_err(path, e))?;
+    }
+    root.present().map_err(|e| fig_err(path, e))?;
+    Ok(())
+}

@@ -1,0 +1,20 @@
+//! # needlesteer-experiments
+//!
+//! The experiments and I/O layer: user scenarios in TOML ([`scenario`]), parallel,
+//! shardable sweeps ([`sweep`]), the paper's tables and figures ([`paper`],
+//! [`figures`]) and the reproduction report ([`report`]).
+//!
+//! Lengths are in units of the curvature radius `r` unless a scenario sets another
+//! `needle.radius`; errors are reported in % r.
+#![warn(missing_docs)]
+
+pub mod error;
+pub mod figures;
+pub mod paper;
+pub mod report;
+pub mod scenario;
+pub mod sweep;
+
+pub use error::ExperimentError;
+pub use scenario::Scenario;
+pub use sweep::{run_scenario, Shard, Summary, TrialRecord};

@@ -1,0 +1,176 @@
+//! Markdown tables beside the paper's values, and the reproduction report.
+
+use crate::paper::Row;
+
+/// Whether `row` is within the paper's mean + 50 % (the acceptance bar of issue 4).
+pub fn within_bar(row: &Row) -> Option<bool> {
+    row.paper_mean_pct_r.map(|p| row.mean_pct_r <= 1.5 * p)
+}
+
+/// A Markdown table of `rows` beside the paper's values.
+pub fn markdown_table(rows: &[Row]) -> String {
+    let mut s = String::from(
+        "| Simulation | Parameters | Accuracy (std), % r | Paper, % r | Trials | Blocked | Collided | Within paper + 50 % |\n\
+         |---|---|---|---|---|---|---|---|\n",
+    );
+    for r in rows {
+        let paper = match (r.paper_mean_pct_r, r.paper_std_pct_r) {
+            (Some(m), Some(sd)) => format!("{m} ({sd})"),
+            _ => "-".into(),
+        };
+        let bar = match (within_bar(r), r.paper_mean_pct_r) {
+            (Some(true), _) => "yes".to_string(),
+            (Some(false), Some(p)) => format!("no: {:.2} over", r.mean_pct_r - 1.5 * p),
+            _ => "-".into(),
+        };
+        s.push_str(&format!(
+            "| {} | {} | {:.2} ({:.2}) | {} | {} | {} | {} | {} |\n",
+            r.name,
+            r.parameters,
+            r.mean_pct_r,
+            r.std_pct_r,
+            paper,
+            r.trials,
+            r.blocked,
+            r.collided,
+            bar
+        ));
+    }
+    s
+}
+
+/// The machine's CPU model (from `/proc/cpuinfo`) and logical core count.
+pub fn cpu_description() -> String {
+    let model = std::fs::read_to_string("/proc/cpuinfo")
+        .ok()
+        .and_then(|t| {
+            t.lines()
+                .find(|l| l.starts_with("model name"))
+                .and_then(|l| l.split(':').nth(1))
+                .map(|s| s.trim().to_string())
+        })
+        .unwrap_or_else(|| "unknown CPU".into());
+    let cores = std::thread::available_parallelism().map_or(1, |n| n.get());
+    format!("{model}, {cores} logical cores")
+}
+
+/// The commit of the working tree, if `git` can tell.
+pub fn git_commit() -> String {
+    std::process::Command::new("git")
+        .args(["rev-parse", "--short=12", "HEAD"])
+        .output()
+        .ok()
+        .filter(|o| o.status.success())
+        .map(|o| String::from_utf8_lossy(&o.stdout).trim().to_string())
+        .unwrap_or_else(|| "unknown".into())
+}
+
+/// Everything the report states.
+#[derive(Debug, Clone)]
+pub struct ReportInput {
+    /// Quick mode (coarse grids).
+    pub quick: bool,
+    /// Grid cells per side used for tables and Figure 7.
+    pub grid: usize,
+    /// Master seed.
+    pub seed: u64,
+    /// Tables: title, rows.
+    pub tables: Vec<(String, Vec<Row>)>,
+    /// Figures: caption, file (relative to the report).
+    pub figures: Vec<(String, String)>,
+    /// Wall time of the whole run, seconds.
+    pub wall_s: f64,
+    /// Per-part wall times: name, seconds.
+    pub timings: Vec<(String, f64)>,
+    /// Worker threads used.
+    pub threads: usize,
+}
+
+/// The text of `REPORT.md`.
+pub fn report_markdown(r: &ReportInput) -> String {
+    let mut s = String::new();
+    s.push_str("# needlesteer: reproduction of Hauser et al., RSS 2009 (rigid tissue)\n\n");
+    s.push_str(&format!(
+        "- needlesteer {} (commit {})\n- machine: {}; {} worker threads\n- mode: {}; grid {} x {} cell centres; master seed {} (trial i draws from trial_rng(seed, i))\n- wall time: {:.1} s ({})\n\n",
+        env!("CARGO_PKG_VERSION"),
+        git_commit(),
+        cpu_description(),
+        r.threads,
+        if r.quick { "quick (coarse grids)" } else { "full" },
+        r.grid,
+        r.grid,
+        r.seed,
+        r.wall_s,
+        r.timings
+            .iter()
+            .map(|(n, t)| format!("{n} {t:.1} s"))
+            .collect::<Vec<_>>()
+            .join(", "),
+    ));
+    s.push_str(
+        "Units: lengths in units of the curvature radius r; errors are final tip-target \
+         distances in % r over region R (x = 0, y in [-3r, 3r], z in [1.5r, 6r]). The \
+         controller is needlesteer's default (100 helices, phi_max = 10 pi rad/r, refresh \
+         2 % r, epsilon 0.2 % r, maneuver on, continuous twist refinement on, steps \
+         clamped to the predicted closest point) unless a row says otherwise; the row \
+         \"Reference, discrete selection\" is the paper's discrete selection. Where Table \
+         II and the text disagree (ERRATA.md), Table II's values are used; each row's \
+         parameters say which.\n\n",
+    );
+    for (title, rows) in &r.tables {
+        s.push_str(&format!("## {title}\n\n"));
+        s.push_str(&markdown_table(rows));
+        let misses: Vec<&Row> = rows
+            .iter()
+            .filter(|x| within_bar(x) == Some(false))
+            .collect();
+        if !misses.is_empty() {
+            s.push_str("\nRows above the paper's mean + 50 %:\n\n");
+            for m in misses {
+                s.push_str(&format!(
+                    "- {} ({}): {:.2} % r against a bar of {:.2} % r.\n",
+                    m.name,
+                    m.parameters,
+                    m.mean_pct_r,
+                    1.5 * m.paper_mean_pct_r.unwrap_or(0.0)
+                ));
+            }
+        }
+        s.push('\n');
+    }
+    for (caption, file) in &r.figures {
+        s.push_str(&format!("### {caption}\n\n![{caption}]({file})\n\n"));
+    }
+    s
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    fn row(mean: f64, paper: Option<f64>) -> Row {
+        Row {
+            name: "n".into(),
+            parameters: "p".into(),
+            mean_pct_r: mean,
+            std_pct_r: 0.1,
+            paper_mean_pct_r: paper,
+            paper_std_pct_r: paper,
+            trials: 4,
+            median_pct_r: mean,
+            max_pct_r: mean,
+            blocked: 0,
+            collided: 0,
+            source: "s".into(),
+        }
+    }
+
+    #[test]
+    fn bar_is_paper_mean_plus_half() {
+        assert_eq!(within_bar(&row(0.29, Some(0.2))), Some(true));
+        assert_eq!(within_bar(&row(0.31, Some(0.2))), Some(false));
+        assert_eq!(within_bar(&row(0.31, None)), None);
+        let t = markdown_table(&[row(0.31, Some(0.2))]);
+        assert!(t.contains("no: 0.01 over"), "{t}");
+    }
+}

@@ -1,0 +1,179 @@
+//! Parallel sweeps of a scenario's trials, with deterministic shards.
+//!
+//! Trial `i` of a scenario always draws from `trial_rng(seed, i)` and runs with its own
+//! controller, so results do not depend on the thread count, on the order trials run in,
+//! or on how the trials are split into shards. Rayon runs the trials in parallel.
+
+use crate::{ExperimentError, Scenario};
+use needlesteer_control::Controller;
+use needlesteer_math::Pose;
+use needlesteer_sim::{run_trial, trial_rng, RigidTissue, TrialConfig};
+use rayon::prelude::*;
+use serde::{Deserialize, Serialize};
+
+/// The outcome of one trial, as written to CSV and partial results. Lengths in the
+/// scenario's unit (`r` by default).
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+pub struct TrialRecord {
+    /// Trial index within the scenario.
+    pub index: usize,
+    /// Target x.
+    pub x: f64,
+    /// Target y.
+    pub y: f64,
+    /// Target z.
+    pub z: f64,
+    /// Final tip–target distance.
+    pub final_error: f64,
+    /// Controller iterations.
+    pub iterations: usize,
+    /// Inserted length.
+    pub inserted_length: f64,
+    /// `converged`, `blocked`, `iteration_limit` or `length_limit`.
+    pub termination: String,
+    /// Whether the true path left the workspace or entered an obstacle.
+    pub collided: bool,
+    /// Smallest clearance along the path (empty when unbounded).
+    pub min_clearance: Option<f64>,
+}
+
+/// A deterministic slice `index / count` of a sweep: trials `i` with
+/// `i % count == index`.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Serialize, Deserialize)]
+pub struct Shard {
+    /// This shard, `0 ≤ index < count`.
+    pub index: usize,
+    /// Number of shards.
+    pub count: usize,
+}
+
+impl Shard {
+    /// Parses `I/N`.
+    pub fn parse(s: &str) -> Result<Self, ExperimentError> {
+        let bad = || ExperimentError::InvalidShard(s.to_string());
+        let (i, n) = s.split_once('/').ok_or_else(bad)?;
+        let index: usize = i.trim().parse().map_err(|_| bad())?;
+        let count: usize = n.trim().parse().map_err(|_| bad())?;
+        if count == 0 || index >= count {
+            return Err(bad());
+        }
+        Ok(Self { index, count })
+    }
+
+    /// Whether trial `i` belongs to this shard.
+    pub fn contains(&self, i: usize) -> bool {
+        i % self.count == self.index
+    }
+}
+
+/// Runs one trial of `scenario` (trial `index`).
+pub fn run_one(scenario: &Scenario, index: usize) -> Result<TrialRecord, ExperimentError> {
+    let target = scenario.targets[index];
+    let mut controller =
+        Controller::new(scenario.controller.clone())?.with_workspace(scenario.workspace.clone());
+    let mut tissue = RigidTissue::new(Pose::identity(), target, scenario.true_radius)?
+        .with_workspace(scenario.workspace.clone())
+        .with_perturbations(scenario.perturbations);
+    let cfg = TrialConfig::for_radius(scenario.controller.radius);
+    let mut rng = trial_rng(scenario.file.seed, index as u64);
+    let r = run_trial(&mut controller, &mut tissue, &cfg, &mut rng)?;
+    Ok(TrialRecord {
+        index,
+        x: target.x,
+        y: target.y,
+        z: target.z,
+        final_error: r.final_error,
+        iterations: r.iterations,
+        inserted_length: r.inserted_length,
+        termination: r.termination.as_str().to_string(),
+        collided: r.collided,
+        min_clearance: r.min_clearance.is_finite().then_some(r.min_clearance),
+    })
+}
+
+/// Runs every trial of `scenario` (or of one shard) in parallel, calling `progress`
+/// after each. Records are returned in index order.
+pub fn run_scenario(
+    scenario: &Scenario,
+    shard: Option<Shard>,
+    progress: &(dyn Fn() + Sync),
+) -> Result<Vec<TrialRecord>, ExperimentError> {
+    (0..scenario.targets.len())
+        .into_par_iter()
+        .filter(|i| shard.is_none_or(|s| s.contains(*i)))
+        .map(|i| {
+            let r = run_one(scenario, i);
+            progress();
+            r
+        })
+        .collect()
+}
+
+/// Summary statistics of a set of trials, in % of the curvature radius.
+#[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]
+pub struct Summary {
+    /// Number of trials.
+    pub trials: usize,
+    /// Mean final error, % r.
+    pub mean_pct_r: f64,
+    /// Standard deviation of the final error (population), % r.
+    pub std_pct_r: f64,
+    /// Median final error, % r.
+    pub median_pct_r: f64,
+    /// Largest final error, % r.
+    pub max_pct_r: f64,
+    /// Trials whose path collided.
+    pub collided: usize,
+    /// Trials that ended `blocked`.
+    pub blocked: usize,
+    /// Trials that hit an iteration or length limit.
+    pub limited: usize,
+}
+
+impl Summary {
+    /// Statistics of `records` for a needle of radius `radius`.
+    pub fn of(records: &[TrialRecord], radius: f64) -> Self {
+        let mut e: Vec<f64> = records
+            .iter()
+            .map(|r| 100.0 * r.final_error / radius)
+            .collect();
+        let n = e.len().max(1) as f64;
+        let mean = e.iter().sum::<f64>() / n;
+        let var = e.iter().map(|x| (x - mean).powi(2)).sum::<f64>() / n;
+        e.sort_by(f64::total_cmp);
+        let median = if e.is_empty() { 0.0 } else { e[e.len() / 2] };
+        Self {
+            trials: records.len(),
+            mean_pct_r: mean,
+            std_pct_r: var.sqrt(),
+            median_pct_r: median,
+            max_pct_r: e.last().copied().unwrap_or(0.0),
+            collided: records.iter().filter(|r| r.collided).count(),
+            blocked: records
+                .iter()
+                .filter(|r| r.termination == "blocked")
+                .count(),
+            limited: records
+                .iter()
+                .filter(|r| r.termination.ends_with("_limit"))
+                .count(),
+        }
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn shards_parse_and_partition() {
+        assert_eq!(Shard::parse("1/3").unwrap(), Shard { index: 1, count: 3 });
+        for bad in ["3/3", "1", "a/2", "0/0", "-1/2"] {
+            assert!(Shard::parse(bad).is_err(), "{bad}");
+        }
+        let shards: Vec<Shard> = (0..3).map(|i| Shard { index: i, count: 3 }).collect();
+        for i in 0..30 {
+            assert_eq!(shards.iter().filter(|s| s.contains(i)).count(), 1);
+        }
+    }
+}

@@ -1,0 +1,264 @@
+//! The perturbation models of Section VI-B.
+//!
+//! Each model is a plain parameter type; the simulator draws from the per-trial
+//! generator it is given. Lengths are in the controller's unit (default `r`), angles in
+//! radians. "Isotropic Gaussian with standard deviation σ" means each coordinate is
+//! independently `N(0, σ²)`. A rotation "about a uniformly random axis by a Gaussian
+//! angle" uses an axis uniform on the sphere and an angle `N(0, σ²)`.
+//!
+//! Where the paper's text and Table II disagree (see `ERRATA.md`), the constructors named
+//! `table_ii` give the table's values and `text` the text's.
+
+use nalgebra::{Point3, Unit, UnitQuaternion, Vector3};
+use needlesteer_math::Pose;
+use rand::Rng;
+use rand_distr::{Distribution, StandardNormal};
+
+/// Which source the parameters of a model come from.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub enum ParameterSource {
+    /// Table II of the paper (the default).
+    TableII,
+    /// The running text of Section VI-B.
+    Text,
+}
+
+/// Noise on the target position estimate, drawn afresh at each refresh
+/// (Section VI-B 1): isotropic Gaussian with standard deviation `sigma`.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct TargetNoise {
+    /// σ, length units (Table II: 2 % r and 4 % r).
+    pub sigma: f64,
+}
+
+/// Noise on the imaged needle pose (Section VI-B 2): position isotropic Gaussian with
+/// standard deviation `position`, orientation a rotation about a uniformly random axis by
+/// an angle with standard deviation `orientation`.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct PoseNoise {
+    /// σp, length units.
+    pub position: f64,
+    /// σo, radians.
+    pub orientation: f64,
+}
+
+impl PoseNoise {
+    /// Table II: σp = 4 % r, σo = 2°.
+    pub fn table_ii(radius: f64) -> Self {
+        Self {
+            position: 0.04 * radius,
+            orientation: 2f64.to_radians(),
+        }
+    }
+    /// Section VI-B text: σp = 2 % r, σo = 2°.
+    pub fn text(radius: f64) -> Self {
+        Self {
+            position: 0.02 * radius,
+            orientation: 2f64.to_radians(),
+        }
+    }
+}
+
+/// How deflection deviations scale with the inserted length.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Default)]
+pub enum DeflectionScaling {
+    /// A Wiener process (the default): over an insertion `ds` the deviations are
+    /// `σ · sqrt(ds / unit)`, drawn at every simulator sub-step.
+    #[default]
+    Wiener,
+    /// Once per executed command of length `Δ`, deviations `σ · Δ / unit`: σ read as a
+    /// rate per `unit` inserted. An alternative reading of the paper, offered for
+    /// comparison; it is far milder at a 2 % r refresh.
+    PerRefreshLinear,
+}
+
+/// Random deflections of the true tip (Section VI-B 3). With the default
+/// [`DeflectionScaling::Wiener`], a Wiener process on the tip pose: over an insertion `ds`
+/// the position moves by an isotropic Gaussian with standard deviation
+/// `position · sqrt(ds / unit)` and the orientation turns about a uniformly random axis
+/// by a Gaussian angle with standard deviation `orientation · sqrt(ds / unit)`.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct Deflection {
+    /// σp: position standard deviation per `unit` inserted, length units.
+    pub position: f64,
+    /// σo: orientation standard deviation per `unit` inserted, radians.
+    pub orientation: f64,
+    /// The insertion length the deviations refer to (the curvature radius `r`).
+    pub unit: f64,
+    /// How the deviations scale with the inserted length.
+    pub scaling: DeflectionScaling,
+}
+
+impl Deflection {
+    /// Table II: σp = 40 % r and σo = 25° per r inserted.
+    pub fn table_ii(radius: f64) -> Self {
+        Self {
+            position: 0.4 * radius,
+            orientation: 25f64.to_radians(),
+            unit: radius,
+            scaling: DeflectionScaling::Wiener,
+        }
+    }
+    /// Section VI-B text: σp = 0.4 r and σo = 5° per r inserted.
+    pub fn text(radius: f64) -> Self {
+        Self {
+            position: 0.4 * radius,
+            orientation: 5f64.to_radians(),
+            unit: radius,
+            scaling: DeflectionScaling::Wiener,
+        }
+    }
+}
+
+/// Twist lag (Section VI-B 5): base angle `θ_b` and tip angle `θ_t` evolve as
+/// `θ̇_b = φ`, and `θ̇_t = 0` while `|θ_b − θ_t| < η L`, else `θ̇_t = φ`, where `L` is the
+/// inserted length. The tip turns at the commanded rate only once the lag is taken up.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct TwistLag {
+    /// η, radians per length unit (Table II: 6° per r).
+    pub eta: f64,
+}
+
+/// All perturbations applied in one trial. The curvature error of Section VI-B 4 is the
+/// simulator's true radius ([`crate::RigidTissue::radius`]), not a field here.
+#[derive(Debug, Clone, Copy, PartialEq, Default)]
+pub struct Perturbations {
+    /// Target estimate noise.
+    pub target_noise: Option<TargetNoise>,
+    /// Needle pose estimate noise.
+    pub pose_noise: Option<PoseNoise>,
+    /// Wiener-process deflections of the true tip.
+    pub deflection: Option<Deflection>,
+    /// Twist lag.
+    pub twist_lag: Option<TwistLag>,
+}
+
+/// An isotropic Gaussian vector, each coordinate `N(0, σ²)`.
+pub fn gaussian_vector(rng: &mut impl Rng, sigma: f64) -> Vector3<f64> {
+    let mut n = || -> f64 { StandardNormal.sample(rng) };
+    Vector3::new(n(), n(), n()) * sigma
+}
+
+/// A rotation about a uniformly random axis by an angle `N(0, σ²)`.
+pub fn random_rotation(rng: &mut impl Rng, sigma: f64) -> UnitQuaternion<f64> {
+    let angle: f64 = StandardNormal.sample(rng);
+    let axis = loop {
+        let v = gaussian_vector(rng, 1.0);
+        if v.norm() > 1e-9 {
+            break Unit::new_normalize(v);
+        }
+    };
+    UnitQuaternion::from_axis_angle(&axis, angle * sigma)
+}
+
+impl TargetNoise {
+    /// The noisy estimate of `target`.
+    pub fn apply(&self, target: &Point3<f64>, rng: &mut impl Rng) -> Point3<f64> {
+        target + gaussian_vector(rng, self.sigma)
+    }
+}
+
+impl PoseNoise {
+    /// The noisy estimate of `pose`.
+    pub fn apply(&self, pose: &Pose, rng: &mut impl Rng) -> Pose {
+        let dp = gaussian_vector(rng, self.position);
+        let dr = random_rotation(rng, self.orientation);
+        Pose::from_parts((pose.translation.vector + dp).into(), dr * pose.rotation)
+    }
+}
+
+impl Deflection {
+    /// Deflects the true `pose` with deviations `σ · k` (`k = sqrt(ds / unit)` for a
+    /// Wiener increment over `ds`, `Δ / unit` per refresh for the linear reading).
+    pub fn apply_scaled(&self, pose: &Pose, k: f64, rng: &mut impl Rng) -> Pose {
+        let dp = gaussian_vector(rng, self.position * k);
+        let dr = random_rotation(rng, self.orientation * k);
+        Pose::from_parts((pose.translation.vector + dp).into(), dr * pose.rotation)
+    }
+
+    /// A Wiener increment of the true `pose` over an insertion of `ds`.
+    pub fn apply(&self, pose: &Pose, ds: f64, rng: &mut impl Rng) -> Pose {
+        self.apply_scaled(pose, (ds / self.unit).max(0.0).sqrt(), rng)
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::trial_rng;
+
+    fn var(v: &[f64]) -> f64 {
+        let m = v.iter().sum::<f64>() / v.len() as f64;
+        v.iter().map(|x| (x - m).powi(2)).sum::<f64>() / (v.len() - 1) as f64
+    }
+
+    /// Sample variances match the parameters (n = 20 000: relative s.e. of a variance
+    /// is sqrt(2/n) = 1 %, so 5 % is a > 4.5 σ tolerance).
+    #[test]
+    fn target_noise_statistics() {
+        let mut rng = trial_rng(1, 0);
+        let n = TargetNoise { sigma: 0.04 };
+        let s: Vec<Vector3<f64>> = (0..20_000)
+            .map(|_| n.apply(&Point3::origin(), &mut rng).coords)
+            .collect();
+        for i in 0..3 {
+            let v = var(&s.iter().map(|x| x[i]).collect::<Vec<_>>());
+            assert!((v / 0.0016 - 1.0).abs() < 0.05, "axis {i}: {v}");
+        }
+    }
+
+    #[test]
+    fn pose_noise_statistics() {
+        let mut rng = trial_rng(2, 0);
+        let n = PoseNoise::table_ii(1.0);
+        let mut px = vec![];
+        let mut ang = vec![];
+        let mut axis_z = vec![];
+        for _ in 0..20_000 {
+            let p = n.apply(&Pose::identity(), &mut rng);
+            px.push(p.translation.vector.x);
+            let (axis, a) = p
+                .rotation
+                .axis_angle()
+                .map(|(ax, a)| (ax.into_inner(), a))
+                .unwrap_or((Vector3::z(), 0.0));
+            ang.push(a);
+            axis_z.push(axis.z);
+        }
+        assert!((var(&px) / 0.0016 - 1.0).abs() < 0.05);
+        // |angle| of N(0, σ²): E[a²] = σ².
+        let m2 = ang.iter().map(|a| a * a).sum::<f64>() / ang.len() as f64;
+        let s2 = 2f64.to_radians().powi(2);
+        assert!((m2 / s2 - 1.0).abs() < 0.05, "{m2} vs {s2}");
+        // Uniform axis: E[z] = 0, E[z²] = 1/3.
+        let mz2 = axis_z.iter().map(|z| z * z).sum::<f64>() / axis_z.len() as f64;
+        assert!((mz2 - 1.0 / 3.0).abs() < 0.02);
+    }
+
+    /// A Wiener process: the variance of the accumulated displacement is σp² L / unit,
+    /// whatever the step size.
+    #[test]
+    fn deflection_is_a_wiener_process() {
+        let d = Deflection::table_ii(1.0);
+        let mut rng = trial_rng(3, 0);
+        let mut x = vec![];
+        for _ in 0..4000 {
+            let mut pose = Pose::identity();
+            for _ in 0..50 {
+                pose = d.apply(&pose, 0.02, &mut rng); // L = 1 r in 50 steps
+            }
+            x.push(pose.translation.vector.x);
+        }
+        let v = var(&x);
+        // n = 4000: relative s.e. 2.2 %; allow 10 %.
+        assert!((v / 0.16 - 1.0).abs() < 0.10, "{v}");
+    }
+
+    #[test]
+    fn table_and_text_values() {
+        assert_eq!(PoseNoise::table_ii(1.0).position, 0.04);
+        assert_eq!(PoseNoise::text(1.0).position, 0.02);
+        assert!((Deflection::table_ii(1.0).orientation - 25f64.to_radians()).abs() < 1e-15);
+        assert!((Deflection::text(1.0).orientation - 5f64.to_radians()).abs() < 1e-15);
+    }
+}
