@@ -17,6 +17,12 @@ fn json(o: &Output) -> serde_json::Value {
     serde_json::from_str(stdout(o).trim()).expect("one JSON line")
 }
 
+fn tmp_dir(name: &str) -> std::path::PathBuf {
+    let d = tmp(name);
+    std::fs::create_dir_all(&d).unwrap();
+    d
+}
+
 fn tmp(name: &str) -> std::path::PathBuf {
     let dir = std::env::temp_dir().join(format!("needlesteer-cli-{}", std::process::id()));
     std::fs::create_dir_all(&dir).unwrap();
@@ -322,4 +328,165 @@ fn demo_prints_a_readable_summary() {
     let s = stdout(&o);
     assert!(s.contains("final error"));
     assert!(s.contains("% r"));
+}
+
+/// Issue 4: a table's JSON rows, in the paper's order, beside the paper's values.
+#[test]
+fn experiment_table_json() {
+    let dir = tmp("exp-t1");
+    let o = run(&[
+        "experiment",
+        "table1",
+        "--grid",
+        "2",
+        "--json",
+        "--out",
+        dir.to_str().unwrap(),
+    ]);
+    assert!(o.status.success(), "{}", String::from_utf8_lossy(&o.stderr));
+    let v = json(&o);
+    let rows = v["rows"].as_array().unwrap();
+    assert_eq!(rows[0]["name"], "Reference");
+    assert_eq!(rows[3]["name"], "Bounded workspace");
+    for r in rows {
+        for k in [
+            "mean_pct_r",
+            "std_pct_r",
+            "paper_mean_pct_r",
+            "paper_std_pct_r",
+            "trials",
+        ] {
+            assert!(r[k].is_number(), "{k}");
+        }
+        assert_eq!(r["trials"], 4);
+    }
+    assert!(dir.join("table1-reference.csv").exists());
+    // Markdown without --json.
+    let o = run(&[
+        "experiment",
+        "table1",
+        "--grid",
+        "1",
+        "--out",
+        dir.to_str().unwrap(),
+    ]);
+    assert!(stdout(&o).contains("| Reference |"));
+}
+
+/// Issue 4: `run` of a user's scenario, sharded and merged, equals the whole run.
+#[test]
+fn run_scenario_sharded_and_merged() {
+    let dir = tmp_dir("run-scn");
+    let scenario = dir.join("study.toml");
+    std::fs::write(
+        &scenario,
+        "name = \"my study\"\nseed = 3\n[targets]\ngrid = { x = 0.0, y = [-2.0, 2.0], z = [2.0, 5.0], n = [3, 2] }\n[perturbations]\ntarget_noise = 0.01\n[output]\nheatmap = true\n",
+    )
+    .unwrap();
+    let sc = scenario.to_str().unwrap();
+    let whole_dir = dir.join("whole");
+    let o = run(&["run", sc, "--out", whole_dir.to_str().unwrap(), "--json"]);
+    assert!(o.status.success(), "{}", String::from_utf8_lossy(&o.stderr));
+    let whole = json(&o);
+    assert_eq!(whole["trials"], 6);
+    assert!(whole_dir.join("heatmap.png").exists());
+    let parts_dir = dir.join("parts");
+    for i in 0..3 {
+        let shard = format!("{i}/3");
+        let o = run(&[
+            "run",
+            sc,
+            "--shard",
+            &shard,
+            "--out",
+            parts_dir.to_str().unwrap(),
+        ]);
+        assert!(o.status.success());
+    }
+    let parts: Vec<String> = (0..3)
+        .map(|i| {
+            parts_dir
+                .join(format!("partial-scenario-{i}-of-3.json"))
+                .display()
+                .to_string()
+        })
+        .collect();
+    let mut args = vec!["merge"];
+    args.extend(parts.iter().map(String::as_str));
+    let merged_dir = dir.join("merged");
+    args.extend(["--out", merged_dir.to_str().unwrap(), "--json"]);
+    let o = run(&args);
+    assert!(o.status.success(), "{}", String::from_utf8_lossy(&o.stderr));
+    let merged = json(&o);
+    assert_eq!(merged["mean_pct_r"], whole["mean_pct_r"]);
+    assert_eq!(
+        std::fs::read_to_string(whole_dir.join("trials.csv")).unwrap(),
+        std::fs::read_to_string(merged_dir.join("trials.csv")).unwrap()
+    );
+    // A missing shard is refused.
+    let o = run(&[
+        "merge",
+        &parts[0],
+        &parts[1],
+        "--out",
+        merged_dir.to_str().unwrap(),
+    ]);
+    assert_eq!(o.status.code(), Some(2));
+}
+
+#[test]
+fn bad_scenarios_exit_2_naming_key_and_line() {
+    let dir = tmp_dir("bad-scn");
+    let cases = [
+        ("unknown.toml", "name = \"x\"\n[controller]\nhelices = 10\nrefersh = 0.1\n[targets]\npoints = [[0.0, 0.0, 1.0]]\n", "refersh"),
+        ("value.toml", "name = \"x\"\n[needle]\nradius = 0.0\n[targets]\npoints = [[0.0, 0.0, 1.0]]\n", "needle.radius"),
+        ("syntax.toml", "name = \"x\n", "line 1"),
+    ];
+    for (file, text, needle) in cases {
+        let path = dir.join(file);
+        std::fs::write(&path, text).unwrap();
+        let o = run(&["run", path.to_str().unwrap()]);
+        let err = String::from_utf8_lossy(&o.stderr);
+        assert_eq!(o.status.code(), Some(2), "{file}: {err}");
+        assert_eq!(err.trim_end().lines().count(), 1, "{err}");
+        assert!(err.contains(needle) && err.contains(file), "{err}");
+    }
+    let o = run(&["run", dir.join("unknown.toml").to_str().unwrap()]);
+    assert!(String::from_utf8_lossy(&o.stderr).contains("line 4"));
+    let o = run(&["run", "/no/such/scenario.toml"]);
+    assert_eq!(o.status.code(), Some(2));
+    let o = run(&["experiment", "table1", "--shard", "2/2"]);
+    assert_eq!(o.status.code(), Some(2));
+}
+
+/// Issue 4: `reproduce --quick` writes a complete report with every table and figure.
+#[test]
+fn reproduce_quick_writes_the_report() {
+    let dir = tmp("repro");
+    let o = run(&["reproduce", "--quick", "--out", dir.to_str().unwrap()]);
+    assert!(o.status.success(), "{}", String::from_utf8_lossy(&o.stderr));
+    let report = std::fs::read_to_string(dir.join("REPORT.md")).unwrap();
+    for needle in [
+        "Table I",
+        "Table II",
+        "Figure 7",
+        "Figure 4",
+        "Figure 5",
+        "commit",
+        "wall time",
+        "seed 2009",
+        "logical cores",
+    ] {
+        assert!(report.contains(needle), "missing {needle}");
+    }
+    for fig in [
+        "fig4/fig4.png",
+        "fig5/fig5.png",
+        "fig7/fig7-x0.png",
+        "fig7/fig7-x1.png",
+        "fig7/fig7-x2.png",
+    ] {
+        assert!(report.contains(fig), "{fig} not embedded");
+        assert!(dir.join(fig).exists(), "{fig} missing");
+    }
 }

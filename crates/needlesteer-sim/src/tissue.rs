@@ -158,3 +158,50 @@ impl RigidTissue {
         (self.tip.translation.vector - self.target.coords).norm()
     }
 }
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::perturbation::TwistLag;
+    use crate::trial_rng;
+
+    /// Twist lag: under a constant base twist the tip angle trails the base by η L
+    /// (to within one 0.02 rad piece), and a reversal freezes the tip until the base
+    /// has turned back by 2 η L.
+    #[test]
+    fn twist_lag_dead_band() {
+        let eta = 0.1;
+        let mut t = RigidTissue::new(Pose::identity(), Point3::new(0.0, 0.0, 5.0), 1.0)
+            .unwrap()
+            .with_perturbations(Perturbations {
+                twist_lag: Some(TwistLag { eta }),
+                ..Default::default()
+            });
+        let mut rng = trial_rng(0, 0);
+        for _ in 0..100 {
+            t.insert(2.0, 0.02, &mut rng);
+        }
+        let lag = t.base_angle - t.tip_angle;
+        assert!((lag - eta * t.inserted).abs() < 0.03, "lag {lag}");
+        // Reverse: the tip stays put while the base turns back through 2 η L.
+        let tip_before = t.tip_angle;
+        let base_before = t.base_angle;
+        while base_before - t.base_angle < 2.0 * eta * t.inserted - 0.05 {
+            t.insert(-2.0, 0.005, &mut rng);
+        }
+        assert!((t.tip_angle - tip_before).abs() < 1e-12);
+        for _ in 0..40 {
+            t.insert(-2.0, 0.005, &mut rng);
+        }
+        assert!(t.tip_angle < tip_before);
+    }
+
+    /// Without perturbations, imaging is exact.
+    #[test]
+    fn exact_imaging() {
+        let t = RigidTissue::new(Pose::identity(), Point3::new(0.1, 0.2, 3.0), 1.0).unwrap();
+        let e = t.image(&mut trial_rng(0, 0));
+        assert_eq!(e.target, t.target);
+        assert_eq!(e.tip, t.tip);
+    }
+}

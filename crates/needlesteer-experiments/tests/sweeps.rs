@@ -1,0 +1,132 @@
+//! Sweeps, shards and golden results (issue 4).
+
+use needlesteer_experiments::paper::{self, Experiment, Partial};
+use needlesteer_experiments::{Scenario, Shard};
+
+const GOLDEN: &str = r#"
+name = "golden"
+seed = 7
+[targets]
+grid = { x = 0.0, y = [-3.0, 3.0], z = [1.5, 6.0], n = [3, 3] }
+[perturbations]
+target_noise = 0.02
+"#;
+
+fn run_golden(threads: usize, shard: Option<Shard>) -> Partial {
+    let s = Scenario::parse(GOLDEN, "golden.toml", None).unwrap();
+    let pool = rayon::ThreadPoolBuilder::new()
+        .num_threads(threads)
+        .build()
+        .unwrap();
+    pool.install(|| {
+        paper::run(
+            paper::RunHeader {
+                experiment: "scenario".into(),
+                grid: None,
+                seed: None,
+                shard,
+            },
+            std::slice::from_ref(&s),
+            vec![GOLDEN.into()],
+            vec!["golden.toml".into()],
+            &|| {},
+        )
+        .unwrap()
+    })
+}
+
+/// A golden 3 × 3 sweep with a fixed seed: the noisy targets make every trial depend on
+/// its RNG stream, so this pins the per-trial seeding as well as the controller.
+#[test]
+fn golden_3x3_sweep() {
+    let p = run_golden(2, None);
+    let errors: Vec<f64> = p.records[0].iter().map(|r| r.final_error).collect();
+    assert_eq!(errors.len(), 9);
+    assert!(p.records[0].iter().all(|r| r.termination == "converged"));
+    // Target noise sigma = 2 % r: errors of a few % r, none wild.
+    let mean = errors.iter().sum::<f64>() / 9.0;
+    assert!(mean > 0.002 && mean < 0.08, "mean {mean}");
+    // The same seed gives bit-identical results on every run.
+    let again = run_golden(1, None);
+    assert_eq!(p.records, again.records);
+}
+
+/// Results are identical for any thread count.
+#[test]
+fn thread_count_does_not_change_results() {
+    let one = run_golden(1, None);
+    let two = run_golden(2, None);
+    let four = run_golden(4, None);
+    assert_eq!(one.records, two.records);
+    assert_eq!(one.records, four.records);
+}
+
+/// Issue 4: N shards merged equal one whole run, in any order of the parts.
+#[test]
+fn shards_merged_equal_a_whole_run() {
+    let whole = run_golden(2, None);
+    for n in [2, 3, 9, 10] {
+        let mut parts: Vec<Partial> = (0..n)
+            .map(|i| run_golden(1, Some(Shard { index: i, count: n })))
+            .collect();
+        parts.reverse();
+        let merged = paper::merge(parts).unwrap();
+        assert_eq!(merged, whole, "{n} shards");
+    }
+}
+
+#[test]
+fn merge_rejects_incomplete_or_mixed_parts() {
+    let a = run_golden(1, Some(Shard { index: 0, count: 2 }));
+    let b = run_golden(1, Some(Shard { index: 1, count: 2 }));
+    assert!(paper::merge(vec![a.clone()]).is_err());
+    assert!(paper::merge(vec![a.clone(), a.clone()]).is_err());
+    let mut other = b.clone();
+    other.seed = Some(99);
+    assert!(paper::merge(vec![a.clone(), other]).is_err());
+    let c = run_golden(1, Some(Shard { index: 1, count: 3 }));
+    assert!(paper::merge(vec![a, c]).is_err());
+    assert!(paper::rows(&b).is_err(), "a lone shard is not a table");
+}
+
+/// Every shipped scenario file parses, and the tables have the paper's rows in order.
+#[test]
+fn shipped_scenarios_parse_with_paper_rows() {
+    let t1 = paper::scenarios(Experiment::Table1, Some(2), None).unwrap();
+    let names: Vec<&str> = t1.iter().map(|s| s.file.name.as_str()).collect();
+    assert_eq!(
+        &names[..4],
+        [
+            "Reference",
+            "Reduced twist rate",
+            "No maneuver",
+            "Bounded workspace"
+        ]
+    );
+    let t2 = paper::scenarios(Experiment::Table2, Some(2), None).unwrap();
+    assert_eq!(t2.len(), 9);
+    assert_eq!(t2[5].true_radius, 0.8);
+    assert!(t2[4].perturbations.deflection.is_some());
+    let dir = concat!(env!("CARGO_MANIFEST_DIR"), "/../../scenarios");
+    for entry in std::fs::read_dir(dir).unwrap() {
+        let path = entry.unwrap().path();
+        let text = std::fs::read_to_string(&path).unwrap();
+        Scenario::parse(&text, &path.display().to_string(), None).unwrap_or_else(|e| panic!("{e}"));
+    }
+}
+
+/// Figures are written as PNG files.
+#[test]
+fn figures_are_written() {
+    let dir = std::env::temp_dir().join(format!("needlesteer-fig-{}", std::process::id()));
+    for exp in [Experiment::Fig4, Experiment::Fig5] {
+        let done = paper::finish(exp, None, &dir).unwrap();
+        let bytes = std::fs::read(dir.join(&done.figures[0])).unwrap();
+        assert_eq!(&bytes[1..4], b"PNG");
+    }
+    let p = paper::run_experiment(Experiment::Fig7, Some(3), None, None, &|| {}).unwrap();
+    let done = paper::finish(Experiment::Fig7, Some(&p), &dir).unwrap();
+    assert_eq!(done.figures.len(), 3);
+    assert_eq!(done.rows.len(), 3);
+    assert!(dir.join("fig7-x0.csv").exists());
+}
