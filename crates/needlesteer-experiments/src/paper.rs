@@ -297,6 +297,8 @@ pub struct Row {
     pub collided: usize,
     /// The scenario file.
     pub source: String,
+    /// The scenario's note, if any.
+    pub note: Option<String>,
 }
 
 /// Rows of a complete [`Partial`].
@@ -326,6 +328,7 @@ pub fn rows(p: &Partial) -> Result<Vec<Row>, ExperimentError> {
                 blocked: sum.blocked,
                 collided: sum.collided,
                 source: source.clone(),
+                note: s.file.note.clone(),
             })
         })
         .collect()

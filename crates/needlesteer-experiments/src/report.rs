@@ -128,11 +128,13 @@ pub fn report_markdown(r: &ReportInput) -> String {
             s.push_str("\nRows above the paper's mean + 50 %:\n\n");
             for m in misses {
                 s.push_str(&format!(
-                    "- {} ({}): {:.2} % r against a bar of {:.2} % r.\n",
+                    "- {} ({}): {:.2} % r against a bar of {:.2} % r, {:.2} % r over. {}\n",
                     m.name,
                     m.parameters,
                     m.mean_pct_r,
-                    1.5 * m.paper_mean_pct_r.unwrap_or(0.0)
+                    1.5 * m.paper_mean_pct_r.unwrap_or(0.0),
+                    m.mean_pct_r - 1.5 * m.paper_mean_pct_r.unwrap_or(0.0),
+                    m.note.as_deref().unwrap_or("")
                 ));
             }
         }
@@ -162,6 +164,7 @@ mod tests {
             blocked: 0,
             collided: 0,
             source: "s".into(),
+            note: None,
         }
     }
 

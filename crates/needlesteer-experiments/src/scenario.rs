@@ -70,6 +70,9 @@ pub struct ScenarioFile {
     /// The paper's result for this row, if any.
     #[serde(default)]
     pub paper: Option<PaperValue>,
+    /// A note for reports (e.g. why a row differs from the paper).
+    #[serde(default)]
+    pub note: Option<String>,
     /// The needle.
     #[serde(default)]
     pub needle: NeedleSection,
