@@ -552,45 +552,33 @@ impl Controller {
             StepPolicy::ClampToClosest => self.config.refresh.min(best.insertion),
             StepPolicy::FullRefresh => self.config.refresh,
         };
-        let (eps, margin) = (self.config.epsilon, self.config.margin);
-        let twist_rate = match selected {
-            Selected::Maneuver { phase } => {
-                let m = self.maneuver.as_ref().expect("maneuver selected");
-                let (twist, left) = m.segment_at(phase);
-                insertion = insertion.min(left);
-                if !ws.is_unbounded() {
-                    let h = Helix::new(self.config.radius, twist)?;
-                    insertion = ws.truncate(
-                        &tip,
-                        &h,
-                        0.0,
-                        insertion,
-                        eps,
-                        margin,
-                        &mut report.stats.boxes,
-                    );
-                }
-                self.phase = Some(m.wrap(phase + insertion));
-                twist
-            }
-            Selected::Helix { twist, .. } => {
-                if !ws.is_unbounded() {
-                    // Never command past the truncated length (Section V-D).
-                    let h = Helix::new(self.config.radius, twist)?;
-                    insertion = ws.truncate(
-                        &tip,
-                        &h,
-                        0.0,
-                        insertion,
-                        eps,
-                        margin,
-                        &mut report.stats.boxes,
-                    );
-                }
-                self.phase = None;
-                twist
-            }
+        // The twist in force and how far it holds (a maneuver switches twist).
+        let (twist_rate, holds) = match selected {
+            Selected::Maneuver { phase } => self
+                .maneuver
+                .as_ref()
+                .expect("maneuver selected")
+                .segment_at(phase),
+            Selected::Helix { twist, .. } => (twist, f64::INFINITY),
             Selected::None => unreachable!("handled above"),
+        };
+        insertion = insertion.min(holds);
+        if !ws.is_unbounded() {
+            // Never command past the truncated length (Section V-D).
+            let h = Helix::new(self.config.radius, twist_rate)?;
+            insertion = ws.truncate(
+                &tip,
+                &h,
+                0.0,
+                insertion,
+                self.config.epsilon,
+                self.config.margin,
+                &mut report.stats.boxes,
+            );
+        }
+        self.phase = match (selected, &self.maneuver) {
+            (Selected::Maneuver { phase }, Some(m)) => Some(m.wrap(phase + insertion)),
+            _ => None,
         };
         if insertion <= 0.0 {
             return Ok(self.finish(Termination::Blocked, report, start));
