@@ -1,0 +1,31 @@
+//! Steps per second of the paper's 729-node tissue (and the 4913-node refinement).
+//! Run: `cargo run --release -p needlesteer-fem --example step_rate`.
+use nalgebra::Vector3;
+use needlesteer_fem::{Material, Tissue};
+
+fn main() {
+    for cells in [8, 16] {
+        let mut t = Tissue::paper_cube(cells, Material::default()).unwrap();
+        // A lateral push on the top face, then free vibration.
+        let mut f = vec![Vector3::zeros(); t.x.len()];
+        for (i, p) in t.mesh.nodes.iter().enumerate() {
+            if (p.y - 0.1).abs() < 1e-12 {
+                f[i].x = 0.05;
+            }
+        }
+        let steps = if cells == 8 { 400 } else { 40 };
+        let t0 = std::time::Instant::now();
+        for _ in 0..steps {
+            t.step(1e-3, &f).unwrap();
+        }
+        let dt = t0.elapsed().as_secs_f64();
+        println!(
+            "{} nodes, {} tets, {} free DOFs: {:.0} steps/s (h = 1 ms), min volume ratio {:.3}",
+            t.x.len(),
+            t.mesh.tets.len(),
+            t.free_dofs(),
+            steps as f64 / dt,
+            t.min_volume_ratio()
+        );
+    }
+}

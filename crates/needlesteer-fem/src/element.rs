@@ -1,0 +1,205 @@
+//! The corotational linear tetrahedron (SI units).
+//!
+//! With rest shape matrix `Dm = [X1 − X0, X2 − X0, X3 − X0]`, the deformation gradient
+//! is `F = Ds Dm⁻¹`. The shape-function gradients are the rows of `Dm⁻¹` for nodes 1–3
+//! and minus their sum for node 0. The linear stiffness blocks are
+//! `K_ab = V (λ ∇N_a ∇N_bᵀ + μ ∇N_b ∇N_aᵀ + μ (∇N_a·∇N_b) I)`.
+//!
+//! Corotation: `R` is the rotation of the polar decomposition of `F`, from the SVD
+//! `F = U Σ Vᵀ` with the sign of the smallest singular direction flipped when
+//! `det(U Vᵀ) < 0`, so it stays a proper rotation for nearly inverted or inverted
+//! elements. The elastic force is `f_a = −R Σ_b K_ab (Rᵀ x_b − X_b)` and the (warped)
+//! stiffness `R K_ab Rᵀ`. Rigid motions give exactly zero force.
+
+use crate::{FemError, Material};
+use nalgebra::{Matrix3, Point3, Vector3};
+
+/// One tetrahedron's precomputed rest data.
+#[derive(Debug, Clone, PartialEq)]
+pub struct Tet {
+    /// Node indices.
+    pub nodes: [usize; 4],
+    /// Rest positions, m.
+    pub rest: [Point3<f64>; 4],
+    /// `Dm⁻¹`.
+    pub dm_inv: Matrix3<f64>,
+    /// Rest volume `V`, m³.
+    pub volume: f64,
+    /// Linear stiffness blocks `K_ab`, N/m.
+    pub k: [[Matrix3<f64>; 4]; 4],
+}
+
+impl Tet {
+    /// Precomputes the element `index` with nodes `nodes` at rest positions `rest`.
+    pub fn new(
+        index: usize,
+        nodes: [usize; 4],
+        rest: [Point3<f64>; 4],
+        material: &Material,
+    ) -> Result<Self, FemError> {
+        let dm = Matrix3::from_columns(&[rest[1] - rest[0], rest[2] - rest[0], rest[3] - rest[0]]);
+        let volume = dm.determinant() / 6.0;
+        if volume.is_nan() || volume <= 0.0 {
+            return Err(FemError::DegenerateElement { index, volume });
+        }
+        let dm_inv = dm
+            .try_inverse()
+            .ok_or(FemError::DegenerateElement { index, volume })?;
+        let mut grads = [Vector3::zeros(); 4];
+        for (a, g) in grads.iter_mut().enumerate().skip(1) {
+            *g = dm_inv.row(a - 1).transpose();
+        }
+        grads[0] = -(grads[1] + grads[2] + grads[3]);
+        let (lambda, mu) = material.lame();
+        let mut k = [[Matrix3::zeros(); 4]; 4];
+        for a in 0..4 {
+            for b in 0..4 {
+                let (ga, gb) = (grads[a], grads[b]);
+                k[a][b] = (ga * gb.transpose() * lambda
+                    + gb * ga.transpose() * mu
+                    + Matrix3::identity() * (mu * ga.dot(&gb)))
+                    * volume;
+            }
+        }
+        Ok(Self {
+            nodes,
+            rest,
+            dm_inv,
+            volume,
+            k,
+        })
+    }
+
+    /// Deformation gradient `F` at current node positions `x`.
+    pub fn deformation_gradient(&self, x: &[Point3<f64>; 4]) -> Matrix3<f64> {
+        let ds = Matrix3::from_columns(&[x[1] - x[0], x[2] - x[0], x[3] - x[0]]);
+        ds * self.dm_inv
+    }
+
+    /// The rotation of the polar decomposition of `F`, robust to inversion.
+    pub fn rotation(f: &Matrix3<f64>) -> Matrix3<f64> {
+        let svd = f.svd(true, true);
+        let (Some(mut u), Some(v_t)) = (svd.u, svd.v_t) else {
+            return Matrix3::identity();
+        };
+        let mut r = u * v_t;
+        if r.determinant() < 0.0 {
+            let (i, _) =
+                svd.singular_values
+                    .iter()
+                    .enumerate()
+                    .fold(
+                        (0, f64::INFINITY),
+                        |m, (i, s)| if *s < m.1 { (i, *s) } else { m },
+                    );
+            let mut col = u.column_mut(i);
+            col *= -1.0;
+            r = u * v_t;
+        }
+        r
+    }
+
+    /// Elastic forces on the four nodes, the rotation used, and the elastic energy, at
+    /// current positions `x`.
+    pub fn forces(&self, x: &[Point3<f64>; 4]) -> ([Vector3<f64>; 4], Matrix3<f64>, f64) {
+        let r = Self::rotation(&self.deformation_gradient(x));
+        let rt = r.transpose();
+        // Displacement in the unrotated frame: Rᵀ x − X (about node 0, which is
+        // equivalent since K annihilates translations).
+        let mut u = [Vector3::zeros(); 4];
+        for a in 0..4 {
+            u[a] = rt * (x[a] - x[0]) - (self.rest[a] - self.rest[0]);
+        }
+        let mut f = [Vector3::zeros(); 4];
+        let mut energy = 0.0;
+        for a in 0..4 {
+            let s: Vector3<f64> = self.k[a].iter().zip(&u).map(|(k, ub)| k * ub).sum();
+            energy += 0.5 * u[a].dot(&s);
+            f[a] = -(r * s);
+        }
+        (f, r, energy)
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use nalgebra::{Rotation3, Unit};
+
+    fn tet() -> Tet {
+        let rest = [
+            Point3::new(0.0, 0.0, 0.0),
+            Point3::new(0.01, 0.0, 0.0),
+            Point3::new(0.002, 0.012, 0.0),
+            Point3::new(0.003, 0.001, 0.011),
+        ];
+        Tet::new(0, [0, 1, 2, 3], rest, &Material::default()).unwrap()
+    }
+
+    /// Issue 5: a rigid rotation or translation of a tet gives zero elastic force.
+    #[test]
+    fn rigid_motions_give_zero_force() {
+        let t = tet();
+        for (axis, angle, shift) in [
+            (
+                Vector3::new(0.0, 0.0, 1.0),
+                0.0,
+                Vector3::new(0.3, -0.2, 0.1),
+            ),
+            (Vector3::new(1.0, 2.0, -0.5), 1.1, Vector3::zeros()),
+            (
+                Vector3::new(-0.3, 0.2, 1.0),
+                3.0,
+                Vector3::new(-1.0, 2.0, 0.5),
+            ),
+        ] {
+            let q = Rotation3::from_axis_angle(&Unit::new_normalize(axis), angle);
+            let x = t.rest.map(|p| q * p + shift);
+            let (f, r, e) = t.forces(&x);
+            let scale = t.k[0][0].norm() * 0.01;
+            for fa in f {
+                assert!(fa.norm() < 1e-9 * scale, "{fa}");
+            }
+            assert!((r - q.matrix()).norm() < 1e-9);
+            assert!(e.abs() < 1e-12);
+        }
+    }
+
+    /// The stiffness blocks form a symmetric matrix whose null space contains the
+    /// translations; forces balance (sum to zero) for any deformation.
+    #[test]
+    fn stiffness_is_symmetric_and_forces_balance() {
+        let t = tet();
+        for a in 0..4 {
+            let mut row = Matrix3::zeros();
+            for b in 0..4 {
+                assert!((t.k[a][b] - t.k[b][a].transpose()).norm() < 1e-9 * t.k[0][0].norm());
+                row += t.k[a][b];
+            }
+            assert!(row.norm() < 1e-9 * t.k[0][0].norm());
+        }
+        let x = [
+            t.rest[0] + Vector3::new(0.001, 0.0, 0.0),
+            t.rest[1],
+            t.rest[2] + Vector3::new(0.0, -0.002, 0.001),
+            t.rest[3],
+        ];
+        let (f, _, e) = t.forces(&x);
+        assert!((f[0] + f[1] + f[2] + f[3]).norm() < 1e-9);
+        assert!(e > 0.0);
+    }
+
+    /// An inverted element still gets a proper rotation (det = +1) and finite forces.
+    #[test]
+    fn inverted_element_is_handled() {
+        let t = tet();
+        let mut x = t.rest;
+        x[3].z = -0.011; // reflect the apex through the base
+        let f = t.deformation_gradient(&x);
+        assert!(f.determinant() < 0.0);
+        let r = Tet::rotation(&f);
+        assert!((r.determinant() - 1.0).abs() < 1e-9);
+        let (forces, _, _) = t.forces(&x);
+        assert!(forces.iter().all(|v| v.iter().all(|c| c.is_finite())));
+    }
+}

@@ -1,0 +1,27 @@
+//! # needlesteer-fem
+//!
+//! Soft tissue for the deformable-tissue simulator of Section VII: a tetrahedral mesh
+//! with corotational linear elasticity, lumped mass, Rayleigh damping and linearized
+//! backward-Euler time integration, solved with faer's sparse Cholesky (symbolic analysis
+//! once, numeric factorization per step).
+//!
+//! **Units: SI** (metres, kilograms, seconds, pascals, newtons), unlike the rest of
+//! needlesteer. The default scene is the paper's: a 10 cm cube `[0, 0.1]³ m`, `y` up,
+//! bottom face `y = 0` fixed, 8 × 8 × 8 hexes of 1.25 cm each split into 6 tetrahedra
+//! (729 nodes, 3072 tets), prostate-like material (`E = 60 kPa`).
+//!
+//! Status (issue 5): the tissue is here and tested against independent truth; the
+//! flexible needle, the coupling and the closed-loop experiments are not yet.
+#![warn(missing_docs)]
+
+pub mod element;
+pub mod error;
+pub mod material;
+pub mod mesh;
+pub mod tissue;
+
+pub use element::Tet;
+pub use error::FemError;
+pub use material::Material;
+pub use mesh::Mesh;
+pub use tissue::Tissue;

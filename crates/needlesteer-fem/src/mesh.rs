@@ -1,0 +1,125 @@
+//! Structured tetrahedral meshes of a box (SI units).
+
+use crate::FemError;
+use nalgebra::Point3;
+
+/// A tetrahedral mesh: rest node positions and tetrahedra (node indices, positively
+/// oriented).
+#[derive(Debug, Clone, PartialEq)]
+pub struct Mesh {
+    /// Rest positions, m.
+    pub nodes: Vec<Point3<f64>>,
+    /// Tetrahedra, each four node indices with positive signed volume.
+    pub tets: Vec<[usize; 4]>,
+    /// Cells per side (for structured meshes).
+    pub cells: usize,
+    /// Edge length of the cube, m.
+    pub size: f64,
+}
+
+impl Mesh {
+    /// The cube `[0, size]³` with `cells` hexahedra per side, each split into 6
+    /// tetrahedra around its main diagonal (the Freudenthal split, conforming between
+    /// neighbours): `(cells + 1)³` nodes and `6 cells³` tets. `Mesh::cube(0.1, 8)` is the
+    /// paper's 729-node, 3072-tet mesh.
+    pub fn cube(size: f64, cells: usize) -> Result<Self, FemError> {
+        if !(size.is_finite() && size > 0.0) {
+            return Err(FemError::InvalidParameter {
+                name: "size",
+                value: size,
+                expected: "a length > 0 m",
+            });
+        }
+        if cells == 0 {
+            return Err(FemError::InvalidParameter {
+                name: "cells",
+                value: 0.0,
+                expected: "at least 1 cell per side",
+            });
+        }
+        let n = cells + 1;
+        let h = size / cells as f64;
+        let id = |i: usize, j: usize, k: usize| (i * n + j) * n + k;
+        let mut nodes = Vec::with_capacity(n * n * n);
+        for i in 0..n {
+            for j in 0..n {
+                for k in 0..n {
+                    nodes.push(Point3::new(i as f64 * h, j as f64 * h, k as f64 * h));
+                }
+            }
+        }
+        const PERMS: [[usize; 3]; 6] = [
+            [0, 1, 2],
+            [0, 2, 1],
+            [1, 0, 2],
+            [1, 2, 0],
+            [2, 0, 1],
+            [2, 1, 0],
+        ];
+        let mut tets = Vec::with_capacity(6 * cells * cells * cells);
+        for i in 0..cells {
+            for j in 0..cells {
+                for k in 0..cells {
+                    for p in PERMS {
+                        let mut c = [i, j, k];
+                        let mut t = [id(c[0], c[1], c[2]); 4];
+                        for (s, axis) in p.iter().enumerate() {
+                            c[*axis] += 1;
+                            t[s + 1] = id(c[0], c[1], c[2]);
+                        }
+                        if signed_volume(&nodes, &t) < 0.0 {
+                            t.swap(2, 3);
+                        }
+                        tets.push(t);
+                    }
+                }
+            }
+        }
+        Ok(Self {
+            nodes,
+            tets,
+            cells,
+            size,
+        })
+    }
+}
+
+/// Signed volume of tetrahedron `t`.
+pub fn signed_volume(nodes: &[Point3<f64>], t: &[usize; 4]) -> f64 {
+    let (a, b, c, d) = (nodes[t[0]], nodes[t[1]], nodes[t[2]], nodes[t[3]]);
+    (b - a).cross(&(c - a)).dot(&(d - a)) / 6.0
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn paper_mesh_counts_and_volume() {
+        let m = Mesh::cube(0.1, 8).unwrap();
+        assert_eq!(m.nodes.len(), 729);
+        assert_eq!(m.tets.len(), 3072);
+        let v: f64 = m.tets.iter().map(|t| signed_volume(&m.nodes, t)).sum();
+        assert!((v - 1e-3).abs() < 1e-15);
+        assert!(m.tets.iter().all(|t| signed_volume(&m.nodes, t) > 0.0));
+        assert_eq!(Mesh::cube(0.1, 16).unwrap().nodes.len(), 4913);
+    }
+
+    /// Conformity: every interior triangular face is shared by exactly two tets.
+    #[test]
+    fn mesh_is_conforming() {
+        let m = Mesh::cube(1.0, 3).unwrap();
+        let mut faces = std::collections::HashMap::new();
+        for t in &m.tets {
+            for skip in 0..4 {
+                let mut f: Vec<usize> = (0..4).filter(|i| *i != skip).map(|i| t[i]).collect();
+                f.sort();
+                *faces.entry(f).or_insert(0) += 1;
+            }
+        }
+        let boundary = faces.values().filter(|c| **c == 1).count();
+        assert!(faces.values().all(|c| *c == 1 || *c == 2));
+        // 6 faces × 3² squares × 2 triangles.
+        assert_eq!(boundary, 6 * 9 * 2);
+    }
+}
