@@ -276,10 +276,40 @@ fn toml_error(source: &str, text: &str, e: toml::de::Error) -> ExperimentError {
     }
 }
 
-fn invalid(source: &str, key: &str, message: String) -> ExperimentError {
+/// The line (1-based) where dotted `key` is written in `text`: the line of its first
+/// component under the section header (or at the top level), falling back to the
+/// section header itself. `None` if the key is not written (a default was used).
+pub fn key_line(text: &str, key: &str) -> Option<usize> {
+    let key = key.split('[').next().unwrap_or(key);
+    let parts: Vec<&str> = key.split('.').collect();
+    let mut section = "";
+    let mut header_line = None;
+    for (i, raw) in text.lines().enumerate() {
+        let line = raw.trim();
+        if let Some(h) = line.strip_prefix('[').and_then(|l| l.strip_suffix(']')) {
+            section = h.trim_matches(|c| c == '[' || c == ']').trim();
+            if section == parts[0] && header_line.is_none() {
+                header_line = Some(i + 1);
+            }
+            continue;
+        }
+        let name = line.split('=').next().unwrap_or("").trim();
+        let (want_section, want_key) = if parts.len() == 1 {
+            ("", parts[0])
+        } else {
+            (parts[0], parts[1])
+        };
+        if section == want_section && name == want_key {
+            return Some(i + 1);
+        }
+    }
+    header_line
+}
+
+fn invalid(source: &str, text: &str, key: &str, message: String) -> ExperimentError {
     ExperimentError::Scenario {
         origin: source.to_string(),
-        line: None,
+        line: key_line(text, key),
         message: format!("{key}: {message}"),
     }
 }
@@ -293,16 +323,17 @@ impl Scenario {
         grid_override: Option<usize>,
     ) -> Result<Self, ExperimentError> {
         let file: ScenarioFile = toml::from_str(text).map_err(|e| toml_error(source, text, e))?;
-        Self::from_file(file, source, grid_override)
+        Self::validate(file, source, text, grid_override)
     }
 
-    /// Validates a parsed file.
-    pub fn from_file(
+    /// Validates a parsed file; `text` is its source, for line numbers in errors.
+    fn validate(
         file: ScenarioFile,
         source: &str,
+        text: &str,
         grid_override: Option<usize>,
     ) -> Result<Self, ExperimentError> {
-        let bad = |key: &str, m: String| invalid(source, key, m);
+        let bad = |key: &str, m: String| invalid(source, text, key, m);
         let r = file.needle.radius;
         if !(r.is_finite() && r > 0.0) {
             return Err(bad(
@@ -580,11 +611,13 @@ mod tests {
             ("name=\"t\"\n[workspace]\nobstacles = [{ sphere = [0.0, 0.0, 2.0, -1.0] }]\n[targets]\npoints=[[0.0,0.0,1.0]]\n", "workspace.obstacles[0]"),
             ("name=\"t\"\n[targets]\ngrid = { x = 0.0, y = 1.0, z = [0.0, 1.0], n = [2, 2] }\n", "targets.grid"),
             ("name=\"t\"\n[targets]\n", "targets"),
+            ("name=\"t\"\n[needle]\nradius = 1.0\ntrue_radius = -2.0\n[targets]\npoints=[[0.0,0.0,1.0]]\n", "line 4"),
             ("name=\"t\"\n[perturbations]\ntarget_noise = -0.1\n[targets]\npoints=[[0.0,0.0,1.0]]\n", "perturbations.target_noise"),
             ("name=\"t\"\n[controller]\nhelices = \"many\"\n[targets]\npoints=[[0.0,0.0,1.0]]\n", "line 3"),
         ] {
             let e = Scenario::parse(text, "s.toml", None).unwrap_err().to_string();
             assert!(e.contains(needle), "{needle}: {e}");
+            assert!(e.contains(" line "), "no line number: {e}");
             assert_eq!(e.lines().count(), 1, "{e}");
         }
     }

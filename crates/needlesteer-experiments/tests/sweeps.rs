@@ -49,6 +49,23 @@ fn golden_3x3_sweep() {
     // The same seed gives bit-identical results on every run.
     let again = run_golden(1, None);
     assert_eq!(p.records, again.records);
+    // And the results stay those recorded in tests/golden/golden_3x3.csv. Regenerate
+    // that file (NEEDLESTEER_BLESS=1) only for an intended change of behaviour.
+    let path = concat!(env!("CARGO_MANIFEST_DIR"), "/tests/golden/golden_3x3.csv");
+    if std::env::var_os("NEEDLESTEER_BLESS").is_some() {
+        paper::write_records_csv(std::path::Path::new(path), &p.records[0]).unwrap();
+    }
+    let mut rdr = csv::Reader::from_path(path).expect("golden file");
+    let golden: Vec<needlesteer_experiments::TrialRecord> =
+        rdr.deserialize().map(|r| r.unwrap()).collect();
+    assert_eq!(golden.len(), 9);
+    for (g, r) in golden.iter().zip(&p.records[0]) {
+        assert_eq!(g.index, r.index);
+        assert_eq!(g.iterations, r.iterations, "trial {}", r.index);
+        assert_eq!(g.termination, r.termination);
+        assert!((g.final_error - r.final_error).abs() <= 1e-12 * (1.0 + g.final_error));
+        assert!((g.inserted_length - r.inserted_length).abs() <= 1e-9);
+    }
 }
 
 /// Results are identical for any thread count.
