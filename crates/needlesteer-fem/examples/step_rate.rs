@@ -27,5 +27,21 @@ fn main() {
             steps as f64 / dt,
             t.min_volume_ratio()
         );
+        let n = 20;
+        let t0 = std::time::Instant::now();
+        for _ in 0..n {
+            std::hint::black_box(t.energy());
+        }
+        let asm = t0.elapsed().as_secs_f64() / n as f64;
+        let t0 = std::time::Instant::now();
+        for _ in 0..n {
+            std::hint::black_box(t.system_matrix(1.0, 1e-6).unwrap());
+        }
+        let mat = t0.elapsed().as_secs_f64() / n as f64;
+        println!(
+            "  per step: element forces {:.2} ms, system matrix (incl. forces) {:.2} ms",
+            asm * 1e3,
+            mat * 1e3
+        );
     }
 }

@@ -99,10 +99,31 @@ impl Tet {
         r
     }
 
+    /// The polar rotation of `F` by Müller et al.'s iteration warm-started at `guess`
+    /// (a few iterations once the previous step's rotation is known), falling back to
+    /// the SVD of [`Tet::rotation`] for nearly inverted or inverted elements
+    /// (`det F < 0.2`).
+    pub fn rotation_from(f: &Matrix3<f64>, guess: &Matrix3<f64>) -> Matrix3<f64> {
+        if f.determinant() < 0.2 {
+            return Self::rotation(f);
+        }
+        let g = nalgebra::Rotation3::from_matrix_unchecked(*guess);
+        nalgebra::Rotation3::from_matrix_eps(f, 1e-10, 16, g).into_inner()
+    }
+
     /// Elastic forces on the four nodes, the rotation used, and the elastic energy, at
     /// current positions `x`.
     pub fn forces(&self, x: &[Point3<f64>; 4]) -> ([Vector3<f64>; 4], Matrix3<f64>, f64) {
         let r = Self::rotation(&self.deformation_gradient(x));
+        self.forces_with_rotation(x, r)
+    }
+
+    /// Like [`Tet::forces`], with the corotation `r` given.
+    pub fn forces_with_rotation(
+        &self,
+        x: &[Point3<f64>; 4],
+        r: Matrix3<f64>,
+    ) -> ([Vector3<f64>; 4], Matrix3<f64>, f64) {
         let rt = r.transpose();
         // Displacement in the unrotated frame: Rᵀ x − X (about node 0, which is
         // equivalent since K annihilates translations).
@@ -187,6 +208,21 @@ mod tests {
         let (f, _, e) = t.forces(&x);
         assert!((f[0] + f[1] + f[2] + f[3]).norm() < 1e-9);
         assert!(e > 0.0);
+    }
+
+    /// The warm-started iteration agrees with the SVD polar rotation.
+    #[test]
+    fn iterative_rotation_matches_svd() {
+        let t = tet();
+        let q = Rotation3::from_axis_angle(&Unit::new_normalize(Vector3::new(0.2, 1.0, -0.4)), 0.7);
+        let x = t
+            .rest
+            .map(|p| q * Point3::new(p.x * 1.1, p.y * 0.95, p.z + 0.1 * p.x));
+        let f = t.deformation_gradient(&x);
+        let svd = Tet::rotation(&f);
+        for guess in [Matrix3::identity(), *q.matrix()] {
+            assert!((Tet::rotation_from(&f, &guess) - svd).norm() < 1e-9);
+        }
     }
 
     /// An inverted element still gets a proper rotation (det = +1) and finite forces.

@@ -34,6 +34,8 @@ pub struct Tissue {
     pattern: SymbolicSparseColMat<usize>,
     argsort: Argsort<usize>,
     symbolic: SymbolicLlt<usize>,
+    /// Each element's corotation at the last step: the warm start of the next.
+    rotations: Vec<Matrix3<f64>>,
 }
 
 /// Elastic forces, the per-element rotations and the elastic energy at `x`.
@@ -93,7 +95,9 @@ impl Tissue {
         let symbolic = SymbolicLlt::try_new(pattern.as_ref(), Side::Lower)
             .map_err(|e| FemError::Factorization(format!("{e:?}")))?;
         let x = mesh.nodes.clone();
+        let rotations = vec![Matrix3::identity(); tets.len()];
         Ok(Self {
+            rotations,
             v: vec![Vector3::zeros(); n],
             x,
             mesh,
@@ -129,9 +133,10 @@ impl Tissue {
         let mut forces = vec![Vector3::zeros(); self.x.len()];
         let mut rotations = Vec::with_capacity(self.tets.len());
         let mut energy = 0.0;
-        for t in &self.tets {
+        for (t, guess) in self.tets.iter().zip(&self.rotations) {
             let xs = t.nodes.map(|n| self.x[n]);
-            let (f, r, e) = t.forces(&xs);
+            let r = Tet::rotation_from(&t.deformation_gradient(&xs), guess);
+            let (f, r, e) = t.forces_with_rotation(&xs, r);
             for (a, n) in t.nodes.iter().enumerate() {
                 forces[*n] += f[a];
             }
@@ -234,6 +239,7 @@ impl Tissue {
             }
         }
         let dv = self.solve(&mat, &rhs)?;
+        self.rotations = asm.rotations;
         for (g, d) in self.dof.iter().enumerate() {
             let (n, i) = (g / 3, g % 3);
             match d {
