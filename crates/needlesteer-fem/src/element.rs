@@ -108,7 +108,7 @@ impl Tet {
             return Self::rotation(f);
         }
         let g = nalgebra::Rotation3::from_matrix_unchecked(*guess);
-        nalgebra::Rotation3::from_matrix_eps(f, 1e-10, 16, g).into_inner()
+        nalgebra::Rotation3::from_matrix_eps(f, 1e-12, 24, g).into_inner()
     }
 
     /// Elastic forces on the four nodes, the rotation used, and the elastic energy, at
