@@ -11,7 +11,7 @@ use crate::element::Tet;
 use crate::{FemError, Material, Mesh};
 use faer::linalg::solvers::Solve;
 use faer::sparse::linalg::solvers::{Llt, SymbolicLlt};
-use faer::sparse::{Argsort, Pair, SparseColMat, SymbolicSparseColMat};
+use faer::sparse::{Pair, SparseColMat, SparseColMatRef, SymbolicSparseColMat};
 use faer::{Mat, Side};
 use nalgebra::{Matrix3, Point3, Vector3};
 
@@ -32,7 +32,8 @@ pub struct Tissue {
     dof: Vec<Option<usize>>,
     free: usize,
     pattern: SymbolicSparseColMat<usize>,
-    argsort: Argsort<usize>,
+    /// For each entry in assembly order, its position in the CSC values of `pattern`.
+    slots: Vec<usize>,
     symbolic: SymbolicLlt<usize>,
     /// Each element's corotation at the last step: the warm start of the next.
     rotations: Vec<Matrix3<f64>>,
@@ -90,8 +91,17 @@ impl Tissue {
         for d in 0..free {
             pairs.push(Pair::new(d, d));
         }
-        let (pattern, argsort) = SymbolicSparseColMat::try_new_from_indices(free, free, &pairs)
+        let (pattern, _) = SymbolicSparseColMat::try_new_from_indices(free, free, &pairs)
             .map_err(|e| FemError::Factorization(format!("{e:?}")))?;
+        // Row indices are sorted within each column: find each entry's slot once.
+        let slots = pairs
+            .iter()
+            .map(|p| {
+                let range = pattern.col_range(p.col);
+                let rows = &pattern.row_idx()[range.clone()];
+                range.start + rows.binary_search(&p.row).unwrap_or(0)
+            })
+            .collect();
         let symbolic = SymbolicLlt::try_new(pattern.as_ref(), Side::Lower)
             .map_err(|e| FemError::Factorization(format!("{e:?}")))?;
         let x = mesh.nodes.clone();
@@ -107,7 +117,7 @@ impl Tissue {
             dof,
             free,
             pattern,
-            argsort,
+            slots,
             symbolic,
         })
     }
@@ -150,9 +160,11 @@ impl Tissue {
         }
     }
 
-    /// Values of `a_m M + a_k K` (K corotated by `rotations`) in pattern order.
+    /// The CSC values of `a_m M + a_k K` (K corotated by `rotations`) on `pattern`,
+    /// summed through the precomputed slots in the order of [`visit_entries`].
     fn matrix_values(&self, rotations: &[Matrix3<f64>], a_m: f64, a_k: f64) -> Vec<f64> {
-        let mut vals = Vec::new();
+        let mut vals = vec![0.0; self.pattern.row_idx().len()];
+        let mut slot = self.slots.iter();
         for (t, r) in self.tets.iter().zip(rotations) {
             let rt = r.transpose();
             for a in 0..4 {
@@ -163,7 +175,8 @@ impl Tissue {
                             let (gr, gc) = (3 * t.nodes[a] + i, 3 * t.nodes[b] + j);
                             if let (Some(rr), Some(cc)) = (self.dof[gr], self.dof[gc]) {
                                 if rr >= cc {
-                                    vals.push(a_k * kab[(i, j)]);
+                                    let k = *slot.next().expect("one slot per entry");
+                                    vals[k] += a_k * kab[(i, j)];
                                 }
                             }
                         }
@@ -173,7 +186,8 @@ impl Tissue {
         }
         for (g, d) in self.dof.iter().enumerate() {
             if d.is_some() {
-                vals.push(a_m * self.mass[g / 3]);
+                let k = *slot.next().expect("one slot per diagonal entry");
+                vals[k] += a_m * self.mass[g / 3];
             }
         }
         vals
@@ -184,8 +198,7 @@ impl Tissue {
     pub fn system_matrix(&self, a_m: f64, a_k: f64) -> Result<SparseColMat<usize, f64>, FemError> {
         let asm = self.assemble();
         let vals = self.matrix_values(&asm.rotations, a_m, a_k);
-        SparseColMat::new_from_argsort(self.pattern.clone(), &self.argsort, &vals)
-            .map_err(|e| FemError::Factorization(format!("{e:?}")))
+        Ok(SparseColMat::new(self.pattern.clone(), vals))
     }
 
     /// `K v` over all nodes with the corotated stiffness.
@@ -202,8 +215,10 @@ impl Tissue {
         out
     }
 
-    fn solve(&self, mat: &SparseColMat<usize, f64>, rhs: &[f64]) -> Result<Vec<f64>, FemError> {
-        let llt = Llt::try_new_with_symbolic(self.symbolic.clone(), mat.as_ref(), Side::Lower)
+    /// Solves `A y = rhs` for the matrix with CSC values `vals` on `pattern`.
+    fn solve(&self, vals: &[f64], rhs: &[f64]) -> Result<Vec<f64>, FemError> {
+        let mat = SparseColMatRef::new(self.pattern.as_ref(), vals);
+        let llt = Llt::try_new_with_symbolic(self.symbolic.clone(), mat, Side::Lower)
             .map_err(|e| FemError::Factorization(format!("{e:?}")))?;
         let mut b = Mat::from_fn(self.free, 1, |i, _| rhs[i]);
         llt.solve_in_place(b.as_mut());
@@ -223,12 +238,7 @@ impl Tissue {
         let (alpha, beta) = (self.material.mass_damping, self.material.stiffness_damping);
         let asm = self.assemble();
         let kv = self.stiffness_times(&asm.rotations, &self.v);
-        let mat = SparseColMat::new_from_argsort(
-            self.pattern.clone(),
-            &self.argsort,
-            &self.matrix_values(&asm.rotations, 1.0 + h * alpha, h * beta + h * h),
-        )
-        .map_err(|e| FemError::Factorization(format!("{e:?}")))?;
+        let vals = self.matrix_values(&asm.rotations, 1.0 + h * alpha, h * beta + h * h);
         let mut rhs = vec![0.0; self.free];
         for (g, d) in self.dof.iter().enumerate() {
             if let Some(d) = d {
@@ -238,7 +248,7 @@ impl Tissue {
                     - (h * beta + h * h) * kv[n][i];
             }
         }
-        let dv = self.solve(&mat, &rhs)?;
+        let dv = self.solve(&vals, &rhs)?;
         self.rotations = asm.rotations;
         for (g, d) in self.dof.iter().enumerate() {
             let (n, i) = (g / 3, g % 3);
@@ -258,19 +268,14 @@ impl Tissue {
     pub fn solve_static(&mut self, f_ext: &[Vector3<f64>]) -> Result<(), FemError> {
         self.x = self.mesh.nodes.clone();
         let rest_rot = vec![Matrix3::identity(); self.tets.len()];
-        let mat = SparseColMat::new_from_argsort(
-            self.pattern.clone(),
-            &self.argsort,
-            &self.matrix_values(&rest_rot, 0.0, 1.0),
-        )
-        .map_err(|e| FemError::Factorization(format!("{e:?}")))?;
+        let vals = self.matrix_values(&rest_rot, 0.0, 1.0);
         let mut rhs = vec![0.0; self.free];
         for (g, d) in self.dof.iter().enumerate() {
             if let Some(d) = d {
                 rhs[*d] = f_ext.get(g / 3).map_or(0.0, |f| f[g % 3]);
             }
         }
-        let u = self.solve(&mat, &rhs)?;
+        let u = self.solve(&vals, &rhs)?;
         for (g, d) in self.dof.iter().enumerate() {
             if let Some(d) = d {
                 self.x[g / 3][g % 3] += u[*d];
