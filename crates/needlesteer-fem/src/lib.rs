@@ -19,6 +19,7 @@ pub mod error;
 pub mod material;
 pub mod mesh;
 pub mod tissue;
+pub mod vtk;
 
 pub use element::Tet;
 pub use error::FemError;
