@@ -10,14 +10,16 @@
 //! bottom face `y = 0` fixed, 8 × 8 × 8 hexes of 1.25 cm each split into 6 tetrahedra
 //! (729 nodes, 3072 tets), prostate-like material (`E = 60 kPa`).
 //!
-//! Status (issue 5): the tissue is here and tested against independent truth; the
-//! flexible needle, the coupling and the closed-loop experiments are not yet.
+//! Status (issue 5): the tissue and the needle rod are here and tested against
+//! independent truth (analytic elasticity, beam theory); the bevel tip, the coupling of
+//! needle and tissue and the closed-loop experiments are not yet.
 #![warn(missing_docs)]
 
 pub mod element;
 pub mod error;
 pub mod material;
 pub mod mesh;
+pub mod needle;
 pub mod tissue;
 pub mod vtk;
 
@@ -25,4 +27,5 @@ pub use element::Tet;
 pub use error::FemError;
 pub use material::Material;
 pub use mesh::Mesh;
+pub use needle::Rod;
 pub use tissue::Tissue;
