@@ -11,7 +11,7 @@
 //! frame carried along; a torsional model can be added here).
 
 use crate::FemError;
-use nalgebra::{DMatrix, DVector, Matrix3, Point3, Vector3};
+use nalgebra::{DMatrix, DVector, Point3, Vector3};
 
 /// Bending stiffness `EI` (N m²) of a solid round wire of Young's modulus `e` (Pa) and
 /// diameter `d` (m): `E π d⁴ / 64`.
@@ -30,10 +30,6 @@ pub struct Rod {
     pub bending_stiffness: f64,
     /// Axial stiffness `EA`, N.
     pub axial_stiffness: f64,
-}
-
-fn skew(v: &Vector3<f64>) -> Matrix3<f64> {
-    Matrix3::new(0.0, -v.z, v.y, v.z, 0.0, -v.x, -v.y, v.x, 0.0)
 }
 
 impl Rod {
@@ -113,8 +109,8 @@ impl Rod {
             // D = |a||b| + a·b: dκb/da = (−2 [b]× − κb (∂D/∂a)ᵀ) / D, likewise for b.
             let dd_da = a * (b.norm() / a.norm()) + b;
             let dd_db = b * (a.norm() / b.norm()) + a;
-            let dk_da = (skew(&b) * -2.0 - kb * dd_da.transpose()) / denom;
-            let dk_db = (skew(&a) * 2.0 - kb * dd_db.transpose()) / denom;
+            let dk_da = (b.cross_matrix() * -2.0 - kb * dd_da.transpose()) / denom;
+            let dk_db = (a.cross_matrix() * 2.0 - kb * dd_db.transpose()) / denom;
             let c = self.bending_stiffness / l;
             // dE/dκb = c κb; a = x_i − x_{i−1}, b = x_{i+1} − x_i.
             let ga = dk_da.transpose() * kb * c;

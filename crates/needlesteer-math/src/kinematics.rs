@@ -8,17 +8,12 @@
 //! Inserting a distance `d` at constant `φ` transforms the tip frame by
 //! `T(d) = exp(d V̂)`, applied on the right (body frame): `T_world(d) = T_world(0) · T(d)`.
 
-use nalgebra::{Isometry3, Matrix3, Matrix4, Translation3, UnitQuaternion, Vector3};
+use nalgebra::{Isometry3, Matrix4, Translation3, UnitQuaternion, Vector3};
 
 /// A rigid tip pose in SE(3). It maps tip-frame coordinates to world (or start-frame)
 /// coordinates; the columns of its rotation matrix are the tip `x`, `y` (bevel) and `z`
 /// (forward) axes.
 pub type Pose = Isometry3<f64>;
-
-/// The skew-symmetric matrix `[w]×` with `[w]× v = w × v`.
-pub fn skew(w: &Vector3<f64>) -> Matrix3<f64> {
-    Matrix3::new(0.0, -w.z, w.y, w.z, 0.0, -w.x, -w.y, w.x, 0.0)
-}
 
 /// The angular velocity `ω = [1/r, 0, φ]` of the tip per unit insertion (tip frame).
 pub fn angular_velocity(radius: f64, twist: f64) -> Vector3<f64> {

@@ -24,7 +24,7 @@ pub mod trial;
 
 pub use error::SimError;
 pub use perturbation::{
-    Deflection, DeflectionScaling, ParameterSource, Perturbations, PoseNoise, TargetNoise, TwistLag,
+    Deflection, DeflectionScaling, Perturbations, PoseNoise, TargetNoise, TwistLag,
 };
 pub use tissue::RigidTissue;
 pub use trial::{region_r_grid, run_trial, trial_rng, TraceRow, TrialConfig, TrialResult};

@@ -14,15 +14,6 @@ use needlesteer_math::Pose;
 use rand::Rng;
 use rand_distr::{Distribution, StandardNormal};
 
-/// Which source the parameters of a model come from.
-#[derive(Debug, Clone, Copy, PartialEq, Eq)]
-pub enum ParameterSource {
-    /// Table II of the paper (the default).
-    TableII,
-    /// The running text of Section VI-B.
-    Text,
-}
-
 /// Noise on the target position estimate, drawn afresh at each refresh
 /// (Section VI-B 1): isotropic Gaussian with standard deviation `sigma`.
 #[derive(Debug, Clone, Copy, PartialEq)]
