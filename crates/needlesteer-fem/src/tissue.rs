@@ -2,21 +2,62 @@
 //! linearized backward-Euler integration (SI units).
 //!
 //! Each step solves, over the free degrees of freedom,
-//! `(M + h D + h² K) Δv = h (f_el(x) + f_ext − D v − h K v)`, with `D = α M + β K`
-//! and `K` the corotated stiffness at the current positions, then sets `v += Δv`,
-//! `x += h v`. The sparsity pattern of the system never changes, so its symbolic
-//! Cholesky analysis is done once, in [`Tissue::new`], and reused by every step.
+//! `(M + h (D + C_e) + h² (K + K_e)) Δv = h (f_el(x) + f_e − D v − h (K + K_e) v)`,
+//! with `D = α M + β K`, `K` the corotated stiffness at the current positions, and
+//! `f_e`, `K_e = −∂f_e/∂x`, `C_e = −∂f_e/∂v` the [`External`] terms of whatever is
+//! coupled to the body (the needle), then sets `v += Δv`, `x += h v`.
+//!
+//! The sparsity pattern only grows when an external term couples two nodes that no
+//! element couples; the symbolic Cholesky analysis (AMD ordering, supernodal) is
+//! redone only then, and every step reuses it, the factor's storage and the scratch
+//! buffers.
 
 use crate::element::Tet;
 use crate::{FemError, Material, Mesh};
-use faer::linalg::solvers::Solve;
-use faer::sparse::linalg::solvers::{Llt, SymbolicLlt};
+use faer::dyn_stack::{MemBuffer, MemStack};
+use faer::sparse::linalg::cholesky::{
+    factorize_symbolic_cholesky, CholeskySymbolicParams, SymbolicCholesky, SymmetricOrdering,
+};
+use faer::sparse::linalg::SupernodalThreshold;
 use faer::sparse::{Pair, SparseColMat, SparseColMatRef, SymbolicSparseColMat};
-use faer::{Mat, Side};
+use faer::{Conj, MatMut, Par, Side};
 use nalgebra::{Matrix3, Point3, Vector3};
+use std::collections::{BTreeSet, HashMap};
+
+/// Forces and their derivatives from something coupled to the tissue, for one step.
+///
+/// Blocks are 3×3 and indexed by node pairs `(a, b)`; only pairs with `a ≥ b` are
+/// read (the lower triangle of a symmetric matrix: for `a > b` give the block
+/// `(a, b)` once, for `a = b` the whole diagonal block). Entries on fixed DOFs are
+/// ignored.
+#[derive(Debug, Clone, Default)]
+pub struct External {
+    /// Forces on nodes, N (a node may appear more than once; they add).
+    pub forces: Vec<(usize, Vector3<f64>)>,
+    /// Stiffness blocks `K_e = −∂f_e/∂x`, N/m.
+    pub stiffness: Vec<(usize, usize, Matrix3<f64>)>,
+    /// Damping blocks `C_e = −∂f_e/∂v`, N·s/m.
+    pub damping: Vec<(usize, usize, Matrix3<f64>)>,
+}
+
+/// The sparse system: pattern, slots, symbolic factorization and reusable storage.
+struct Solver {
+    pattern: SymbolicSparseColMat<usize>,
+    /// For each tissue entry in assembly order, its position in the CSC values.
+    slots: Vec<usize>,
+    /// Node pairs `(a ≥ b)` coupled only by external terms.
+    extra_pairs: BTreeSet<(usize, usize)>,
+    /// CSC slots of the lower-triangle entries of each extra pair (row-major 3×3, or
+    /// `usize::MAX` for entries on fixed DOFs or above the diagonal).
+    extra_slots: HashMap<(usize, usize), [usize; 9]>,
+    symbolic: SymbolicCholesky<usize>,
+    factor: Vec<f64>,
+    factor_scratch: MemBuffer,
+    solve_scratch: MemBuffer,
+}
 
 /// A deformable body.
-#[derive(Debug, Clone)]
+#[derive(Debug)]
 pub struct Tissue {
     /// The mesh (rest configuration).
     pub mesh: Mesh,
@@ -31,12 +72,11 @@ pub struct Tissue {
     /// Global DOF `3 node + axis` → free index.
     dof: Vec<Option<usize>>,
     free: usize,
-    pattern: SymbolicSparseColMat<usize>,
-    /// For each entry in assembly order, its position in the CSC values of `pattern`.
-    slots: Vec<usize>,
-    symbolic: SymbolicLlt<usize>,
+    solver: Solver,
     /// Each element's corotation at the last step: the warm start of the next.
     rotations: Vec<Matrix3<f64>>,
+    /// Number of symbolic analyses so far (1 after construction).
+    analyses: usize,
 }
 
 /// Elastic forces, the per-element rotations and the elastic energy at `x`.
@@ -44,6 +84,136 @@ struct Assembly {
     forces: Vec<Vector3<f64>>,
     rotations: Vec<Matrix3<f64>>,
     energy: f64,
+}
+
+impl std::fmt::Debug for Solver {
+    fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
+        f.debug_struct("Solver")
+            .field("dofs", &self.pattern.ncols())
+            .field("entries", &self.pattern.row_idx().len())
+            .field("factor_entries", &self.factor.len())
+            .field("extra_pairs", &self.extra_pairs.len())
+            .finish()
+    }
+}
+
+fn factorization_error(e: impl std::fmt::Debug) -> FemError {
+    FemError::Factorization(format!("{e:?}"))
+}
+
+impl Solver {
+    /// Builds the pattern of the tissue entries plus `extra_pairs`, and analyses it.
+    fn new(
+        tets: &[Tet],
+        dof: &[Option<usize>],
+        free: usize,
+        extra_pairs: BTreeSet<(usize, usize)>,
+    ) -> Result<Self, FemError> {
+        let mut pairs = Vec::new();
+        visit_entries(tets, dof, |r, c| pairs.push(Pair::new(r, c)));
+        let tissue_entries = pairs.len();
+        for d in 0..free {
+            pairs.push(Pair::new(d, d));
+        }
+        for &(a, b) in &extra_pairs {
+            for_block_entries(dof, a, b, |_, r, c| pairs.push(Pair::new(r, c)));
+        }
+        let (pattern, _) = SymbolicSparseColMat::try_new_from_indices(free, free, &pairs)
+            .map_err(factorization_error)?;
+        let slot = |r: usize, c: usize| -> usize {
+            let range = pattern.col_range(c);
+            let rows = &pattern.row_idx()[range.clone()];
+            range.start + rows.binary_search(&r).unwrap_or(0)
+        };
+        let mut slots: Vec<usize> = pairs.iter().map(|p| slot(p.row, p.col)).collect();
+        slots.truncate(tissue_entries + free);
+        let symbolic = factorize_symbolic_cholesky(
+            pattern.as_ref(),
+            Side::Lower,
+            SymmetricOrdering::Amd,
+            CholeskySymbolicParams {
+                supernodal_flop_ratio_threshold: SupernodalThreshold::FORCE_SUPERNODAL,
+                ..Default::default()
+            },
+        )
+        .map_err(factorization_error)?;
+        let factor = vec![0.0; symbolic.len_val()];
+        let factor_scratch = MemBuffer::new(
+            symbolic.factorize_numeric_llt_scratch::<f64>(Par::Seq, Default::default()),
+        );
+        let solve_scratch = MemBuffer::new(symbolic.solve_in_place_scratch::<f64>(1, Par::Seq));
+        let mut solver = Self {
+            pattern,
+            slots,
+            extra_pairs,
+            extra_slots: HashMap::new(),
+            symbolic,
+            factor,
+            factor_scratch,
+            solve_scratch,
+        };
+        solver.extra_slots = solver
+            .extra_pairs
+            .iter()
+            .map(|&(a, b)| ((a, b), solver.block_slots(dof, a, b).unwrap_or([usize::MAX; 9])))
+            .collect();
+        Ok(solver)
+    }
+
+    /// The CSC slots of block `(a, b)`, or `None` if an entry is not in the pattern.
+    fn block_slots(&self, dof: &[Option<usize>], a: usize, b: usize) -> Option<[usize; 9]> {
+        let mut out = [usize::MAX; 9];
+        let mut ok = true;
+        for_block_entries(dof, a, b, |k, r, c| {
+            let range = self.pattern.col_range(c);
+            let rows = &self.pattern.row_idx()[range.clone()];
+            match rows.binary_search(&r) {
+                Ok(i) => out[k] = range.start + i,
+                Err(_) => ok = false,
+            }
+        });
+        ok.then_some(out)
+    }
+
+    /// Factorizes the matrix with CSC values `vals` and solves `A y = rhs` in place.
+    fn solve(&mut self, vals: &[f64], rhs: &mut [f64]) -> Result<(), FemError> {
+        let mat = SparseColMatRef::new(self.pattern.as_ref(), vals);
+        let llt = self
+            .symbolic
+            .factorize_numeric_llt(
+                &mut self.factor,
+                mat,
+                Side::Lower,
+                Default::default(),
+                Par::Seq,
+                MemStack::new(&mut self.factor_scratch),
+                Default::default(),
+            )
+            .map_err(factorization_error)?;
+        let n = rhs.len();
+        let b = MatMut::from_column_major_slice_mut(rhs, n, 1);
+        llt.solve_in_place_with_conj(Conj::No, b, Par::Seq, MemStack::new(&mut self.solve_scratch));
+        Ok(())
+    }
+}
+
+/// Calls `f(k, row, col)` for the lower-triangle free entries of node block `(a, b)`,
+/// `k = 3 i + j` being the entry's index in the row-major 3×3 block.
+fn for_block_entries(
+    dof: &[Option<usize>],
+    a: usize,
+    b: usize,
+    mut f: impl FnMut(usize, usize, usize),
+) {
+    for i in 0..3 {
+        for j in 0..3 {
+            if let (Some(r), Some(c)) = (dof[3 * a + i], dof[3 * b + j]) {
+                if r >= c {
+                    f(3 * i + j, r, c);
+                }
+            }
+        }
+    }
 }
 
 impl Tissue {
@@ -86,24 +256,7 @@ impl Tissue {
                 expected: "at least one",
             });
         }
-        let mut pairs = Vec::new();
-        visit_entries(&tets, &dof, |r, c| pairs.push(Pair::new(r, c)));
-        for d in 0..free {
-            pairs.push(Pair::new(d, d));
-        }
-        let (pattern, _) = SymbolicSparseColMat::try_new_from_indices(free, free, &pairs)
-            .map_err(|e| FemError::Factorization(format!("{e:?}")))?;
-        // Row indices are sorted within each column: find each entry's slot once.
-        let slots = pairs
-            .iter()
-            .map(|p| {
-                let range = pattern.col_range(p.col);
-                let rows = &pattern.row_idx()[range.clone()];
-                range.start + rows.binary_search(&p.row).unwrap_or(0)
-            })
-            .collect();
-        let symbolic = SymbolicLlt::try_new(pattern.as_ref(), Side::Lower)
-            .map_err(|e| FemError::Factorization(format!("{e:?}")))?;
+        let solver = Solver::new(&tets, &dof, free, BTreeSet::new())?;
         let x = mesh.nodes.clone();
         let rotations = vec![Matrix3::identity(); tets.len()];
         Ok(Self {
@@ -116,9 +269,8 @@ impl Tissue {
             mass,
             dof,
             free,
-            pattern,
-            slots,
-            symbolic,
+            solver,
+            analyses: 1,
         })
     }
 
@@ -134,9 +286,20 @@ impl Tissue {
         self.free
     }
 
+    /// Number of symbolic analyses done so far (1 after construction; one more each
+    /// time an external term coupled two nodes for the first time).
+    pub fn symbolic_analyses(&self) -> usize {
+        self.analyses
+    }
+
     /// Lumped node masses, kg.
     pub fn masses(&self) -> &[f64] {
         &self.mass
+    }
+
+    /// Whether global DOF `3 node + axis` is fixed.
+    pub fn is_fixed(&self, node: usize, axis: usize) -> bool {
+        self.dof[3 * node + axis].is_none()
     }
 
     fn assemble(&self) -> Assembly {
@@ -160,20 +323,25 @@ impl Tissue {
         }
     }
 
-    /// The CSC values of `a_m M + a_k K` (K corotated by `rotations`) on `pattern`,
+    /// The CSC values of `a_m M + a_k K` (K corotated by `rotations`) on the pattern,
     /// summed through the precomputed slots in the order of [`visit_entries`].
     fn matrix_values(&self, rotations: &[Matrix3<f64>], a_m: f64, a_k: f64) -> Vec<f64> {
-        let mut vals = vec![0.0; self.pattern.row_idx().len()];
-        let mut slot = self.slots.iter();
+        let mut vals = vec![0.0; self.solver.pattern.row_idx().len()];
+        let mut slot = self.solver.slots.iter();
         for (t, r) in self.tets.iter().zip(rotations) {
             let rt = r.transpose();
             for a in 0..4 {
+                let ga = 3 * t.nodes[a];
                 for b in 0..4 {
+                    let gb = 3 * t.nodes[b];
+                    // Only blocks with lower-triangle entries.
+                    if ga + 2 < gb {
+                        continue;
+                    }
                     let kab = r * t.k[a][b] * rt;
                     for i in 0..3 {
                         for j in 0..3 {
-                            let (gr, gc) = (3 * t.nodes[a] + i, 3 * t.nodes[b] + j);
-                            if let (Some(rr), Some(cc)) = (self.dof[gr], self.dof[gc]) {
+                            if let (Some(rr), Some(cc)) = (self.dof[ga + i], self.dof[gb + j]) {
                                 if rr >= cc {
                                     let k = *slot.next().expect("one slot per entry");
                                     vals[k] += a_k * kab[(i, j)];
@@ -198,7 +366,7 @@ impl Tissue {
     pub fn system_matrix(&self, a_m: f64, a_k: f64) -> Result<SparseColMat<usize, f64>, FemError> {
         let asm = self.assemble();
         let vals = self.matrix_values(&asm.rotations, a_m, a_k);
-        Ok(SparseColMat::new(self.pattern.clone(), vals))
+        Ok(SparseColMat::new(self.solver.pattern.clone(), vals))
     }
 
     /// `K v` over all nodes with the corotated stiffness.
@@ -215,19 +383,46 @@ impl Tissue {
         out
     }
 
-    /// Solves `A y = rhs` for the matrix with CSC values `vals` on `pattern`.
-    fn solve(&self, vals: &[f64], rhs: &[f64]) -> Result<Vec<f64>, FemError> {
-        let mat = SparseColMatRef::new(self.pattern.as_ref(), vals);
-        let llt = Llt::try_new_with_symbolic(self.symbolic.clone(), mat, Side::Lower)
-            .map_err(|e| FemError::Factorization(format!("{e:?}")))?;
-        let mut b = Mat::from_fn(self.free, 1, |i, _| rhs[i]);
-        llt.solve_in_place(b.as_mut());
-        Ok((0..self.free).map(|i| b[(i, 0)]).collect())
+    /// Makes sure every block of `blocks` has slots in the pattern, re-analysing the
+    /// pattern if not.
+    fn ensure_pattern<'a>(
+        &mut self,
+        blocks: impl Iterator<Item = &'a (usize, usize, Matrix3<f64>)>,
+    ) -> Result<(), FemError> {
+        let mut missing = Vec::new();
+        for &(a, b, _) in blocks {
+            if a < b || self.solver.extra_slots.contains_key(&(a, b)) {
+                continue;
+            }
+            match self.solver.block_slots(&self.dof, a, b) {
+                Some(s) => {
+                    self.solver.extra_slots.insert((a, b), s);
+                }
+                None => missing.push((a, b)),
+            }
+        }
+        if !missing.is_empty() {
+            let mut pairs = std::mem::take(&mut self.solver.extra_pairs);
+            pairs.extend(missing);
+            self.solver = Solver::new(&self.tets, &self.dof, self.free, pairs)?;
+            self.analyses += 1;
+        }
+        Ok(())
     }
 
     /// One linearized backward-Euler step of `h` seconds under external node forces
     /// `f_ext` (N, one per node). Fixed DOFs keep their positions.
     pub fn step(&mut self, h: f64, f_ext: &[Vector3<f64>]) -> Result<(), FemError> {
+        let ext = External {
+            forces: f_ext.iter().copied().enumerate().collect(),
+            ..Default::default()
+        };
+        self.step_coupled(h, &ext)
+    }
+
+    /// One linearized backward-Euler step of `h` seconds with the external terms `ext`
+    /// (see the module documentation). Fixed DOFs keep their positions.
+    pub fn step_coupled(&mut self, h: f64, ext: &External) -> Result<(), FemError> {
         if !(h.is_finite() && h > 0.0) {
             return Err(FemError::InvalidParameter {
                 name: "time step",
@@ -235,25 +430,76 @@ impl Tissue {
                 expected: "a duration > 0 s",
             });
         }
+        for (n, f) in &ext.forces {
+            if *n >= self.x.len() || !f.iter().all(|c| c.is_finite()) {
+                return Err(FemError::InvalidParameter {
+                    name: "external force",
+                    value: f.norm(),
+                    expected: "a finite force on an existing node",
+                });
+            }
+        }
+        let n_nodes = self.x.len();
+        if ext
+            .stiffness
+            .iter()
+            .chain(&ext.damping)
+            .any(|(a, b, _)| *a >= n_nodes || *b >= n_nodes)
+        {
+            return Err(FemError::InvalidParameter {
+                name: "external block node",
+                value: n_nodes as f64,
+                expected: "node indices below the node count",
+            });
+        }
+        self.ensure_pattern(ext.stiffness.iter().chain(&ext.damping))?;
         let (alpha, beta) = (self.material.mass_damping, self.material.stiffness_damping);
         let asm = self.assemble();
         let kv = self.stiffness_times(&asm.rotations, &self.v);
-        let vals = self.matrix_values(&asm.rotations, 1.0 + h * alpha, h * beta + h * h);
+        let mut vals = self.matrix_values(&asm.rotations, 1.0 + h * alpha, h * beta + h * h);
+        let mut f = asm.forces;
+        for (n, fe) in &ext.forces {
+            f[*n] += fe;
+        }
+        // External stiffness: h² K_e in the matrix, −h K_e v on the right-hand side.
+        let mut ke_v = vec![Vector3::zeros(); n_nodes];
+        for &(a, b, ref k) in &ext.stiffness {
+            if a < b {
+                continue;
+            }
+            ke_v[a] += k * self.v[b];
+            if a != b {
+                ke_v[b] += k.transpose() * self.v[a];
+            }
+        }
+        for (blocks, scale) in [(&ext.stiffness, h * h), (&ext.damping, h)] {
+            for &(a, b, ref k) in blocks {
+                if a < b {
+                    continue;
+                }
+                let slots = self.solver.extra_slots[&(a, b)];
+                for (e, s) in slots.iter().enumerate() {
+                    if *s != usize::MAX {
+                        vals[*s] += scale * k[(e / 3, e % 3)];
+                    }
+                }
+            }
+        }
         let mut rhs = vec![0.0; self.free];
         for (g, d) in self.dof.iter().enumerate() {
             if let Some(d) = d {
                 let (n, i) = (g / 3, g % 3);
-                let fe = f_ext.get(n).map_or(0.0, |f| f[i]);
-                rhs[*d] = h * (asm.forces[n][i] + fe - alpha * self.mass[n] * self.v[n][i])
-                    - (h * beta + h * h) * kv[n][i];
+                rhs[*d] = h * (f[n][i] - alpha * self.mass[n] * self.v[n][i])
+                    - (h * beta + h * h) * kv[n][i]
+                    - h * h * ke_v[n][i];
             }
         }
-        let dv = self.solve(&vals, &rhs)?;
+        self.solver.solve(&vals, &mut rhs)?;
         self.rotations = asm.rotations;
         for (g, d) in self.dof.iter().enumerate() {
             let (n, i) = (g / 3, g % 3);
             match d {
-                Some(d) => self.v[n][i] += dv[*d],
+                Some(d) => self.v[n][i] += rhs[*d],
                 None => self.v[n][i] = 0.0,
             }
         }
@@ -275,10 +521,10 @@ impl Tissue {
                 rhs[*d] = f_ext.get(g / 3).map_or(0.0, |f| f[g % 3]);
             }
         }
-        let u = self.solve(&vals, &rhs)?;
+        self.solver.solve(&vals, &mut rhs)?;
         for (g, d) in self.dof.iter().enumerate() {
             if let Some(d) = d {
-                self.x[g / 3][g % 3] += u[*d];
+                self.x[g / 3][g % 3] += rhs[*d];
             }
         }
         self.v.iter_mut().for_each(|v| *v = Vector3::zeros());
@@ -314,11 +560,15 @@ impl Tissue {
 fn visit_entries(tets: &[Tet], dof: &[Option<usize>], mut f: impl FnMut(usize, usize)) {
     for t in tets {
         for a in 0..4 {
+            let ga = 3 * t.nodes[a];
             for b in 0..4 {
+                let gb = 3 * t.nodes[b];
+                if ga + 2 < gb {
+                    continue;
+                }
                 for i in 0..3 {
                     for j in 0..3 {
-                        let (gr, gc) = (3 * t.nodes[a] + i, 3 * t.nodes[b] + j);
-                        if let (Some(rr), Some(cc)) = (dof[gr], dof[gc]) {
+                        if let (Some(rr), Some(cc)) = (dof[ga + i], dof[gb + j]) {
                             if rr >= cc {
                                 f(rr, cc);
                             }
@@ -439,7 +689,8 @@ mod tests {
             }
             assert!(q > 0.0);
         }
-        assert!(Llt::try_new_with_symbolic(t.symbolic.clone(), a.as_ref(), Side::Lower).is_ok());
+        let mut rhs = vec![1.0; t.free_dofs()];
+        assert!(t.solver.solve(a.as_ref().val(), &mut rhs).is_ok());
     }
 
     /// Issue 5: with damping and no forcing, the total energy decays monotonically.
