@@ -25,4 +25,14 @@ pub enum FemError {
     /// The system matrix is not positive definite (or the solver failed).
     #[error("the system matrix could not be factorized: {0}")]
     Factorization(String),
+    /// The needle's cutting front would leave the tissue.
+    #[error("the needle tip left the tissue at ({x}, {y}, {z}) m")]
+    LeftTissue {
+        /// World x, m.
+        x: f64,
+        /// World y, m.
+        y: f64,
+        /// World z, m.
+        z: f64,
+    },
 }

@@ -15,8 +15,11 @@
 //! needle and tissue and the closed-loop experiments are not yet.
 #![warn(missing_docs)]
 
+pub mod calibration;
 pub mod element;
+pub mod embedding;
 pub mod error;
+pub mod insertion;
 pub mod material;
 pub mod mesh;
 pub mod needle;
@@ -24,7 +27,9 @@ pub mod tissue;
 pub mod vtk;
 
 pub use element::Tet;
+pub use embedding::Embedded;
 pub use error::FemError;
+pub use insertion::{Insertion, NeedleParams, TipPose};
 pub use material::Material;
 pub use mesh::Mesh;
 pub use needle::Rod;

@@ -383,15 +383,13 @@ impl Tissue {
         out
     }
 
-    /// Makes sure every block of `blocks` has slots in the pattern, re-analysing the
+    /// Makes sure every block of `ext` has slots in the pattern, re-analysing the
     /// pattern if not.
-    fn ensure_pattern<'a>(
-        &mut self,
-        blocks: impl Iterator<Item = &'a (usize, usize, Matrix3<f64>)>,
-    ) -> Result<(), FemError> {
+    fn ensure_pattern(&mut self, ext: &External) -> Result<(), FemError> {
+        let blocks = || ext.stiffness.iter().chain(&ext.damping).filter(|(a, b, _)| a >= b);
         let mut missing = Vec::new();
-        for &(a, b, _) in blocks {
-            if a < b || self.solver.extra_slots.contains_key(&(a, b)) {
+        for &(a, b, _) in blocks() {
+            if self.solver.extra_slots.contains_key(&(a, b)) {
                 continue;
             }
             match self.solver.block_slots(&self.dof, a, b) {
@@ -406,6 +404,13 @@ impl Tissue {
             pairs.extend(missing);
             self.solver = Solver::new(&self.tets, &self.dof, self.free, pairs)?;
             self.analyses += 1;
+            for &(a, b, _) in blocks() {
+                let s = self
+                    .solver
+                    .block_slots(&self.dof, a, b)
+                    .ok_or_else(|| factorization_error("an external block is missing from the pattern"))?;
+                self.solver.extra_slots.insert((a, b), s);
+            }
         }
         Ok(())
     }
@@ -452,7 +457,7 @@ impl Tissue {
                 expected: "node indices below the node count",
             });
         }
-        self.ensure_pattern(ext.stiffness.iter().chain(&ext.damping))?;
+        self.ensure_pattern(ext)?;
         let (alpha, beta) = (self.material.mass_damping, self.material.stiffness_damping);
         let asm = self.assemble();
         let kv = self.stiffness_times(&asm.rotations, &self.v);

@@ -1,0 +1,531 @@
+//! Needle insertion: a flexible bevel-tip needle cutting its way through the tissue,
+//! solved together with it (SI units).
+//!
+//! **The needle in the tissue.** The shaft follows the path it has cut: a polyline of
+//! material points embedded in the tissue ([`Embedded`], rest coordinates), spaced one
+//! needle segment `l` apart, plus the cutting front. The robot clamps the needle in a
+//! guide just outside the entry point (two world-fixed points `l` and `2l` behind it),
+//! and feeds it through at the insertion speed. The needle's bending energy is the
+//! discrete elastic rod energy in its quadratic form,
+//! `E_b = Σ_i EI (l_a + l_b)/4 · |κ_i|²`, with the discrete curvature
+//! `κ_i = 2/(l_a + l_b) · ((q_{i+1} − q_i)/l_b − (q_i − q_{i−1})/l_a)` at every path
+//! vertex with rest neighbour spacings `l_a`, `l_b` (for uniform spacing
+//! `E_b = EI/(2 l³) Σ |q_{i+1} − 2 q_i + q_{i−1}|²`, the same energy as [`crate::Rod`]
+//! to second order in the turning angle). As the path points are tissue points, `E_b`
+//! is a function of the tissue's node positions: its gradient and (constant) Hessian
+//! enter the tissue's implicit step as [`External`] terms, so the needle bends the
+//! tissue and the tissue bends the needle in one solve.
+//!
+//! **Cutting.** The needle is axially rigid: its tip lies at arc length `L` (the fed
+//! length) along the path from the guide. When `L` exceeds the path's current length
+//! by `g > 0`, the tip presses on the uncut tissue at the front with force `k_c g`
+//! along the tip heading. When that force exceeds the cutting force `F_c`, the front
+//! advances by `g − F_c/k_c`: below `F_c` the tip does not advance. The bevel makes the
+//! cut bend toward the side opposite the bevel: each advance `Δ` turns the heading
+//! toward `−b` (`b` the bevel direction, the tip frame's `y`) by `Δ / r_b`; `r_b` is the
+//! bevel parameter that [`crate::calibration`] tunes so that free insertion turns with
+//! a radius of 5 cm. Between cuts the heading turns with the tissue around the tip.
+//!
+//! **Friction.** At each path point, with tangent `t`, the needle slides relative to
+//! the tissue at `u = ν − t·v` (`ν` the insertion speed, `v` the tissue point's
+//! velocity). The axial force on the tissue per unit length is
+//! `μ q_N sat(u/u₀) + c_v u`: Coulomb friction with coefficient `μ` on the normal load
+//! `q_N` (a clamping load `q₀` plus the needle's lateral force), regularized to stick
+//! below the slip speed `u₀`, plus viscous friction `c_v`. Its velocity derivative is
+//! treated implicitly (the [`External`] damping blocks). The needle carries no torsion:
+//! twist at the base reaches the tip directly (the place to add torsional friction is
+//! [`Insertion::twist`]).
+
+use crate::embedding::{locate, Embedded};
+use crate::tissue::External;
+use crate::{FemError, Tissue};
+use nalgebra::{Matrix3, Point3, Unit, UnitQuaternion, Vector3};
+use std::collections::HashMap;
+
+/// Needle and needle–tissue interaction parameters (SI units).
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct NeedleParams {
+    /// Bending stiffness `EI`, N m².
+    pub bending_stiffness: f64,
+    /// Needle segment length `l`, m: the spacing of the embedded path points.
+    pub segment: f64,
+    /// Bevel cutting radius `r_b`, m: the radius the bevel would cut in a rigid medium.
+    pub bevel_radius: f64,
+    /// Minimum cutting force `F_c`, N.
+    pub cutting_force: f64,
+    /// Stick/slip (Coulomb) friction coefficient `μ`.
+    pub friction_coefficient: f64,
+    /// Clamping normal load of the tissue on the shaft `q₀`, N/m.
+    pub clamping_load: f64,
+    /// Viscous friction `c_v`, N·s/m² (force per unit length per unit slip speed).
+    pub viscous_friction: f64,
+    /// Slip speed `u₀` below which the shaft sticks, m/s.
+    pub stick_speed: f64,
+    /// Tip contact stiffness `k_c`, N/m.
+    pub contact_stiffness: f64,
+}
+
+impl Default for NeedleParams {
+    /// A 0.5 mm nitinol wire (`E = 50 GPa`, `EI = 1.53e-4 N m²`) with 2.5 mm segments,
+    /// the calibrated bevel radius, cutting force 1 N, friction coefficient 0.1 on a
+    /// clamping load of 100 N/m, viscous friction 200 N·s/m², slip speed 0.1 mm/s,
+    /// contact stiffness 2·10⁴ N/m.
+    fn default() -> Self {
+        Self {
+            bending_stiffness: crate::needle::wire_bending_stiffness(50e9, 0.5e-3),
+            segment: 2.5e-3,
+            bevel_radius: CALIBRATED_BEVEL_RADIUS,
+            cutting_force: 1.0,
+            friction_coefficient: 0.1,
+            clamping_load: 100.0,
+            viscous_friction: 200.0,
+            stick_speed: 1e-4,
+            contact_stiffness: 2e4,
+        }
+    }
+}
+
+/// The bevel radius `r_b` (m) that gives a 5 cm turning radius in free insertion into
+/// the default tissue on the 729-node mesh, found by `needlesteer calibrate-needle
+/// --tune` (see [`crate::calibration`]).
+pub const CALIBRATED_BEVEL_RADIUS: f64 = 0.0508;
+
+impl NeedleParams {
+    /// Checks every value, naming the first bad one.
+    pub fn validate(&self) -> Result<(), FemError> {
+        let checks = [
+            ("bending stiffness", self.bending_stiffness, false),
+            ("needle segment", self.segment, false),
+            ("bevel radius", self.bevel_radius, false),
+            ("cutting force", self.cutting_force, true),
+            ("friction coefficient", self.friction_coefficient, true),
+            ("clamping load", self.clamping_load, true),
+            ("viscous friction", self.viscous_friction, true),
+            ("stick speed", self.stick_speed, false),
+            ("contact stiffness", self.contact_stiffness, false),
+        ];
+        for (name, value, zero_ok) in checks {
+            if !(value.is_finite() && (value > 0.0 || (zero_ok && value == 0.0))) {
+                return Err(FemError::InvalidParameter {
+                    name,
+                    value,
+                    expected: if zero_ok {
+                        "a finite value >= 0"
+                    } else {
+                        "a finite value > 0"
+                    },
+                });
+            }
+        }
+        Ok(())
+    }
+}
+
+/// A vertex of the needle polyline: a world-fixed guide point or a tissue point.
+#[derive(Debug, Clone, Copy)]
+enum Vertex {
+    Fixed(Point3<f64>),
+    Material(Embedded),
+}
+
+/// What one step did.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct StepReport {
+    /// Axial force of the tip on the tissue, N.
+    pub tip_force: f64,
+    /// Total axial friction force on the shaft, N.
+    pub friction_force: f64,
+    /// Length cut in this step, m.
+    pub cut: f64,
+}
+
+/// The measured tip state, in world coordinates (m).
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct TipPose {
+    /// Tip position, m.
+    pub position: Point3<f64>,
+    /// Unit heading (the tip frame's `z`).
+    pub heading: Vector3<f64>,
+    /// Unit bevel direction (the tip frame's `y`), orthogonal to the heading.
+    pub bevel: Vector3<f64>,
+}
+
+/// A needle being inserted into a tissue.
+#[derive(Debug)]
+pub struct Insertion {
+    /// The tissue.
+    pub tissue: Tissue,
+    /// The needle's parameters.
+    pub params: NeedleParams,
+    guide: [Point3<f64>; 2],
+    /// Committed path points, `l` apart (the first is the entry point).
+    path: Vec<Embedded>,
+    /// The cutting front beyond the last committed point, and its rest arc length
+    /// from it (`< l`).
+    front: Option<(Embedded, f64)>,
+    /// Fed length `L` past the guide point `l` behind the entry, m.
+    feed: f64,
+    heading: Vector3<f64>,
+    bevel: Vector3<f64>,
+    /// Simulated time, s.
+    pub time: f64,
+    /// The smallest element volume ratio seen after any step.
+    pub min_volume_ratio: f64,
+}
+
+impl Insertion {
+    /// A needle with its tip touching the tissue at rest point `entry`, heading along
+    /// `heading` and with bevel direction `bevel` (made orthogonal to the heading).
+    pub fn new(
+        tissue: Tissue,
+        params: NeedleParams,
+        entry: Point3<f64>,
+        heading: Vector3<f64>,
+        bevel: Vector3<f64>,
+    ) -> Result<Self, FemError> {
+        params.validate()?;
+        let heading = heading
+            .try_normalize(1e-12)
+            .ok_or(FemError::InvalidParameter {
+                name: "insertion heading length",
+                value: heading.norm(),
+                expected: "a non-zero direction",
+            })?;
+        let bevel = (bevel - heading * bevel.dot(&heading))
+            .try_normalize(1e-9)
+            .ok_or(FemError::InvalidParameter {
+                name: "bevel direction component normal to the heading",
+                value: bevel.norm(),
+                expected: "a direction not parallel to the heading",
+            })?;
+        let p0 = locate(&tissue.mesh, &tissue.x, &entry, &entry, 1).ok_or(
+            FemError::InvalidParameter {
+                name: "entry point x",
+                value: entry.x,
+                expected: "a point of the tissue",
+            },
+        )?;
+        let l = params.segment;
+        let min_volume_ratio = tissue.min_volume_ratio();
+        Ok(Self {
+            guide: [entry - heading * (2.0 * l), entry - heading * l],
+            path: vec![p0],
+            front: None,
+            feed: l,
+            heading,
+            bevel,
+            time: 0.0,
+            min_volume_ratio,
+            tissue,
+            params,
+        })
+    }
+
+    /// The needle polyline: guide points, committed points, front; with the rest arc
+    /// length of each segment.
+    fn vertices(&self) -> (Vec<Vertex>, Vec<f64>) {
+        let l = self.params.segment;
+        let mut v = vec![Vertex::Fixed(self.guide[0]), Vertex::Fixed(self.guide[1])];
+        v.extend(self.path.iter().map(|e| Vertex::Material(*e)));
+        let mut seg = vec![l; v.len() - 1];
+        if let Some((f, s)) = self.front {
+            v.push(Vertex::Material(f));
+            seg.push(s);
+        }
+        (v, seg)
+    }
+
+    fn position(&self, v: &Vertex) -> Point3<f64> {
+        match v {
+            Vertex::Fixed(p) => *p,
+            Vertex::Material(e) => e.position(&self.tissue.x),
+        }
+    }
+
+    /// World positions of the needle polyline from the guide to the cutting front, m.
+    pub fn path_points(&self) -> Vec<Point3<f64>> {
+        let (v, _) = self.vertices();
+        v.iter().map(|p| self.position(p)).collect()
+    }
+
+    /// Inserted length: the length fed past the entry point, m.
+    pub fn inserted_length(&self) -> f64 {
+        self.feed - self.params.segment
+    }
+
+    /// World length of the path from the guide point behind the entry to the front, m.
+    fn path_length(&self, pts: &[Point3<f64>]) -> f64 {
+        pts.windows(2).skip(1).map(|w| (w[1] - w[0]).norm()).sum()
+    }
+
+    /// Index of the segment whose direction the tip heading follows: the last one of
+    /// at least half a needle segment.
+    fn reference_segment(&self, seg: &[f64]) -> usize {
+        let l = self.params.segment;
+        (0..seg.len())
+            .rev()
+            .find(|i| seg[*i] >= 0.5 * l)
+            .unwrap_or(0)
+    }
+
+    /// The tip: at arc length `L` along the needle polyline (past the front, along the
+    /// heading, when the tip presses on uncut tissue).
+    pub fn tip(&self) -> TipPose {
+        let pts = self.path_points();
+        let mut rest = self.feed;
+        let mut position = *pts.last().expect("the path is never empty");
+        let mut beyond = true;
+        for w in pts.windows(2).skip(1) {
+            let len = (w[1] - w[0]).norm();
+            if rest <= len {
+                position = w[0] + (w[1] - w[0]) * (rest / len.max(1e-300));
+                beyond = false;
+                break;
+            }
+            rest -= len;
+        }
+        if beyond {
+            position += self.heading * rest;
+        }
+        TipPose {
+            position,
+            heading: self.heading,
+            bevel: self.bevel,
+        }
+    }
+
+    /// Twists the needle at the base by `angle` (rad, about the heading): the bevel
+    /// turns with it at the tip (no torsional friction).
+    pub fn twist(&mut self, angle: f64) {
+        let q = UnitQuaternion::from_axis_angle(&Unit::new_normalize(self.heading), angle);
+        self.bevel = q * self.bevel;
+    }
+
+    /// One step of `h` seconds, feeding the needle at `speed` (m/s).
+    pub fn step(&mut self, h: f64, speed: f64) -> Result<StepReport, FemError> {
+        if !(speed.is_finite() && speed >= 0.0) {
+            return Err(FemError::InvalidParameter {
+                name: "insertion speed",
+                value: speed,
+                expected: "a finite speed >= 0 m/s",
+            });
+        }
+        self.feed += speed * h;
+        // Cut first: the front advances as far as the tip force exceeds F_c, so the
+        // tissue never carries more than F_c at the tip.
+        let k_c = self.params.contact_stiffness;
+        let gap = self.feed - self.path_length(&self.path_points());
+        let mut cut = 0.0;
+        if k_c * gap > self.params.cutting_force {
+            cut = gap - self.params.cutting_force / k_c;
+            self.cut(cut)?;
+        }
+        let (verts, seg) = self.vertices();
+        let reference = self.reference_segment(&seg);
+        let pts: Vec<Point3<f64>> = verts.iter().map(|p| self.position(p)).collect();
+        let before = (pts[reference + 1] - pts[reference]).normalize();
+        let tip_force = (k_c * (self.feed - self.path_length(&pts))).max(0.0);
+        let (ext, friction_force) = self.external(&verts, &seg, &pts, speed);
+        self.tissue.step_coupled(h, &ext)?;
+        self.time += h;
+        self.min_volume_ratio = self.min_volume_ratio.min(self.tissue.min_volume_ratio());
+        // The heading and bevel turn with the tissue around the tip.
+        let pts: Vec<Point3<f64>> = verts.iter().map(|p| self.position(p)).collect();
+        let after = (pts[reference + 1] - pts[reference]).normalize();
+        if let Some(q) = UnitQuaternion::rotation_between(&before, &after) {
+            self.heading = (q * self.heading).normalize();
+            self.bevel = q * self.bevel;
+        }
+        self.orthonormalize();
+        Ok(StepReport {
+            tip_force,
+            friction_force,
+            cut,
+        })
+    }
+
+    fn orthonormalize(&mut self) {
+        let h = self.heading;
+        if let Some(b) = (self.bevel - h * self.bevel.dot(&h)).try_normalize(1e-12) {
+            self.bevel = b;
+        }
+    }
+
+    /// Advances the cutting front by `length` (m), bending toward `−b`.
+    fn cut(&mut self, mut length: f64) -> Result<(), FemError> {
+        let l = self.params.segment;
+        while length > 0.0 {
+            let s = self.front.map_or(0.0, |(_, s)| s);
+            let chunk = length.min(l - s);
+            let angle = chunk / self.params.bevel_radius;
+            let (h, b) = (self.heading, self.bevel);
+            let half = h * (0.5 * angle).cos() - b * (0.5 * angle).sin();
+            let (from, from_rest) = match self.front {
+                Some((f, _)) => (f.position(&self.tissue.x), f.position(&self.tissue.mesh.nodes)),
+                None => {
+                    let p = self.path.last().expect("the path is never empty");
+                    (p.position(&self.tissue.x), p.position(&self.tissue.mesh.nodes))
+                }
+            };
+            let to = from + half * chunk;
+            let Some(e) = locate(&self.tissue.mesh, &self.tissue.x, &to, &from_rest, 1) else {
+                return Err(FemError::LeftTissue {
+                    x: to.x,
+                    y: to.y,
+                    z: to.z,
+                });
+            };
+            self.heading = h * angle.cos() - b * angle.sin();
+            self.bevel = b * angle.cos() + h * angle.sin();
+            self.orthonormalize();
+            if s + chunk >= l * (1.0 - 1e-9) {
+                self.path.push(e);
+                self.front = None;
+            } else {
+                self.front = Some((e, s + chunk));
+            }
+            length -= chunk;
+        }
+        Ok(())
+    }
+
+    /// The needle's forces on the tissue and their derivatives (bending, tip contact,
+    /// friction) at the current state, and the total friction force (N).
+    fn external(
+        &self,
+        verts: &[Vertex],
+        seg: &[f64],
+        pts: &[Point3<f64>],
+        speed: f64,
+    ) -> (External, f64) {
+        let p = &self.params;
+        let l = p.segment;
+        let mut acc = Accumulator::default();
+        // Bending: forces on every vertex (for the friction's normal load) and blocks.
+        let mut bend = vec![Vector3::zeros(); verts.len()];
+        for i in 1..verts.len() - 1 {
+            let (la, lb) = (seg[i - 1], seg[i]);
+            if lb < 0.25 * l {
+                continue;
+            }
+            let c = [
+                2.0 / ((la + lb) * la),
+                -2.0 / ((la + lb) * la) - 2.0 / ((la + lb) * lb),
+                2.0 / ((la + lb) * lb),
+            ];
+            let kappa = pts[i - 1].coords * c[0] + pts[i].coords * c[1] + pts[i + 1].coords * c[2];
+            let scale = p.bending_stiffness * (la + lb) / 2.0;
+            for (a, ca) in c.iter().enumerate() {
+                bend[i - 1 + a] -= kappa * (scale * ca);
+                for (b, cb) in c.iter().enumerate() {
+                    if let (Vertex::Material(ea), Vertex::Material(eb)) =
+                        (&verts[i - 1 + a], &verts[i - 1 + b])
+                    {
+                        acc.stiffness(ea, eb, Matrix3::identity() * (scale * ca * cb));
+                    }
+                }
+            }
+        }
+        for (v, f) in verts.iter().zip(&bend) {
+            if let Vertex::Material(e) = v {
+                acc.force(e, *f);
+            }
+        }
+        // Tip contact on the front.
+        let last = verts.len() - 1;
+        let gap = self.feed - self.path_length(pts);
+        if gap > 0.0 {
+            if let Vertex::Material(e) = &verts[last] {
+                let t = self.heading;
+                acc.force(e, t * (p.contact_stiffness * gap));
+                acc.stiffness(e, e, t * t.transpose() * p.contact_stiffness);
+            }
+        }
+        // Friction at every covered tissue point.
+        let mut friction = 0.0;
+        for i in 2..verts.len() {
+            let Vertex::Material(e) = &verts[i] else {
+                continue;
+            };
+            let next = (i + 1).min(last);
+            let Some(t) = (pts[next] - pts[i - 1]).try_normalize(1e-15) else {
+                continue;
+            };
+            let weight = 0.5 * (seg[i - 1] * (i > 2) as u8 as f64 + seg.get(i).copied().unwrap_or(0.0));
+            if weight <= 0.0 {
+                continue;
+            }
+            let lateral = (bend[i] - t * bend[i].dot(&t)).norm() / weight;
+            let coulomb = p.friction_coefficient * (p.clamping_load + lateral);
+            let u = speed - t.dot(&e.velocity(&self.tissue.v));
+            let stick = u.abs() < p.stick_speed;
+            let per_length = coulomb * (u / p.stick_speed).clamp(-1.0, 1.0) + p.viscous_friction * u;
+            let damping = if stick {
+                coulomb / p.stick_speed + p.viscous_friction
+            } else {
+                p.viscous_friction
+            };
+            acc.force(e, t * (weight * per_length));
+            acc.damping(e, e, t * t.transpose() * (weight * damping));
+            friction += weight * per_length;
+        }
+        (acc.finish(), friction)
+    }
+}
+
+/// Sums point forces and point-pair blocks into node terms.
+#[derive(Default)]
+struct Accumulator {
+    forces: HashMap<usize, Vector3<f64>>,
+    stiffness: HashMap<(usize, usize), Matrix3<f64>>,
+    damping: HashMap<(usize, usize), Matrix3<f64>>,
+}
+
+impl Accumulator {
+    fn force(&mut self, e: &Embedded, f: Vector3<f64>) {
+        for (n, w) in e.nodes.iter().zip(&e.weights) {
+            *self.forces.entry(*n).or_insert_with(Vector3::zeros) += f * *w;
+        }
+    }
+
+    /// Adds the block `m` of the point pair `(p, q)` (of a symmetric matrix given in
+    /// full over ordered point pairs) to the lower node blocks.
+    fn add(
+        map: &mut HashMap<(usize, usize), Matrix3<f64>>,
+        p: &Embedded,
+        q: &Embedded,
+        m: Matrix3<f64>,
+    ) {
+        for (a, wa) in p.nodes.iter().zip(&p.weights) {
+            for (b, wb) in q.nodes.iter().zip(&q.weights) {
+                if a >= b {
+                    *map.entry((*a, *b)).or_insert_with(Matrix3::zeros) += m * (wa * wb);
+                }
+            }
+        }
+    }
+
+    fn stiffness(&mut self, p: &Embedded, q: &Embedded, m: Matrix3<f64>) {
+        Self::add(&mut self.stiffness, p, q, m);
+    }
+
+    /// A point's own damping block (`p = q`: the full matrix over its node pairs).
+    fn damping(&mut self, p: &Embedded, q: &Embedded, m: Matrix3<f64>) {
+        Self::add(&mut self.damping, p, q, m);
+    }
+
+    fn finish(self) -> External {
+        let blocks = |m: HashMap<(usize, usize), Matrix3<f64>>| {
+            let mut v: Vec<_> = m.into_iter().map(|((a, b), k)| (a, b, k)).collect();
+            v.sort_by_key(|(a, b, _)| (*a, *b));
+            v
+        };
+        let mut forces: Vec<_> = self.forces.into_iter().collect();
+        forces.sort_by_key(|(n, _)| *n);
+        External {
+            forces,
+            stiffness: blocks(self.stiffness),
+            damping: blocks(self.damping),
+        }
+    }
+}
