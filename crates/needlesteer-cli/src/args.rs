@@ -35,6 +35,57 @@ pub enum Command {
     Run(RunArgs),
     /// Merge the partial results of sharded runs into the same outputs as one run.
     Merge(MergeArgs),
+    /// Run a deformable-tissue (FEM) trial: closed-loop control or open-loop execution.
+    Tissue(TissueArgs),
+    /// Measure the needle's turning radius in free insertion into homogeneous tissue.
+    CalibrateNeedle(CalibrateArgs),
+}
+
+#[derive(Debug, Clone, Copy, ValueEnum)]
+pub enum ModeName {
+    /// Feedback control at every 1 mm refresh.
+    Closed,
+    /// Replay of the plan made in rigid tissue.
+    Open,
+}
+
+/// Lengths of the deformable-tissue commands are in cm on input and mm in results;
+/// the simulator is SI. The cube is [0, 10]^3 cm, y up, bottom face fixed.
+#[derive(Debug, Args)]
+pub struct TissueArgs {
+    /// Built-in scene `fig8` or `fig1`, or a scene file (TOML, see scenarios/tissue-*.toml).
+    #[arg(long, default_value = "fig8", value_name = "fig8|fig1|FILE.toml")]
+    pub scenario: String,
+    /// Closed-loop control or open-loop execution.
+    #[arg(long, value_enum, default_value = "closed")]
+    pub mode: ModeName,
+    /// Print one JSON line: {"final_error_mm":..,"nodes":..,"tets":..,"steps":..,
+    /// "sim_time_s":..,"wall_time_s":..,"inserted_length_mm":..,...}.
+    #[arg(long)]
+    pub json: bool,
+    /// Write VTK frames (tissue, needle, target, predicted path), a PNG rendering and
+    /// result.json into DIR.
+    #[arg(long, value_name = "DIR")]
+    pub out: Option<PathBuf>,
+    /// Override the scene's hexes per side (8: 729 nodes; 16: 4913 nodes).
+    #[arg(long, value_parser = clap::value_parser!(u32).range(1..=32))]
+    pub cells: Option<u32>,
+    /// Override the scene's time step, s.
+    #[arg(long, value_name = "S", allow_negative_numbers = true, value_parser = finite)]
+    pub time_step: Option<f64>,
+}
+
+#[derive(Debug, Args)]
+pub struct CalibrateArgs {
+    /// Print one JSON line: {"radius_cm":..,"bevel_radius_cm":..,...}.
+    #[arg(long)]
+    pub json: bool,
+    /// Hexes per side of the 10 cm cube (8: the paper's 729-node mesh).
+    #[arg(long, default_value_t = 8, value_parser = clap::value_parser!(u32).range(1..=32))]
+    pub cells: u32,
+    /// Tune the bevel radius until the turning radius is 5 cm (within 0.05 cm).
+    #[arg(long)]
+    pub tune: bool,
 }
 
 #[derive(Debug, Clone, Copy, ValueEnum)]

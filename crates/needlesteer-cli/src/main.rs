@@ -4,6 +4,7 @@ mod args;
 mod bench;
 mod steer;
 mod study;
+mod tissue;
 
 use args::{Cli, Command};
 use clap::Parser;
@@ -61,6 +62,8 @@ fn main() -> ExitCode {
         Command::Reproduce(a) => study::reproduce(&a),
         Command::Run(a) => study::run(&a),
         Command::Merge(a) => study::merge(&a),
+        Command::Tissue(a) => tissue::tissue(&a),
+        Command::CalibrateNeedle(a) => tissue::calibrate(&a),
     };
     match result {
         Ok(()) => ExitCode::SUCCESS,

@@ -57,4 +57,7 @@ pub enum ExperimentError {
     /// From the simulator.
     #[error(transparent)]
     Sim(#[from] SimError),
+    /// From the FEM simulator.
+    #[error(transparent)]
+    Fem(#[from] needlesteer_fem::FemError),
 }

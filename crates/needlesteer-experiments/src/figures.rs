@@ -302,3 +302,95 @@ pub fn maneuvers(path: &Path, twists: &[f64]) -> Result<(), ExperimentError> {
     root.present().map_err(|e| fig_err(path, e))?;
     Ok(())
 }
+
+/// A deformable-tissue trial in the style of Figure 8, in cm: an oblique view of the
+/// cube (its deformed boundary grid, the fixed bottom face darker), the needle (black),
+/// the target (red) and the last predicted path (blue), beside side (`x, y`) and top
+/// (`x, z`) views.
+pub fn deformable_trial(
+    path: &Path,
+    title: &str,
+    r: &crate::deformable::TrialOutcome,
+) -> Result<(), ExperimentError> {
+    register_font();
+    let root = BitMapBackend::new(path, (1500, 560)).into_drawing_area();
+    root.fill(&WHITE).map_err(|e| fig_err(path, e))?;
+    let root = root
+        .titled(title, ("sans-serif", 22))
+        .map_err(|e| fig_err(path, e))?;
+    let panels = root.split_evenly((1, 3));
+    let cm = |p: &nalgebra::Point3<f64>| p.coords * 100.0;
+    let (ca, sa) = (0.6f64.cos() * 0.55, 0.6f64.sin() * 0.55);
+    let views: [View; 3] = [
+        ("oblique view", "", "", Box::new(move |p| (p.x + ca * p.z, p.y + sa * p.z))),
+        ("side view", "x (cm)", "y (cm)", Box::new(|p| (p.x, p.y))),
+        ("top view", "x (cm)", "z (cm)", Box::new(|p| (p.x, p.z))),
+    ];
+    for (panel, (name, xl, yl, f)) in panels.iter().zip(views.iter()) {
+        let all: Vec<(f64, f64)> = r
+            .grid
+            .iter()
+            .flatten()
+            .chain(&r.needle)
+            .map(|p| f(&cm(p)))
+            .collect();
+        let (x0, x1) = minmax(&all.iter().map(|p| p.0).collect::<Vec<_>>());
+        let (y0, y1) = minmax(&all.iter().map(|p| p.1).collect::<Vec<_>>());
+        let pad = 0.05 * (x1 - x0).max(y1 - y0);
+        let mut chart = ChartBuilder::on(panel)
+            .caption(*name, ("sans-serif", 18))
+            .margin(10)
+            .x_label_area_size(36)
+            .y_label_area_size(44)
+            .build_cartesian_2d((x0 - pad)..(x1 + pad), (y0 - pad)..(y1 + pad))
+            .map_err(|e| fig_err(path, e))?;
+        let mut mesh = chart.configure_mesh();
+        mesh.x_desc(*xl)
+            .y_desc(*yl)
+            .label_style(("sans-serif", 13))
+            .disable_mesh();
+        if xl.is_empty() {
+            mesh.disable_axes();
+        }
+        mesh.draw().map_err(|e| fig_err(path, e))?;
+        for line in &r.grid {
+            let bottom = line.iter().all(|p| p.y.abs() < 1e-9);
+            let color = if bottom { RGBColor(90, 90, 90) } else { RGBColor(190, 190, 190) };
+            chart
+                .draw_series(LineSeries::new(line.iter().map(|p| f(&cm(p))), color.stroke_width(1)))
+                .map_err(|e| fig_err(path, e))?;
+        }
+        chart
+            .draw_series(LineSeries::new(
+                r.predicted.iter().map(|p| f(&cm(p))),
+                BLUE.stroke_width(2),
+            ))
+            .map_err(|e| fig_err(path, e))?
+            .label("predicted path")
+            .legend(|(x, y)| PathElement::new(vec![(x, y), (x + 20, y)], BLUE.stroke_width(2)));
+        chart
+            .draw_series(LineSeries::new(
+                r.needle.iter().map(|p| f(&cm(p))),
+                BLACK.stroke_width(3),
+            ))
+            .map_err(|e| fig_err(path, e))?
+            .label("needle")
+            .legend(|(x, y)| PathElement::new(vec![(x, y), (x + 20, y)], BLACK.stroke_width(3)));
+        chart
+            .draw_series(std::iter::once(Circle::new(f(&cm(&r.target)), 6, RED.filled())))
+            .map_err(|e| fig_err(path, e))?
+            .label("target")
+            .legend(|(x, y)| Circle::new((x + 10, y), 5, RED.filled()));
+        if xl.is_empty() {
+            chart
+                .configure_series_labels()
+                .background_style(WHITE.mix(0.8))
+                .border_style(BLACK)
+                .label_font(("sans-serif", 14))
+                .draw()
+                .map_err(|e| fig_err(path, e))?;
+        }
+    }
+    root.present().map_err(|e| fig_err(path, e))?;
+    Ok(())
+}

@@ -8,6 +8,7 @@
 //! `needle.radius`; errors are reported in % r.
 #![warn(missing_docs)]
 
+pub mod deformable;
 pub mod error;
 pub mod figures;
 pub mod paper;

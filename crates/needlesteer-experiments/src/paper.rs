@@ -334,8 +334,9 @@ pub fn rows(p: &Partial) -> Result<Vec<Row>, ExperimentError> {
         .collect()
 }
 
-/// Writes `records` as CSV (atomically: a `.partial` file renamed when complete).
-pub fn write_records_csv(path: &Path, records: &[TrialRecord]) -> Result<(), ExperimentError> {
+/// Writes `records` (one row each, header from the field names) as CSV, atomically: a
+/// `.partial` file renamed when complete.
+pub fn write_records_csv<T: Serialize>(path: &Path, records: &[T]) -> Result<(), ExperimentError> {
     let tmp = path.with_extension("csv.partial");
     let io = |e: std::io::Error| ExperimentError::Io {
         path: path.display().to_string(),

@@ -29,9 +29,12 @@
 //! **Friction.** At each path point, with tangent `t`, the needle slides relative to
 //! the tissue at `u = ν − t·v` (`ν` the insertion speed, `v` the tissue point's
 //! velocity). The axial force on the tissue per unit length is
-//! `μ q_N sat(u/u₀) + c_v u`: Coulomb friction with coefficient `μ` on the normal load
-//! `q_N` (a clamping load `q₀` plus the needle's lateral force), regularized to stick
-//! below the slip speed `u₀`, plus viscous friction `c_v`. Its velocity derivative is
+//! `μ q₀ sat(u/u₀) + c_v u`: Coulomb friction with coefficient `μ` on the tissue's
+//! clamping load `q₀` (normal force per unit length), regularized to stick below the
+//! slip speed `u₀`, plus viscous friction `c_v`. (The needle's lateral bending force is
+//! not added to the normal load: on a mesh of 1.25 cm elements the embedded path
+//! cannot relax high-frequency curvature, and those locked-in forces, up to newtons
+//! per segment after maneuvers, would dominate the friction.) Its velocity derivative is
 //! treated implicitly (the [`External`] damping blocks). The needle carries no torsion:
 //! twist at the base reaches the tip directly (the place to add torsional friction is
 //! [`Insertion::twist`]).
@@ -401,7 +404,7 @@ impl Insertion {
         let p = &self.params;
         let l = p.segment;
         let mut acc = Accumulator::default();
-        // Bending: forces on every vertex (for the friction's normal load) and blocks.
+        // Bending: forces on every vertex and blocks.
         let mut bend = vec![Vector3::zeros(); verts.len()];
         for i in 1..verts.len() - 1 {
             let (la, lb) = (seg[i - 1], seg[i]);
@@ -455,8 +458,7 @@ impl Insertion {
             if weight <= 0.0 {
                 continue;
             }
-            let lateral = (bend[i] - t * bend[i].dot(&t)).norm() / weight;
-            let coulomb = p.friction_coefficient * (p.clamping_load + lateral);
+            let coulomb = p.friction_coefficient * p.clamping_load;
             let u = speed - t.dot(&e.velocity(&self.tissue.v));
             let stick = u.abs() < p.stick_speed;
             let per_length = coulomb * (u / p.stick_speed).clamp(-1.0, 1.0) + p.viscous_friction * u;
