@@ -83,7 +83,7 @@ pub struct CalibrateArgs {
     /// Hexes per side of the 10 cm cube (8: the paper's 729-node mesh).
     #[arg(long, default_value_t = 8, value_parser = clap::value_parser!(u32).range(1..=32))]
     pub cells: u32,
-    /// Tune the bevel radius until the turning radius is 5 cm (within 0.05 cm).
+    /// Tune the bevel radius until the turning radius is 5 cm (within 0.01 cm).
     #[arg(long)]
     pub tune: bool,
 }

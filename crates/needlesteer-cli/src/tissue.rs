@@ -110,7 +110,9 @@ pub fn tissue(a: &TissueArgs) -> Result<()> {
     }
     if let Some(h) = a.time_step {
         if !(h > 0.0 && h <= 1.0) {
-            return Err(input_error!("invalid --time-step {h}: expected a step in (0, 1] s"));
+            return Err(input_error!(
+                "invalid --time-step {h}: expected a step in (0, 1] s"
+            ));
         }
         scene.time_step = h;
     }
@@ -161,7 +163,7 @@ pub fn calibrate(a: &CalibrateArgs) -> Result<()> {
     };
     let t0 = std::time::Instant::now();
     let c = if a.tune {
-        calibration::tune(&setup, 0.05, 0.0005, 6)
+        calibration::tune(&setup, 0.05, 0.0001, 6)
     } else {
         calibration::free_insertion(&setup)
     }

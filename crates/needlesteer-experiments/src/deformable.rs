@@ -26,7 +26,7 @@ use crate::ExperimentError;
 use nalgebra::{Matrix3, Point3, Rotation3, UnitQuaternion, Vector3};
 use needlesteer_control::{Controller, ControllerConfig, Step, Termination, Workspace};
 use needlesteer_fem::embedding::{locate_rest, Embedded};
-use needlesteer_fem::{FemError, Insertion, Material, NeedleParams, Tissue, TipPose};
+use needlesteer_fem::{FemError, Insertion, Material, NeedleParams, TipPose, Tissue};
 use needlesteer_math::kinematics::advance;
 use needlesteer_math::Pose;
 use needlesteer_sim::{run_trial, trial_rng, RigidTissue, TrialConfig};
@@ -196,7 +196,9 @@ impl Scene {
             _ => Err(ExperimentError::Scenario {
                 origin: "--scenario".into(),
                 line: None,
-                message: format!("unknown tissue scenario '{name}': expected fig8, fig1 or a .toml file"),
+                message: format!(
+                    "unknown tissue scenario '{name}': expected fig8, fig1 or a .toml file"
+                ),
             }),
         }
     }
@@ -217,7 +219,11 @@ impl Scene {
         };
         let t = &file.tissue;
         if !(1..=32).contains(&t.cells) {
-            return Err(bad("tissue.cells", t.cells as f64, "1 to 32 hexes per side"));
+            return Err(bad(
+                "tissue.cells",
+                t.cells as f64,
+                "1 to 32 hexes per side",
+            ));
         }
         let material = Material {
             youngs_modulus: t.youngs_modulus_pa,
@@ -226,7 +232,12 @@ impl Scene {
             mass_damping: t.rayleigh_alpha,
             stiffness_damping: t.rayleigh_beta,
         };
-        if let Err(FemError::InvalidParameter { name, value, expected }) = material.validate() {
+        if let Err(FemError::InvalidParameter {
+            name,
+            value,
+            expected,
+        }) = material.validate()
+        {
             let key = match name {
                 "youngs_modulus" => "tissue.youngs_modulus_pa",
                 "poisson_ratio" => "tissue.poisson_ratio",
@@ -243,7 +254,12 @@ impl Scene {
             viscous_friction: n.viscous_friction,
             ..NeedleParams::default()
         };
-        if let Err(FemError::InvalidParameter { name, value, expected }) = needle.validate() {
+        if let Err(FemError::InvalidParameter {
+            name,
+            value,
+            expected,
+        }) = needle.validate()
+        {
             let key = match name {
                 "cutting force" => "needle.cutting_force_n",
                 "friction coefficient" => "needle.friction_coefficient",
@@ -270,16 +286,28 @@ impl Scene {
         };
         let entry = inside("insertion.entry_cm", i.entry_cm)?;
         if entry.x != 0.0 {
-            return Err(bad("insertion.entry_cm", entry.x * 100.0, "x = 0 (the entry face)"));
+            return Err(bad(
+                "insertion.entry_cm",
+                entry.x * 100.0,
+                "x = 0 (the entry face)",
+            ));
         }
         let target = inside("insertion.target_cm", i.target_cm)?;
         if !(i.pitch_down_deg.is_finite() && i.pitch_down_deg.abs() < 80.0) {
-            return Err(bad("insertion.pitch_down_deg", i.pitch_down_deg, "an angle in (-80, 80) degrees"));
+            return Err(bad(
+                "insertion.pitch_down_deg",
+                i.pitch_down_deg,
+                "an angle in (-80, 80) degrees",
+            ));
         }
         let pitch = i.pitch_down_deg.to_radians();
         let heading = Vector3::new(pitch.cos(), -pitch.sin(), 0.0);
         if !i.bevel_roll_deg.is_finite() {
-            return Err(bad("insertion.bevel_roll_deg", i.bevel_roll_deg, "a finite angle in degrees"));
+            return Err(bad(
+                "insertion.bevel_roll_deg",
+                i.bevel_roll_deg,
+                "a finite angle in degrees",
+            ));
         }
         // "Up" tilted with the heading, then rolled about the heading.
         let up = Vector3::new(pitch.sin(), pitch.cos(), 0.0);
@@ -322,7 +350,10 @@ pub fn pose_of(tip: &TipPose) -> Pose {
     let y = (tip.bevel - z * tip.bevel.dot(&z)).normalize();
     let x = y.cross(&z);
     let r = Rotation3::from_matrix_unchecked(Matrix3::from_columns(&[x, y, z]));
-    Pose::from_parts(tip.position.coords.into(), UnitQuaternion::from_rotation_matrix(&r))
+    Pose::from_parts(
+        tip.position.coords.into(),
+        UnitQuaternion::from_rotation_matrix(&r),
+    )
 }
 
 /// How far the controller's workspace extends behind the entry face `x = 0`, m.
@@ -335,8 +366,11 @@ pub const ENTRY_FACE_SLACK: f64 = 0.005;
 /// The tissue cube `[0, 0.1]³ m` as the controller's workspace (extended by
 /// [`ENTRY_FACE_SLACK`] behind the entry face), m.
 pub fn cube_workspace() -> Workspace {
-    Workspace::boxed(Point3::new(-ENTRY_FACE_SLACK, 0.0, 0.0), Point3::new(0.1, 0.1, 0.1))
-        .expect("the tissue cube is a valid box")
+    Workspace::boxed(
+        Point3::new(-ENTRY_FACE_SLACK, 0.0, 0.0),
+        Point3::new(0.1, 0.1, 0.1),
+    )
+    .expect("the tissue cube is a valid box")
 }
 
 /// A twist-rate schedule: `(end of segment, twist rate)` pairs in insertion order (m,
@@ -488,7 +522,8 @@ pub fn boundary_grid(t: &Tissue) -> Vec<Vec<Point3<f64>>> {
     for a in 0..n {
         for &e in &ends {
             // Lines along each axis on the two faces normal to each other axis.
-            let mut push = |f: &dyn Fn(usize) -> usize| lines.push((0..n).map(|s| t.x[f(s)]).collect());
+            let mut push =
+                |f: &dyn Fn(usize) -> usize| lines.push((0..n).map(|s| t.x[f(s)]).collect());
             push(&|s| id(s, a, e));
             push(&|s| id(s, e, a));
             push(&|s| id(a, s, e));
@@ -546,7 +581,11 @@ impl Run<'_> {
         self.target.position(&self.ins.tissue.x)
     }
 
-    fn snapshot(&mut self, predicted: &[Point3<f64>], observer: &mut dyn Observer) -> Result<(), ExperimentError> {
+    fn snapshot(
+        &mut self,
+        predicted: &[Point3<f64>],
+        observer: &mut dyn Observer,
+    ) -> Result<(), ExperimentError> {
         observer.frame(&Frame {
             index: self.frames,
             insertion: &self.ins,
@@ -576,7 +615,11 @@ impl Run<'_> {
 
     /// Feeds `length` (m), twisting by `twist(a, b)` over each step's insertion
     /// `[a, b]`. `false` if the tip would leave the tissue.
-    fn feed(&mut self, length: f64, twist: &dyn Fn(f64, f64) -> f64) -> Result<bool, ExperimentError> {
+    fn feed(
+        &mut self,
+        length: f64,
+        twist: &dyn Fn(f64, f64) -> f64,
+    ) -> Result<bool, ExperimentError> {
         let chunk = self.scene.speed * self.scene.time_step;
         let mut done = 0.0;
         while done < length - 1e-12 {
@@ -609,14 +652,19 @@ pub fn run_trial_fem(
     let wall = Instant::now();
     let tissue = Tissue::paper_cube(scene.cells, scene.material)?;
     let (nodes, tets) = (tissue.x.len(), tissue.mesh.tets.len());
-    let target: Embedded = locate_rest(&tissue, &scene.target).ok_or_else(|| {
-        ExperimentError::Scenario {
+    let target: Embedded =
+        locate_rest(&tissue, &scene.target).ok_or_else(|| ExperimentError::Scenario {
             origin: scene.name.clone(),
             line: None,
             message: "the target is outside the tissue".into(),
-        }
-    })?;
-    let ins = Insertion::new(tissue, scene.needle, scene.entry, scene.heading, scene.bevel)?;
+        })?;
+    let ins = Insertion::new(
+        tissue,
+        scene.needle,
+        scene.entry,
+        scene.heading,
+        scene.bevel,
+    )?;
     let plan = match mode {
         Mode::Open => Some(plan_rigid(scene)?),
         Mode::Closed => None,
@@ -761,7 +809,10 @@ impl Observer for VtkFrames {
         use needlesteer_fem::vtk;
         let files = [
             ("tissue", vtk::tissue_vtk(&f.insertion.tissue)),
-            ("needle", vtk::polydata_vtk(&[f.insertion.path_points()], &[f.insertion.tip().position])),
+            (
+                "needle",
+                vtk::polydata_vtk(&[f.insertion.path_points()], &[f.insertion.tip().position]),
+            ),
             ("predicted", vtk::polydata_vtk(&[f.predicted.to_vec()], &[])),
             ("target", vtk::polydata_vtk(&[], &[f.target])),
         ];

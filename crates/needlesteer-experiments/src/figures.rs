@@ -322,7 +322,12 @@ pub fn deformable_trial(
     let cm = |p: &nalgebra::Point3<f64>| p.coords * 100.0;
     let (ca, sa) = (0.6f64.cos() * 0.55, 0.6f64.sin() * 0.55);
     let views: [View; 3] = [
-        ("oblique view", "", "", Box::new(move |p| (p.x + ca * p.z, p.y + sa * p.z))),
+        (
+            "oblique view",
+            "",
+            "",
+            Box::new(move |p| (p.x + ca * p.z, p.y + sa * p.z)),
+        ),
         ("side view", "x (cm)", "y (cm)", Box::new(|p| (p.x, p.y))),
         ("top view", "x (cm)", "z (cm)", Box::new(|p| (p.x, p.z))),
     ];
@@ -355,9 +360,16 @@ pub fn deformable_trial(
         mesh.draw().map_err(|e| fig_err(path, e))?;
         for line in &r.grid {
             let bottom = line.iter().all(|p| p.y.abs() < 1e-9);
-            let color = if bottom { RGBColor(90, 90, 90) } else { RGBColor(190, 190, 190) };
+            let color = if bottom {
+                RGBColor(90, 90, 90)
+            } else {
+                RGBColor(190, 190, 190)
+            };
             chart
-                .draw_series(LineSeries::new(line.iter().map(|p| f(&cm(p))), color.stroke_width(1)))
+                .draw_series(LineSeries::new(
+                    line.iter().map(|p| f(&cm(p))),
+                    color.stroke_width(1),
+                ))
                 .map_err(|e| fig_err(path, e))?;
         }
         chart
@@ -377,7 +389,11 @@ pub fn deformable_trial(
             .label("needle")
             .legend(|(x, y)| PathElement::new(vec![(x, y), (x + 20, y)], BLACK.stroke_width(3)));
         chart
-            .draw_series(std::iter::once(Circle::new(f(&cm(&r.target)), 6, RED.filled())))
+            .draw_series(std::iter::once(Circle::new(
+                f(&cm(&r.target)),
+                6,
+                RED.filled(),
+            )))
             .map_err(|e| fig_err(path, e))?
             .label("target")
             .legend(|(x, y)| Circle::new((x + 10, y), 5, RED.filled()));

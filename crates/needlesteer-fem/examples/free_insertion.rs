@@ -3,7 +3,12 @@
 //! Run: `cargo run --release -p needlesteer-fem --example free_insertion -- RB H CELLS SCALE`.
 use needlesteer_fem::calibration::{free_insertion, CalibrationSetup};
 fn main() {
-    let arg = |i: usize, d: f64| std::env::args().nth(i).map(|s| s.parse().unwrap()).unwrap_or(d);
+    let arg = |i: usize, d: f64| {
+        std::env::args()
+            .nth(i)
+            .map(|s| s.parse().unwrap())
+            .unwrap_or(d)
+    };
     let mut s = CalibrationSetup::default();
     s.needle.bevel_radius = arg(1, s.needle.bevel_radius);
     s.time_step = arg(2, s.time_step);

@@ -65,7 +65,12 @@ pub fn fit_circle(points: &[Point3<f64>]) -> Option<CircleFit> {
         return None;
     }
     let radius = r2.sqrt();
-    let rms = (uv.iter().map(|q| ((q - c2).norm() - radius).powi(2)).sum::<f64>() / n).sqrt();
+    let rms = (uv
+        .iter()
+        .map(|q| ((q - c2).norm() - radius).powi(2))
+        .sum::<f64>()
+        / n)
+        .sqrt();
     Some(CircleFit {
         center: Point3::from(mean + e1 * c2.x + e2 * c2.y),
         radius,
@@ -204,5 +209,20 @@ mod tests {
         assert!((fit.center - c).norm() < 1e-12);
         assert!(fit.rms < 1e-12);
         assert!(fit_circle(&pts[..2]).is_none());
+    }
+
+    /// Issue 5: the calibrated needle turns with a radius of 5 cm ± 0.3 cm in free
+    /// insertion into the default tissue on the paper's 729-node mesh.
+    #[test]
+    fn calibrated_turning_radius_is_five_cm() {
+        let c = free_insertion(&CalibrationSetup::default()).unwrap();
+        assert!(
+            (c.fit.radius - 0.05).abs() <= 0.003,
+            "radius {} m",
+            c.fit.radius
+        );
+        // The path really is a circle arc, not a fit to noise.
+        assert!(c.fit.rms < 1e-4, "rms {} m", c.fit.rms);
+        assert!(c.points >= 15);
     }
 }

@@ -91,7 +91,7 @@ impl Default for NeedleParams {
 /// The bevel radius `r_b` (m) that gives a 5 cm turning radius in free insertion into
 /// the default tissue on the 729-node mesh, found by `needlesteer calibrate-needle
 /// --tune` (see [`crate::calibration`]).
-pub const CALIBRATED_BEVEL_RADIUS: f64 = 0.0508;
+pub const CALIBRATED_BEVEL_RADIUS: f64 = 0.0510;
 
 impl NeedleParams {
     /// Checks every value, naming the first bad one.
@@ -251,6 +251,29 @@ impl Insertion {
         v.iter().map(|p| self.position(p)).collect()
     }
 
+    /// Rest arc length of the cut path from the entry point to the front, m.
+    pub fn cut_length(&self) -> f64 {
+        (self.path.len() - 1) as f64 * self.params.segment + self.front.map_or(0.0, |(_, s)| s)
+    }
+
+    /// The needle's bending energy `E_b` at the current tissue positions, J.
+    pub fn bending_energy(&self) -> f64 {
+        let (verts, seg) = self.vertices();
+        let pts: Vec<Point3<f64>> = verts.iter().map(|p| self.position(p)).collect();
+        let l = self.params.segment;
+        let mut e = 0.0;
+        for i in 1..verts.len() - 1 {
+            let (la, lb) = (seg[i - 1], seg[i]);
+            if lb < 0.25 * l {
+                continue;
+            }
+            let kappa =
+                ((pts[i + 1] - pts[i]) / lb - (pts[i] - pts[i - 1]) / la) * (2.0 / (la + lb));
+            e += self.params.bending_stiffness * (la + lb) / 4.0 * kappa.norm_squared();
+        }
+        e
+    }
+
     /// Inserted length: the length fed past the entry point, m.
     pub fn inserted_length(&self) -> f64 {
         self.feed - self.params.segment
@@ -317,11 +340,17 @@ impl Insertion {
         // Cut first: the front advances as far as the tip force exceeds F_c, so the
         // tissue never carries more than F_c at the tip.
         let k_c = self.params.contact_stiffness;
-        let gap = self.feed - self.path_length(&self.path_points());
         let mut cut = 0.0;
-        if k_c * gap > self.params.cutting_force {
-            cut = gap - self.params.cutting_force / k_c;
-            self.cut(cut)?;
+        // A cut is a chord, so the world path grows slightly less than the cut when the
+        // front bends: repeat until the tip force is down to F_c.
+        for _ in 0..4 {
+            let gap = self.feed - self.path_length(&self.path_points());
+            if k_c * gap <= self.params.cutting_force * (1.0 + 1e-9) {
+                break;
+            }
+            let more = gap - self.params.cutting_force / k_c;
+            self.cut(more)?;
+            cut += more;
         }
         let (verts, seg) = self.vertices();
         let reference = self.reference_segment(&seg);
@@ -364,10 +393,16 @@ impl Insertion {
             let (h, b) = (self.heading, self.bevel);
             let half = h * (0.5 * angle).cos() - b * (0.5 * angle).sin();
             let (from, from_rest) = match self.front {
-                Some((f, _)) => (f.position(&self.tissue.x), f.position(&self.tissue.mesh.nodes)),
+                Some((f, _)) => (
+                    f.position(&self.tissue.x),
+                    f.position(&self.tissue.mesh.nodes),
+                ),
                 None => {
                     let p = self.path.last().expect("the path is never empty");
-                    (p.position(&self.tissue.x), p.position(&self.tissue.mesh.nodes))
+                    (
+                        p.position(&self.tissue.x),
+                        p.position(&self.tissue.mesh.nodes),
+                    )
                 }
             };
             let to = from + half * chunk;
@@ -454,14 +489,16 @@ impl Insertion {
             let Some(t) = (pts[next] - pts[i - 1]).try_normalize(1e-15) else {
                 continue;
             };
-            let weight = 0.5 * (seg[i - 1] * (i > 2) as u8 as f64 + seg.get(i).copied().unwrap_or(0.0));
+            let weight =
+                0.5 * (seg[i - 1] * (i > 2) as u8 as f64 + seg.get(i).copied().unwrap_or(0.0));
             if weight <= 0.0 {
                 continue;
             }
             let coulomb = p.friction_coefficient * p.clamping_load;
             let u = speed - t.dot(&e.velocity(&self.tissue.v));
             let stick = u.abs() < p.stick_speed;
-            let per_length = coulomb * (u / p.stick_speed).clamp(-1.0, 1.0) + p.viscous_friction * u;
+            let per_length =
+                coulomb * (u / p.stick_speed).clamp(-1.0, 1.0) + p.viscous_friction * u;
             let damping = if stick {
                 coulomb / p.stick_speed + p.viscous_friction
             } else {
@@ -528,6 +565,144 @@ impl Accumulator {
             forces,
             stiffness: blocks(self.stiffness),
             damping: blocks(self.damping),
+        }
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::Material;
+
+    fn needle(cells: usize, params: NeedleParams) -> Insertion {
+        let t = Tissue::paper_cube(cells, Material::default()).unwrap();
+        Insertion::new(
+            t,
+            params,
+            Point3::new(0.0, 0.05, 0.05),
+            Vector3::x(),
+            Vector3::z(),
+        )
+        .unwrap()
+    }
+
+    /// Issue 5: the cutting-force threshold holds. The tip only advances into new tissue
+    /// once its axial force exceeds the cutting force; before that the tissue is
+    /// indented (it moves) but the cut path does not grow.
+    #[test]
+    fn tip_does_not_cut_below_the_cutting_force() {
+        let params = NeedleParams {
+            cutting_force: 2.0,
+            ..NeedleParams::default()
+        };
+        let mut ins = needle(4, params);
+        let mut first_cut = None;
+        for k in 0..400 {
+            let r = ins.step(0.01, 0.01).unwrap();
+            assert!(
+                r.tip_force <= params.cutting_force * (1.0 + 1e-6),
+                "{}",
+                r.tip_force
+            );
+            if r.cut > 0.0 && first_cut.is_none() {
+                first_cut = Some(k);
+            }
+            if first_cut.is_none() {
+                assert_eq!(ins.cut_length(), 0.0, "cut at step {k} below the threshold");
+            }
+        }
+        first_cut.expect("the tip cuts eventually");
+        assert!(ins.cut_length() > 0.02);
+        // With a force the tissue never reaches, nothing is cut.
+        let mut stuck = needle(
+            4,
+            NeedleParams {
+                cutting_force: 1e4,
+                ..NeedleParams::default()
+            },
+        );
+        for _ in 0..100 {
+            stuck.step(0.01, 0.01).unwrap();
+        }
+        assert_eq!(stuck.cut_length(), 0.0);
+        let dent = (stuck.path_points()[2] - Point3::new(0.0, 0.05, 0.05)).norm();
+        assert!(dent > 1e-3, "the tissue is pushed in by {dent} m");
+    }
+
+    /// The needle's forces on the tissue are minus the gradient of its bending energy,
+    /// and the stiffness blocks are the derivative of those forces (finite differences,
+    /// on a curved path after a free insertion).
+    #[test]
+    fn coupling_forces_and_stiffness_derive_from_the_bending_energy() {
+        let params = NeedleParams {
+            friction_coefficient: 0.0,
+            viscous_friction: 0.0,
+            bevel_radius: 0.03,
+            ..NeedleParams::default()
+        };
+        let mut ins = needle(4, params);
+        for _ in 0..150 {
+            ins.step(0.02, 0.01).unwrap();
+        }
+        // Only bending (the tip contact is off when the gap is closed).
+        ins.feed = ins.path_length(&ins.path_points()) - 1e-6;
+        let ext = |ins: &Insertion| {
+            let (v, seg) = ins.vertices();
+            let pts: Vec<Point3<f64>> = v.iter().map(|p| ins.position(p)).collect();
+            ins.external(&v, &seg, &pts, 0.0).0
+        };
+        let e0 = ext(&ins);
+        let node = e0
+            .forces
+            .iter()
+            .max_by(|a, b| a.1.norm().total_cmp(&b.1.norm()))
+            .unwrap()
+            .0;
+        let f0 = e0.forces.iter().find(|(n, _)| *n == node).unwrap().1;
+        assert!(f0.norm() > 1e-4, "a loaded node: {}", f0.norm());
+        let delta = 1e-7;
+        for axis in 0..3 {
+            let mut plus = ins.tissue.x.clone();
+            plus[node][axis] += delta;
+            let mut minus = ins.tissue.x.clone();
+            minus[node][axis] -= delta;
+            let x0 = std::mem::replace(&mut ins.tissue.x, plus);
+            let ep = ins.bending_energy();
+            let fp = ext(&ins);
+            ins.tissue.x = minus;
+            let em = ins.bending_energy();
+            let fm = ext(&ins);
+            ins.tissue.x = x0;
+            let grad = (ep - em) / (2.0 * delta);
+            assert!(
+                (grad + f0[axis]).abs() < 1e-6 * f0.norm().max(1.0),
+                "axis {axis}: {grad} vs {}",
+                -f0[axis]
+            );
+            // Stiffness column: K[a][node][., axis] = -(f_a(+) - f_a(-)) / 2δ.
+            for (a, fa) in &fp.forces {
+                let fa_m = fm
+                    .forces
+                    .iter()
+                    .find(|(n, _)| n == a)
+                    .map_or(Vector3::zeros(), |x| x.1);
+                let col = -(fa - fa_m) / (2.0 * delta);
+                let block = |p: usize, q: usize| {
+                    e0.stiffness
+                        .iter()
+                        .find(|(x, y, _)| *x == p && *y == q)
+                        .map_or(Matrix3::zeros(), |b| b.2)
+                };
+                let want = if *a >= node {
+                    block(*a, node).column(axis).into_owned()
+                } else {
+                    block(node, *a).row(axis).transpose()
+                };
+                assert!(
+                    (col - want).norm() < 1e-4 * want.norm().max(1.0),
+                    "{a}: {col:?} vs {want:?}"
+                );
+            }
         }
     }
 }

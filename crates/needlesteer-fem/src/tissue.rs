@@ -155,7 +155,12 @@ impl Solver {
         solver.extra_slots = solver
             .extra_pairs
             .iter()
-            .map(|&(a, b)| ((a, b), solver.block_slots(dof, a, b).unwrap_or([usize::MAX; 9])))
+            .map(|&(a, b)| {
+                (
+                    (a, b),
+                    solver.block_slots(dof, a, b).unwrap_or([usize::MAX; 9]),
+                )
+            })
             .collect();
         Ok(solver)
     }
@@ -192,7 +197,12 @@ impl Solver {
             .map_err(factorization_error)?;
         let n = rhs.len();
         let b = MatMut::from_column_major_slice_mut(rhs, n, 1);
-        llt.solve_in_place_with_conj(Conj::No, b, Par::Seq, MemStack::new(&mut self.solve_scratch));
+        llt.solve_in_place_with_conj(
+            Conj::No,
+            b,
+            Par::Seq,
+            MemStack::new(&mut self.solve_scratch),
+        );
         Ok(())
     }
 }
@@ -386,7 +396,12 @@ impl Tissue {
     /// Makes sure every block of `ext` has slots in the pattern, re-analysing the
     /// pattern if not.
     fn ensure_pattern(&mut self, ext: &External) -> Result<(), FemError> {
-        let blocks = || ext.stiffness.iter().chain(&ext.damping).filter(|(a, b, _)| a >= b);
+        let blocks = || {
+            ext.stiffness
+                .iter()
+                .chain(&ext.damping)
+                .filter(|(a, b, _)| a >= b)
+        };
         let mut missing = Vec::new();
         for &(a, b, _) in blocks() {
             if self.solver.extra_slots.contains_key(&(a, b)) {
@@ -405,10 +420,9 @@ impl Tissue {
             self.solver = Solver::new(&self.tets, &self.dof, self.free, pairs)?;
             self.analyses += 1;
             for &(a, b, _) in blocks() {
-                let s = self
-                    .solver
-                    .block_slots(&self.dof, a, b)
-                    .ok_or_else(|| factorization_error("an external block is missing from the pattern"))?;
+                let s = self.solver.block_slots(&self.dof, a, b).ok_or_else(|| {
+                    factorization_error("an external block is missing from the pattern")
+                })?;
                 self.solver.extra_slots.insert((a, b), s);
             }
         }

@@ -1,0 +1,91 @@
+//! Issue 5: the deformable-tissue trials of the shipped scenes (Figures 8 and 1).
+
+use needlesteer_experiments::deformable::{run_trial_fem, Mode, Quiet, Scene, Schedule};
+
+/// Closed loop beats open loop by at least 80 % in both shipped scenes, the Figure 8
+/// closed-loop error is at most 1.5 mm, and no element inverts.
+fn closed_loop_beats_open_loop(name: &str) {
+    {
+        let scene = Scene::builtin(name).unwrap();
+        let closed = run_trial_fem(&scene, Mode::Closed, 0.05, &mut Quiet).unwrap();
+        let open = run_trial_fem(&scene, Mode::Open, 0.05, &mut Quiet).unwrap();
+        for r in [&closed, &open] {
+            assert!(
+                r.min_volume_ratio > 0.5,
+                "{name} {:?}: volume ratio {}",
+                r.mode,
+                r.min_volume_ratio
+            );
+            assert_eq!(r.nodes, 729);
+            assert_eq!(r.tets, 3072);
+            assert!(r.inserted_length_mm > 50.0);
+        }
+        assert_eq!(closed.termination, "converged", "{name}");
+        assert_eq!(open.termination, "plan_complete", "{name}");
+        // The plan itself reaches the target in the rigid model: the open-loop error is
+        // the deformation's doing.
+        assert!(
+            open.plan_error_mm.unwrap() < 0.5,
+            "{name} plan {:?}",
+            open.plan_error_mm
+        );
+        let improvement = 1.0 - closed.final_error_mm / open.final_error_mm;
+        assert!(
+            improvement >= 0.8,
+            "{name}: closed {} mm, open {} mm",
+            closed.final_error_mm,
+            open.final_error_mm
+        );
+        if name == "fig8" {
+            assert!(closed.final_error_mm <= 1.5, "{}", closed.final_error_mm);
+        }
+        // The tissue really deformed: the embedded target moved.
+        assert!(closed.target_displacement_mm > 0.1);
+    }
+}
+
+#[test]
+fn fig8_closed_loop_beats_open_loop() {
+    closed_loop_beats_open_loop("fig8");
+}
+
+#[test]
+fn fig1_closed_loop_beats_open_loop() {
+    closed_loop_beats_open_loop("fig1");
+}
+
+/// Open-loop schedules integrate the twist rate piecewise.
+#[test]
+fn schedule_integrates_twist_piecewise() {
+    let s = Schedule {
+        segments: vec![(0.01, 2.0), (0.03, -1.0), (0.04, 0.0)],
+    };
+    assert_eq!(s.length(), 0.04);
+    assert!((s.twist_between(0.0, 0.04) - (0.02 - 0.02)).abs() < 1e-15);
+    assert!((s.twist_between(0.005, 0.015) - (0.01 - 0.005)).abs() < 1e-15);
+    assert_eq!(s.twist_between(0.035, 0.05), 0.0);
+}
+
+/// A bad scene value is named with its key and line; unknown keys are refused.
+#[test]
+fn bad_scenes_are_reported_with_key_and_line() {
+    let good = needlesteer_experiments::deformable::FIG8;
+    let bad = good.replace("poisson_ratio = 0.45", "poisson_ratio = 0.7");
+    let e = Scene::parse(&bad, "s.toml").unwrap_err().to_string();
+    assert!(
+        e.contains("s.toml line") && e.contains("tissue.poisson_ratio") && e.contains("0.7"),
+        "{e}"
+    );
+    let bad = good.replace(
+        "target_cm = [8.0, 2.0, 8.0]",
+        "target_cm = [8.0, 2.0, 12.0]",
+    );
+    let e = Scene::parse(&bad, "s.toml").unwrap_err().to_string();
+    assert!(e.contains("insertion.target_cm") && e.contains("12"), "{e}");
+    let bad = good.replace("[needle]", "[needle]\nfriction = 3");
+    let e = Scene::parse(&bad, "s.toml").unwrap_err().to_string();
+    assert!(e.contains("unknown field") && e.contains("friction"), "{e}");
+    let bad = good.replace("cutting_force_n = 1.0", "cutting_force_n = -1.0");
+    let e = Scene::parse(&bad, "s.toml").unwrap_err().to_string();
+    assert!(e.contains("needle.cutting_force_n"), "{e}");
+}
