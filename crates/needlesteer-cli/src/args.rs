@@ -27,7 +27,7 @@ pub enum Command {
     Steer(SteerArgs),
     /// Measure controller-iteration latency on a fixed, documented suite of trials.
     Bench(BenchArgs),
-    /// Run one of the paper's experiments: table1, table2, fig4, fig5 or fig7.
+    /// Run one of the paper's experiments: table1, table2, fig4, fig5, fig7 or fig9.
     Experiment(ExperimentArgs),
     /// Reproduce every rigid-tissue table and figure of the paper into DIR/REPORT.md.
     Reproduce(ReproduceArgs),
@@ -95,6 +95,8 @@ pub enum ExperimentName {
     Fig4,
     Fig5,
     Fig7,
+    /// Deformable-tissue accuracy images (FEM), beside rigid tissue.
+    Fig9,
 }
 
 #[derive(Debug, Args)]
@@ -102,7 +104,7 @@ pub struct ExperimentArgs {
     /// Which experiment.
     #[arg(value_enum)]
     pub name: ExperimentName,
-    /// Cells per side of the target grid [default: the paper's 50].
+    /// Cells per side of the target grid [default: the paper's 50; fig9: 8].
     #[arg(long, value_parser = clap::value_parser!(u32).range(1..=1000))]
     pub grid: Option<u32>,
     /// Master seed [default: the scenario files' 2009].

@@ -28,6 +28,7 @@ fn experiment_of(n: ExperimentName) -> Experiment {
         ExperimentName::Fig4 => Experiment::Fig4,
         ExperimentName::Fig5 => Experiment::Fig5,
         ExperimentName::Fig7 => Experiment::Fig7,
+        ExperimentName::Fig9 => unreachable!("fig9 is a deformable-tissue experiment"),
     }
 }
 
@@ -95,6 +96,31 @@ fn print_rows(rows: &[Row], json: bool) -> Result<()> {
 
 /// `needlesteer experiment NAME`.
 pub fn experiment(a: &ExperimentArgs) -> Result<()> {
+    if matches!(a.name, ExperimentName::Fig9) {
+        if a.shard.is_some() || a.seed.is_some() {
+            return Err(input_error!(
+                "fig9 takes no --shard or --seed: its trials are deterministic"
+            ));
+        }
+        let out = a
+            .out
+            .clone()
+            .unwrap_or_else(|| PathBuf::from("out").join("fig9"));
+        let grid = a.grid.map_or(8, |g| g as usize);
+        if grid > 64 {
+            return Err(input_error!(
+                "invalid --grid {grid} for fig9: expected 1 to 64"
+            ));
+        }
+        let s = with_threads(a.threads, || crate::tissue::fig9(grid, &out))??;
+        if a.json {
+            println!("{}", serde_json::to_string(&s)?);
+        } else {
+            println!("{}", crate::tissue::fig9_line(&s));
+            println!("wrote {}", out.join("fig9.png").display());
+        }
+        return Ok(());
+    }
     let exp = experiment_of(a.name);
     let shard = parse_shard(&a.shard)?;
     let out = a
@@ -270,7 +296,14 @@ pub fn reproduce(a: &ReproduceArgs) -> Result<()> {
         timings.push((exp.name().to_string(), t0.elapsed().as_secs_f64()));
         eprintln!("{} done in {:.1} s", exp.name(), t0.elapsed().as_secs_f64());
     }
+    let t0 = Instant::now();
+    let deformable = with_threads(a.threads, || {
+        crate::tissue::reproduce_section(&out, a.quick)
+    })??;
+    timings.push(("tissue".to_string(), t0.elapsed().as_secs_f64()));
+    eprintln!("tissue done in {:.1} s", t0.elapsed().as_secs_f64());
     let input = ReportInput {
+        deformable: Some(deformable),
         quick: a.quick,
         grid,
         seed: a.seed,

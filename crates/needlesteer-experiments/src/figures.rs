@@ -33,16 +33,69 @@ fn fig_err(path: &Path, e: impl std::fmt::Display) -> ExperimentError {
 /// Lower end of the heat-map scale, % r (errors below share the bottom colour).
 pub const HEAT_FLOOR_PCT: f64 = 0.01;
 
-/// Position of a final error (% r) on the logarithmic heat-map scale
-/// `[HEAT_FLOOR_PCT, cap]`, in `[0, 1]`.
-fn heat_level(v: f64, cap: f64) -> f64 {
-    let lo = HEAT_FLOOR_PCT.log10();
-    ((v.max(HEAT_FLOOR_PCT).log10() - lo) / (cap.log10() - lo)).clamp(0.0, 1.0)
+/// Position of `v` on the logarithmic scale `[floor, cap]`, in `[0, 1]`.
+fn log_level(v: f64, floor: f64, cap: f64) -> f64 {
+    let lo = floor.log10();
+    ((v.max(floor).log10() - lo) / (cap.log10() - lo)).clamp(0.0, 1.0)
 }
 
-/// Colour for a final error in % r (viridis, logarithmic).
+/// Colour for a final error in % r (viridis, logarithmic from [`HEAT_FLOOR_PCT`]).
 fn heat_color(v: f64, cap: f64) -> RGBColor {
-    ViridisRGB::get_color(heat_level(v, cap))
+    ViridisRGB::get_color(log_level(v, HEAT_FLOOR_PCT, cap))
+}
+
+/// A vertical logarithmic colour bar (viridis) over `[floor, cap]` in `unit`.
+fn log_colorbar(
+    area: &DrawingArea<BitMapBackend<'_>, plotters::coord::Shift>,
+    path: &Path,
+    unit: &str,
+    floor: f64,
+    cap: f64,
+) -> Result<(), ExperimentError> {
+    let (lo, hi) = (floor.log10(), cap.log10());
+    let mut cb = ChartBuilder::on(area)
+        .margin_top(46)
+        .margin_bottom(54)
+        .margin_right(8)
+        .y_label_area_size(60)
+        .caption(unit, ("sans-serif", 16))
+        .build_cartesian_2d(0.0..1.0, lo..hi)
+        .map_err(|e| fig_err(path, e))?;
+    cb.configure_mesh()
+        .disable_mesh()
+        .disable_x_axis()
+        .y_labels(((hi - lo).round() as usize) + 1)
+        .label_style(("sans-serif", 14))
+        .y_label_formatter(&|v| {
+            let e = 10f64.powf(*v);
+            let s = if e < 0.1 {
+                format!("{e:.2}")
+            } else if e < 1.0 {
+                format!("{e:.1}")
+            } else {
+                format!("{e:.0}")
+            };
+            if (*v - hi).abs() < 1e-9 {
+                format!("≥{s}")
+            } else if (*v - lo).abs() < 1e-9 {
+                format!("≤{s}")
+            } else {
+                s
+            }
+        })
+        .draw()
+        .map_err(|e| fig_err(path, e))?;
+    let steps = 100;
+    cb.draw_series((0..steps).map(|k| {
+        let a = lo + (hi - lo) * k as f64 / steps as f64;
+        let b = lo + (hi - lo) * (k + 1) as f64 / steps as f64;
+        Rectangle::new(
+            [(0.0, a), (1.0, b)],
+            ViridisRGB::get_color(log_level(10f64.powf(a), floor, cap)).filled(),
+        )
+    }))
+    .map_err(|e| fig_err(path, e))?;
+    Ok(())
 }
 
 /// A heat map of final errors over a grid (Figure 7 style): horizontal axis `z`,
@@ -111,50 +164,7 @@ pub fn accuracy_heatmap(
     chart
         .draw_series(std::iter::once(Circle::new((0.0, 0.0), 5, RED.filled())))
         .map_err(|e| fig_err(path, e))?;
-    // Colour bar, logarithmic: the axis is log10 of the error in % r.
-    let (lo, hi) = (HEAT_FLOOR_PCT.log10(), cap_pct.log10());
-    let mut cb = ChartBuilder::on(&bar)
-        .margin_top(46)
-        .margin_bottom(54)
-        .margin_right(8)
-        .y_label_area_size(60)
-        .caption("% r", ("sans-serif", 16))
-        .build_cartesian_2d(0.0..1.0, lo..hi)
-        .map_err(|e| fig_err(path, e))?;
-    cb.configure_mesh()
-        .disable_mesh()
-        .disable_x_axis()
-        .y_labels(((hi - lo).round() as usize) + 1)
-        .label_style(("sans-serif", 14))
-        .y_label_formatter(&|v| {
-            let e = 10f64.powf(*v);
-            let s = if e < 0.1 {
-                format!("{e:.2}")
-            } else if e < 1.0 {
-                format!("{e:.1}")
-            } else {
-                format!("{e:.0}")
-            };
-            if (*v - hi).abs() < 1e-9 {
-                format!("≥{s}")
-            } else if (*v - lo).abs() < 1e-9 {
-                format!("≤{s}")
-            } else {
-                s
-            }
-        })
-        .draw()
-        .map_err(|e| fig_err(path, e))?;
-    let steps = 100;
-    cb.draw_series((0..steps).map(|k| {
-        let a = lo + (hi - lo) * k as f64 / steps as f64;
-        let b = lo + (hi - lo) * (k + 1) as f64 / steps as f64;
-        Rectangle::new(
-            [(0.0, a), (1.0, b)],
-            heat_color(10f64.powf(a), cap_pct).filled(),
-        )
-    }))
-    .map_err(|e| fig_err(path, e))?;
+    log_colorbar(&bar, path, "% r", HEAT_FLOOR_PCT, cap_pct)?;
     root.present().map_err(|e| fig_err(path, e))?;
     Ok(())
 }
@@ -407,6 +417,59 @@ pub fn deformable_trial(
                 .map_err(|e| fig_err(path, e))?;
         }
     }
+    root.present().map_err(|e| fig_err(path, e))?;
+    Ok(())
+}
+
+/// Figure 9: accuracy images over the `x, z` slice (cm) at `y = 5 cm`, deformable
+/// tissue beside rigid tissue, on a shared logarithmic colour scale from 0.01 mm to
+/// `cap_mm`. `errors_mm[k]` belongs to the target `(x_cm[k], z_cm[k])` on an `n × n`
+/// grid of cell side `cell_cm`; the red dot is the insertion point `(0, 5) cm`.
+pub fn accuracy_images(
+    path: &Path,
+    x_cm: &[f64],
+    z_cm: &[f64],
+    panels: [(&str, &[f64]); 2],
+    cell_cm: f64,
+    cap_mm: f64,
+) -> Result<(), ExperimentError> {
+    register_font();
+    let floor = 0.01;
+    let root = BitMapBackend::new(path, (1260, 600)).into_drawing_area();
+    root.fill(&WHITE).map_err(|e| fig_err(path, e))?;
+    let (main, bar) = root.split_horizontally(1140);
+    let halves = main.split_evenly((1, 2));
+    for (area, (title, errors)) in halves.iter().zip(panels.iter()) {
+        if errors.len() != x_cm.len() || x_cm.len() != z_cm.len() {
+            return Err(fig_err(path, "errors do not fill the grid"));
+        }
+        let mut chart = ChartBuilder::on(area)
+            .caption(*title, ("sans-serif", 20))
+            .margin(12)
+            .x_label_area_size(42)
+            .y_label_area_size(52)
+            .build_cartesian_2d(0.0..10.0, 0.0..10.0)
+            .map_err(|e| fig_err(path, e))?;
+        chart
+            .configure_mesh()
+            .disable_mesh()
+            .x_desc("x (cm)")
+            .y_desc("z (cm)")
+            .label_style(("sans-serif", 14))
+            .draw()
+            .map_err(|e| fig_err(path, e))?;
+        let h = cell_cm / 2.0;
+        chart
+            .draw_series(x_cm.iter().zip(z_cm).zip(errors.iter()).map(|((x, z), e)| {
+                let c = ViridisRGB::get_color(log_level(*e, floor, cap_mm));
+                Rectangle::new([(x - h, z - h), (x + h, z + h)], c.filled())
+            }))
+            .map_err(|e| fig_err(path, e))?;
+        chart
+            .draw_series(std::iter::once(Circle::new((0.0, 5.0), 6, RED.filled())))
+            .map_err(|e| fig_err(path, e))?;
+    }
+    log_colorbar(&bar, path, "mm", floor, cap_mm)?;
     root.present().map_err(|e| fig_err(path, e))?;
     Ok(())
 }

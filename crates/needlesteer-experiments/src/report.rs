@@ -1,5 +1,6 @@
 //! Markdown tables beside the paper's values, and the reproduction report.
 
+use crate::deformable::TrialOutcome;
 use crate::paper::Row;
 
 /// Whether `row` is within the paper's mean + 50 % (the acceptance bar of issue 4).
@@ -84,12 +85,124 @@ pub struct ReportInput {
     pub timings: Vec<(String, f64)>,
     /// Worker threads used.
     pub threads: usize,
+    /// The deformable-tissue section (see [`deformable_markdown`]), if run.
+    pub deformable: Option<String>,
+}
+
+/// A scene's closed- and open-loop trials, and the paper's (closed, open) errors in mm.
+pub type TrialPair = (TrialOutcome, TrialOutcome, Option<(f64, f64)>);
+
+/// What the deformable-tissue section of the report states.
+#[derive(Debug, Clone)]
+pub struct DeformableReport {
+    /// Per scene: closed loop, open loop, the paper's (closed, open) errors in mm.
+    pub trials: Vec<TrialPair>,
+    /// The same trials at half the mesh spacing (empty if not run).
+    pub refined: Vec<(TrialOutcome, TrialOutcome)>,
+    /// Turning-radius calibration: hexes per side, measured radius (cm), bevel radius (cm).
+    pub calibration: Vec<(usize, f64, f64)>,
+    /// The tissue's Poisson ratio.
+    pub poisson_ratio: f64,
+    /// Figure 9's summary line, if run.
+    pub fig9: Option<String>,
+    /// Figures: caption, file (relative to the report).
+    pub figures: Vec<(String, String)>,
+}
+
+fn improvement(closed: &TrialOutcome, open: &TrialOutcome) -> f64 {
+    100.0 * (1.0 - closed.final_error_mm / open.final_error_mm)
+}
+
+/// The deformable-tissue section of `REPORT.md` (Section VII of the paper).
+pub fn deformable_markdown(d: &DeformableReport) -> String {
+    let mut s = String::from(
+        "## Deformable tissue (Section VII): closed loop vs open loop
+
+",
+    );
+    s.push_str(&format!(
+        "FEM tissue: the 10 cm cube, bottom face fixed, corotational linear tetrahedra, \
+         E = 60 kPa, Poisson ratio {}, linearized backward Euler; flexible bevel-tip needle \
+         coupled to the tissue (cutting force, friction coefficient as in each scene). \
+         Errors are tip-to-target distances (mm) at the end; open loop replays the plan \
+         made in rigid tissue. Improvement = 1 - closed/open.\n\n",
+        d.poisson_ratio
+    ));
+    s.push_str("| scene | mesh | closed (mm) | open (mm) | improvement | paper closed / open (mm) | paper improvement | target moved (mm) | min volume ratio | steps/s (trials run 2 at a time) | wall / simulated (s), closed, open |\n|---|---|---|---|---|---|---|---|---|---|---|\n");
+    let row = |s: &mut String, c: &TrialOutcome, o: &TrialOutcome, paper: Option<(f64, f64)>| {
+        let rate = (c.steps + o.steps) as f64 / (c.wall_time_s + o.wall_time_s).max(1e-9);
+        s.push_str(&format!(
+            "| {} | {} nodes | {:.2} | {:.2} | {:.1} % | {} | {} | {:.2} | {:.3} | {:.0} | {:.1} / {:.1}, {:.1} / {:.1} |\n",
+            c.scenario,
+            c.nodes,
+            c.final_error_mm,
+            o.final_error_mm,
+            improvement(c, o),
+            paper.map_or("-".into(), |(a, b)| format!("{a} / {b}")),
+            paper.map_or("-".into(), |(a, b)| format!("{:.0} %", 100.0 * (1.0 - a / b))),
+            c.target_displacement_mm,
+            c.min_volume_ratio.min(o.min_volume_ratio),
+            rate,
+            c.wall_time_s,
+            c.sim_time_s,
+            o.wall_time_s,
+            o.sim_time_s,
+        ));
+    };
+    for (c, o, p) in &d.trials {
+        row(&mut s, c, o, *p);
+    }
+    for (c, o) in &d.refined {
+        row(&mut s, c, o, None);
+    }
+    s.push('\n');
+    if d.refined.is_empty() {
+        s.push_str("Mesh convergence at half the spacing: not run in quick mode (run the full report, or `needlesteer tissue --cells 16`).\n\n");
+    } else {
+        s.push_str("Mesh convergence (half the spacing, 4913 nodes, same needle):\n\n");
+        for ((c, o, _), (c2, o2)) in d.trials.iter().zip(&d.refined) {
+            s.push_str(&format!(
+                "- {}: closed {:.2} -> {:.2} mm, open {:.2} -> {:.2} mm, improvement {:.0} % -> {:.0} %, target displacement {:.2} -> {:.2} mm\n",
+                c.scenario,
+                c.final_error_mm,
+                c2.final_error_mm,
+                o.final_error_mm,
+                o2.final_error_mm,
+                improvement(c, o),
+                improvement(c2, o2),
+                c.target_displacement_mm,
+                c2.target_displacement_mm
+            ));
+        }
+        s.push('\n');
+    }
+    for (cells, radius, bevel) in &d.calibration {
+        s.push_str(&format!(
+            "- Turning-radius calibration ({} hexes per side, {} nodes): free insertion turns with radius {:.3} cm (bevel radius r_b = {:.2} cm; the paper's 5 +- 0.3 cm).\n",
+            cells,
+            (cells + 1).pow(3),
+            radius,
+            bevel
+        ));
+    }
+    if let Some(f) = &d.fig9 {
+        s.push_str(&format!("- {f}\n"));
+    }
+    s.push('\n');
+    for (caption, file) in &d.figures {
+        s.push_str(&format!("### {caption}\n\n![{caption}]({file})\n\n"));
+    }
+    s
 }
 
 /// The text of `REPORT.md`.
 pub fn report_markdown(r: &ReportInput) -> String {
     let mut s = String::new();
-    s.push_str("# needlesteer: reproduction of Hauser et al., RSS 2009 (rigid tissue)\n\n");
+    s.push_str(if r.deformable.is_some() {
+        "# needlesteer: reproduction of Hauser et al., RSS 2009 (rigid and deformable tissue)\n\n"
+    } else {
+        "# needlesteer: reproduction of Hauser et al., RSS 2009 (rigid tissue)\n\n"
+    });
     s.push_str(&format!(
         "- needlesteer {} (commit {})\n- machine: {}; {} worker threads\n- mode: {}; grid {} x {} cell centres; master seed {} (trial i draws from trial_rng(seed, i))\n- wall time: {:.1} s ({})\n\n",
         env!("CARGO_PKG_VERSION"),
@@ -142,6 +255,9 @@ pub fn report_markdown(r: &ReportInput) -> String {
     }
     for (caption, file) in &r.figures {
         s.push_str(&format!("### {caption}\n\n![{caption}]({file})\n\n"));
+    }
+    if let Some(d) = &r.deformable {
+        s.push_str(d);
     }
     s
 }
