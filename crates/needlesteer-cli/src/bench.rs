@@ -50,6 +50,9 @@ pub fn latency(times: &mut [f64]) -> Latency {
 /// and filters out preemption by the OS, which on a shared VM can stall any thread for
 /// tens of milliseconds. `--samples 1` gives single-shot timings.
 pub fn bench(a: &BenchArgs) -> Result<()> {
+    if matches!(a.suite, Suite::Tissue) {
+        return bench_tissue(a);
+    }
     let cfg = ControllerConfig::default();
     let (ws, name) = match a.suite {
         Suite::Unbounded => (
@@ -60,6 +63,7 @@ pub fn bench(a: &BenchArgs) -> Result<()> {
             workspace::paper_box(1.0),
             "box: 10 x 10 cell centres over region R in [-3,3]x[-3,3]x[0,6] r, default controller",
         ),
+        Suite::Tissue => unreachable!("handled above"),
         Suite::Obstacles => (
             workspace::bench_obstacles(1.0),
             "obstacles: the box with 10 fixed spheres of radius 0.3 r, 10 x 10 grid over R (targets in obstacles skipped)",
@@ -118,6 +122,97 @@ pub fn bench(a: &BenchArgs) -> Result<()> {
         println!(
             "{} controller iterations: mean {:.2} us, median {:.2} us, p99 {:.2} us, max {:.2} us",
             l.iterations, l.mean_us, l.p50_us, l.p99_us, l.max_us
+        );
+    }
+    Ok(())
+}
+
+/// Steps per second of the deformable-tissue simulator.
+#[derive(Debug, Serialize)]
+pub struct TissueBench {
+    pub suite: &'static str,
+    pub nodes: usize,
+    pub tets: usize,
+    pub time_step_s: f64,
+    pub steps: usize,
+    /// Steps per wall-clock second over the whole trial (the fastest of `--repeat` runs).
+    pub steps_per_s: f64,
+    pub sim_time_s: f64,
+    pub wall_time_s: f64,
+    /// Per-step latency (all runs), microseconds.
+    pub step: Latency,
+    /// Mean per step, milliseconds: element forces, matrix fill, Cholesky and solve.
+    pub elements_ms: f64,
+    pub matrix_ms: f64,
+    pub solve_ms: f64,
+    /// Symbolic re-analyses (the pattern grows as the needle couples new nodes) and
+    /// their total time, s.
+    pub analyses: usize,
+    pub analyses_s: f64,
+}
+
+/// `needlesteer bench --suite tissue`: the Figure 8 closed-loop trial, `--repeat`
+/// times (after one untimed warm-up of 2 cm).
+fn bench_tissue(a: &BenchArgs) -> Result<()> {
+    use needlesteer_experiments::deformable::{run_trial_fem, Mode, Quiet, Scene};
+    let scene = Scene::builtin("fig8")?;
+    let warm = Scene {
+        max_insertion: 0.02,
+        ..scene.clone()
+    };
+    run_trial_fem(&warm, Mode::Closed, f64::INFINITY, &mut Quiet)?;
+    let mut best: Option<needlesteer_experiments::deformable::TrialOutcome> = None;
+    let mut times = Vec::new();
+    for _ in 0..a.repeat {
+        let r = run_trial_fem(&scene, Mode::Closed, f64::INFINITY, &mut Quiet)?;
+        times.extend_from_slice(&r.step_times_s);
+        if best.as_ref().is_none_or(|b| r.wall_time_s < b.wall_time_s) {
+            best = Some(r);
+        }
+    }
+    let r = best.expect("at least one run");
+    let n = r.timings.steps.max(1) as f64;
+    let out = TissueBench {
+        suite: "tissue: fig8 closed loop, 729 nodes, 20 ms steps at 1 cm/s",
+        nodes: r.nodes,
+        tets: r.tets,
+        time_step_s: scene.time_step,
+        steps: r.steps,
+        steps_per_s: r.steps as f64 / r.wall_time_s,
+        sim_time_s: r.sim_time_s,
+        wall_time_s: r.wall_time_s,
+        step: latency(&mut times),
+        elements_ms: 1e3 * r.timings.elements_s / n,
+        matrix_ms: 1e3 * r.timings.matrix_s / n,
+        solve_ms: 1e3 * r.timings.solve_s / n,
+        analyses: r.analyses,
+        analyses_s: r.timings.analyses_s,
+    };
+    if a.json {
+        println!("{}", serde_json::to_string(&out)?);
+    } else {
+        println!("{}", out.suite);
+        println!(
+            "  {} steps: {:.0} steps/s, {:.2} s wall for {:.2} s simulated ({:.1}x real time)",
+            out.steps,
+            out.steps_per_s,
+            out.wall_time_s,
+            out.sim_time_s,
+            out.sim_time_s / out.wall_time_s
+        );
+        println!(
+            "  per step: mean {:.2} ms, p50 {:.2} ms, p99 {:.2} ms, max {:.2} ms; elements {:.2} ms, matrix {:.2} ms, Cholesky + solve {:.2} ms",
+            out.step.mean_us / 1e3,
+            out.step.p50_us / 1e3,
+            out.step.p99_us / 1e3,
+            out.step.max_us / 1e3,
+            out.elements_ms,
+            out.matrix_ms,
+            out.solve_ms
+        );
+        println!(
+            "  {} symbolic re-analyses as the needle reached new elements: {:.2} s in all",
+            out.analyses, out.analyses_s
         );
     }
     Ok(())

@@ -500,6 +500,14 @@ pub struct TrialOutcome {
     /// The trace: one row per refresh (closed) or millimetre (open).
     #[serde(skip)]
     pub trace: Vec<TissueTraceRow>,
+    /// Wall time of every simulation step (needle coupling and tissue solve), s.
+    #[serde(skip)]
+    pub step_times_s: Vec<f64>,
+    /// The tissue solver's cumulative phase timings.
+    #[serde(skip)]
+    pub timings: needlesteer_fem::StepTimings,
+    /// Symbolic analyses of the tissue's system (1 + one per growth of the pattern).
+    pub analyses: usize,
 }
 
 /// Points along the helix from `pose` with `twist` (rad/m) over `length` (m).
@@ -574,6 +582,7 @@ struct Run<'a> {
     max_friction: f64,
     last: needlesteer_fem::insertion::StepReport,
     trace: Vec<TissueTraceRow>,
+    step_times: Vec<f64>,
 }
 
 impl Run<'_> {
@@ -626,7 +635,10 @@ impl Run<'_> {
             let d = chunk.min(length - done);
             let s0 = self.ins.inserted_length();
             self.ins.twist(twist(s0, s0 + d));
-            match self.ins.step(d / self.scene.speed, self.scene.speed) {
+            let t0 = Instant::now();
+            let result = self.ins.step(d / self.scene.speed, self.scene.speed);
+            self.step_times.push(t0.elapsed().as_secs_f64());
+            match result {
                 Ok(r) => {
                     self.max_tip = self.max_tip.max(r.tip_force);
                     self.max_friction = self.max_friction.max(r.friction_force);
@@ -683,6 +695,7 @@ pub fn run_trial_fem(
             cut: 0.0,
         },
         trace: Vec::new(),
+        step_times: Vec::new(),
     };
     let mut controller = Controller::new(ControllerConfig::for_radius(scene.radius))?
         .with_workspace(cube_workspace());
@@ -791,6 +804,9 @@ pub fn run_trial_fem(
         predicted: initial_predicted,
         grid: boundary_grid(&run.ins.tissue),
         trace: run.trace,
+        step_times_s: run.step_times,
+        timings: run.ins.tissue.timings,
+        analyses: run.ins.tissue.symbolic_analyses(),
     })
 }
 /// One target of Figure 9: the final error of closed-loop control in deformable and

@@ -33,4 +33,4 @@ pub use insertion::{Insertion, NeedleParams, TipPose};
 pub use material::Material;
 pub use mesh::Mesh;
 pub use needle::Rod;
-pub use tissue::Tissue;
+pub use tissue::{External, StepTimings, Tissue};

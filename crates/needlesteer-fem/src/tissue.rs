@@ -40,6 +40,21 @@ pub struct External {
     pub damping: Vec<(usize, usize, Matrix3<f64>)>,
 }
 
+/// Cumulative wall time of the phases of [`Tissue::step_coupled`], seconds.
+#[derive(Debug, Clone, Copy, Default, PartialEq)]
+pub struct StepTimings {
+    /// Steps timed.
+    pub steps: usize,
+    /// Element rotations, forces and `K v`.
+    pub elements_s: f64,
+    /// Filling the system matrix (elements and external blocks).
+    pub matrix_s: f64,
+    /// Numeric Cholesky factorization and solve.
+    pub solve_s: f64,
+    /// Re-analyses of a grown pattern (included in `elements_s`).
+    pub analyses_s: f64,
+}
+
 /// The sparse system: pattern, slots, symbolic factorization and reusable storage.
 struct Solver {
     pattern: SymbolicSparseColMat<usize>,
@@ -77,6 +92,8 @@ pub struct Tissue {
     rotations: Vec<Matrix3<f64>>,
     /// Number of symbolic analyses so far (1 after construction).
     analyses: usize,
+    /// Cumulative phase timings of the steps so far.
+    pub timings: StepTimings,
 }
 
 /// Elastic forces, the per-element rotations and the elastic energy at `x`.
@@ -281,6 +298,7 @@ impl Tissue {
             free,
             solver,
             analyses: 1,
+            timings: StepTimings::default(),
         })
     }
 
@@ -417,7 +435,9 @@ impl Tissue {
         if !missing.is_empty() {
             let mut pairs = std::mem::take(&mut self.solver.extra_pairs);
             pairs.extend(missing);
+            let t0 = std::time::Instant::now();
             self.solver = Solver::new(&self.tets, &self.dof, self.free, pairs)?;
+            self.timings.analyses_s += t0.elapsed().as_secs_f64();
             self.analyses += 1;
             for &(a, b, _) in blocks() {
                 let s = self.solver.block_slots(&self.dof, a, b).ok_or_else(|| {
@@ -471,10 +491,12 @@ impl Tissue {
                 expected: "node indices below the node count",
             });
         }
+        let t0 = std::time::Instant::now();
         self.ensure_pattern(ext)?;
         let (alpha, beta) = (self.material.mass_damping, self.material.stiffness_damping);
         let asm = self.assemble();
         let kv = self.stiffness_times(&asm.rotations, &self.v);
+        let t1 = std::time::Instant::now();
         let mut vals = self.matrix_values(&asm.rotations, 1.0 + h * alpha, h * beta + h * h);
         let mut f = asm.forces;
         for (n, fe) in &ext.forces {
@@ -513,7 +535,13 @@ impl Tissue {
                     - h * h * ke_v[n][i];
             }
         }
+        let t2 = std::time::Instant::now();
         self.solver.solve(&vals, &mut rhs)?;
+        let t3 = std::time::Instant::now();
+        self.timings.steps += 1;
+        self.timings.elements_s += (t1 - t0).as_secs_f64();
+        self.timings.matrix_s += (t2 - t1).as_secs_f64();
+        self.timings.solve_s += (t3 - t2).as_secs_f64();
         self.rotations = asm.rotations;
         for (g, d) in self.dof.iter().enumerate() {
             let (n, i) = (g / 3, g % 3);
