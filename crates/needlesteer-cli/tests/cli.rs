@@ -479,14 +479,150 @@ fn reproduce_quick_writes_the_report() {
     ] {
         assert!(report.contains(needle), "missing {needle}");
     }
+    assert!(
+        report.contains("Deformable tissue"),
+        "no deformable section"
+    );
+    assert!(report.contains("Turning-radius calibration"));
     for fig in [
         "fig4/fig4.png",
         "fig5/fig5.png",
         "fig7/fig7-x0.png",
         "fig7/fig7-x1.png",
         "fig7/fig7-x2.png",
+        "tissue/fig8-closed-8cells/trial.png",
+        "tissue/fig8-open-8cells/trial.png",
+        "tissue/fig1-closed-8cells/trial.png",
+        "tissue/fig1-open-8cells/trial.png",
     ] {
         assert!(report.contains(fig), "{fig} not embedded");
         assert!(dir.join(fig).exists(), "{fig} missing");
+    }
+}
+
+/// Issue 5: `tissue --json` prints the documented fields, and `--out` writes the VTK
+/// frames, the PNG rendering, the trace and the result.
+#[test]
+fn tissue_trial_json_and_outputs() {
+    let dir = tmp_dir("tissue-fig8");
+    let o = run(&[
+        "tissue",
+        "--scenario",
+        "fig8",
+        "--mode",
+        "closed",
+        "--json",
+        "--out",
+        dir.to_str().unwrap(),
+    ]);
+    assert!(o.status.success(), "{}", String::from_utf8_lossy(&o.stderr));
+    let v = json(&o);
+    for key in [
+        "final_error_mm",
+        "nodes",
+        "tets",
+        "steps",
+        "sim_time_s",
+        "wall_time_s",
+        "inserted_length_mm",
+    ] {
+        assert!(
+            v.get(key).is_some_and(|x| x.is_number()),
+            "missing {key} in {v}"
+        );
+    }
+    assert_eq!(v["nodes"], 729);
+    assert_eq!(v["tets"], 3072);
+    assert!(v["final_error_mm"].as_f64().unwrap() <= 1.5, "{v}");
+    // At 1 cm/s, the simulated time is the inserted length over the speed.
+    let sim = v["sim_time_s"].as_f64().unwrap();
+    let len = v["inserted_length_mm"].as_f64().unwrap();
+    assert!((sim - len / 10.0).abs() < 0.05, "{sim} s for {len} mm");
+    for f in [
+        "trial.png",
+        "trace.csv",
+        "result.json",
+        "frame_00_tissue.vtk",
+        "frame_00_needle.vtk",
+        "frame_00_target.vtk",
+        "frame_00_predicted.vtk",
+    ] {
+        assert!(dir.join(f).exists(), "{f} missing");
+    }
+    let vtk = std::fs::read_to_string(dir.join("frame_00_tissue.vtk")).unwrap();
+    assert!(vtk.starts_with("# vtk DataFile"), "not legacy VTK");
+    let trace = std::fs::read_to_string(dir.join("trace.csv")).unwrap();
+    assert!(trace.starts_with("inserted_mm,tip_x_mm"));
+    assert!(trace.lines().count() > 50);
+}
+
+/// Issue 5: the calibration command measures a 5 cm ± 0.3 cm turning radius.
+#[test]
+fn calibrate_needle_json() {
+    let o = run(&["calibrate-needle", "--json"]);
+    assert!(o.status.success(), "{}", String::from_utf8_lossy(&o.stderr));
+    let v = json(&o);
+    let r = v["radius_cm"].as_f64().unwrap();
+    assert!((r - 5.0).abs() <= 0.3, "{v}");
+}
+
+/// Issue 5: Figure 9 on a 1 x 1 grid writes its image, CSV and summary.
+#[test]
+fn fig9_writes_its_outputs() {
+    let dir = tmp_dir("fig9");
+    let o = run(&[
+        "experiment",
+        "fig9",
+        "--grid",
+        "1",
+        "--json",
+        "--out",
+        dir.to_str().unwrap(),
+    ]);
+    assert!(o.status.success(), "{}", String::from_utf8_lossy(&o.stderr));
+    let v = json(&o);
+    assert_eq!(v["grid"], 1);
+    for f in ["fig9.png", "fig9.csv", "fig9.json"] {
+        assert!(dir.join(f).exists(), "{f} missing");
+    }
+}
+
+/// Issue 5: bad deformable-tissue input exits 2 with one line naming the value.
+#[test]
+fn bad_tissue_input_exits_2_with_one_line() {
+    let bad = tmp("bad-scene.toml");
+    let text = std::fs::read_to_string(concat!(
+        env!("CARGO_MANIFEST_DIR"),
+        "/../../scenarios/tissue-fig8.toml"
+    ))
+    .unwrap()
+    .replace("poisson_ratio = 0.45", "poisson_ratio = 0.7");
+    std::fs::write(&bad, text).unwrap();
+    let missing = tmp("no-such-scene.toml");
+    let cases: Vec<(Vec<&str>, &str)> = vec![
+        (vec!["tissue", "--scenario", "fig99"], "fig99"),
+        (
+            vec!["tissue", "--scenario", missing.to_str().unwrap()],
+            "no-such-scene",
+        ),
+        (
+            vec!["tissue", "--scenario", bad.to_str().unwrap()],
+            "tissue.poisson_ratio",
+        ),
+        (vec!["tissue", "--time-step", "0"], "0"),
+        (vec!["tissue", "--time-step", "nan"], "nan"),
+        (vec!["tissue", "--mode", "sideways"], "sideways"),
+        (vec!["tissue", "--cells", "0"], "0"),
+        (vec!["experiment", "fig9", "--seed", "3"], "seed"),
+        (vec!["experiment", "fig9", "--grid", "100"], "100"),
+        (vec!["calibrate-needle", "--cells", "99"], "99"),
+    ];
+    for (args, needle) in cases {
+        let o = run(&args);
+        let err = String::from_utf8_lossy(&o.stderr);
+        assert_eq!(o.status.code(), Some(2), "{args:?}: {err}");
+        assert_eq!(err.trim().lines().count(), 1, "{args:?}: {err}");
+        assert!(err.contains(needle), "{args:?}: {err}");
+        assert!(!err.contains("panicked"), "{args:?}: {err}");
     }
 }

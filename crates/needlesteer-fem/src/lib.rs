@@ -1,6 +1,6 @@
 //! # needlesteer-fem
 //!
-//! Soft tissue for the deformable-tissue simulator of Section VII: a tetrahedral mesh
+//! The deformable-tissue simulator of Section VII: a tetrahedral mesh
 //! with corotational linear elasticity, lumped mass, Rayleigh damping and linearized
 //! backward-Euler time integration, solved with faer's sparse Cholesky (symbolic analysis
 //! once, numeric factorization per step).
@@ -10,9 +10,12 @@
 //! bottom face `y = 0` fixed, 8 × 8 × 8 hexes of 1.25 cm each split into 6 tetrahedra
 //! (729 nodes, 3072 tets), prostate-like material (`E = 60 kPa`).
 //!
-//! Status (issue 5): the tissue and the needle rod are here and tested against
-//! independent truth (analytic elasticity, beam theory); the bevel tip, the coupling of
-//! needle and tissue and the closed-loop experiments are not yet.
+//! The needle ([`insertion`]) is a flexible bevel-tip needle that follows the path it
+//! cuts: a polyline of material points [`embedding`] in the tissue, whose bending
+//! energy enters the tissue's implicit step ([`External`] terms), so needle and tissue
+//! are solved together. The tip cuts only above the cutting force, the bevel bends the
+//! cut, friction acts along the shaft. [`calibration`] measures the turning radius.
+//! The closed-loop experiments are in `needlesteer-experiments::deformable`.
 #![warn(missing_docs)]
 
 pub mod calibration;
