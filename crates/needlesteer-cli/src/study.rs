@@ -163,6 +163,11 @@ pub fn run(a: &RunArgs) -> Result<()> {
     let text = std::fs::read_to_string(path)
         .map_err(|e| input_error!("cannot read scenario '{}': {e}", path.display()))?;
     let source = path.display().to_string();
+    if text.lines().any(|l| l.trim() == "[insertion]") {
+        return Err(input_error!(
+            "{source} is a deformable-tissue scene: run it with `needlesteer tissue --scenario {source}`"
+        ));
+    }
     let grid = a.grid.map(|g| g as usize);
     let s = Scenario::parse(&text, &source, grid).map_err(lib_err)?;
     let shard = parse_shard(&a.shard)?;

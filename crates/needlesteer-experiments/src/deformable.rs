@@ -796,7 +796,10 @@ pub fn run_trial_fem(
         controller_iterations: iterations,
         plan_error_mm: plan.as_ref().map(|p| p.2 * 1e3),
         target_displacement_mm: (goal - scene.target).norm() * 1e3,
-        min_volume_ratio: run.ins.min_volume_ratio,
+        min_volume_ratio: run
+            .ins
+            .min_volume_ratio
+            .min(run.ins.tissue.min_volume_ratio()),
         max_tip_force_n: run.max_tip,
         max_friction_n: run.max_friction,
         needle: run.ins.path_points(),

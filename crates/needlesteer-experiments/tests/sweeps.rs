@@ -128,7 +128,19 @@ fn shipped_scenarios_parse_with_paper_rows() {
     for entry in std::fs::read_dir(dir).unwrap() {
         let path = entry.unwrap().path();
         let text = std::fs::read_to_string(&path).unwrap();
-        Scenario::parse(&text, &path.display().to_string(), None).unwrap_or_else(|e| panic!("{e}"));
+        let name = path.display().to_string();
+        if path
+            .file_name()
+            .unwrap()
+            .to_string_lossy()
+            .starts_with("tissue-")
+        {
+            // Deformable-tissue scenes have their own schema.
+            needlesteer_experiments::deformable::Scene::parse(&text, &name)
+                .unwrap_or_else(|e| panic!("{e}"));
+        } else {
+            Scenario::parse(&text, &name, None).unwrap_or_else(|e| panic!("{e}"));
+        }
     }
 }
 

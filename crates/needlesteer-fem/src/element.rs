@@ -27,6 +27,10 @@ pub struct Tet {
     pub volume: f64,
     /// Linear stiffness blocks `K_ab`, N/m.
     pub k: [[Matrix3<f64>; 4]; 4],
+    /// Shape-function gradients `∇N_a`, 1/m.
+    pub grads: [Vector3<f64>; 4],
+    /// Lamé parameters `(λ, μ)`, Pa.
+    pub lame: (f64, f64),
 }
 
 impl Tet {
@@ -67,6 +71,8 @@ impl Tet {
             dm_inv,
             volume,
             k,
+            grads,
+            lame: (lambda, mu),
         })
     }
 
@@ -99,16 +105,31 @@ impl Tet {
         r
     }
 
-    /// The polar rotation of `F` by Müller et al.'s iteration warm-started at `guess`
-    /// (a few iterations once the previous step's rotation is known), falling back to
-    /// the SVD of [`Tet::rotation`] for nearly inverted or inverted elements
-    /// (`det F < 0.2`).
+    /// The polar rotation of `F`, warm-started at `guess` (the previous step's
+    /// rotation): with `S = guessᵀ F`, nearly symmetric positive definite, the scaled
+    /// Newton iteration `X ← ½ (γ X + (γ X)⁻ᵀ)`, `γ = |det X|^(−1/3)` (Higham), from
+    /// `X = S` converges quadratically to the polar factor of `S`, and
+    /// `R = guess · X`. Nearly inverted or inverted elements (`det F < 0.2`), and any
+    /// iteration that has not converged in 12 steps, use the SVD of [`Tet::rotation`].
     pub fn rotation_from(f: &Matrix3<f64>, guess: &Matrix3<f64>) -> Matrix3<f64> {
         if f.determinant() < 0.2 {
             return Self::rotation(f);
         }
-        let g = nalgebra::Rotation3::from_matrix_unchecked(*guess);
-        nalgebra::Rotation3::from_matrix_eps(f, 1e-12, 24, g).into_inner()
+        let mut x = guess.transpose() * f;
+        for _ in 0..12 {
+            let det = x.determinant();
+            let Some(inv) = x.try_inverse() else {
+                break;
+            };
+            let gamma = 1.0 / det.abs().cbrt();
+            let next = (x * gamma + inv.transpose() / gamma) * 0.5;
+            let change = (next - x).abs().max();
+            x = next;
+            if change < 1e-13 {
+                return guess * x;
+            }
+        }
+        Self::rotation(f)
     }
 
     /// Elastic forces on the four nodes, the rotation used, and the elastic energy, at
@@ -139,6 +160,67 @@ impl Tet {
             f[a] = -(r * s);
         }
         (f, r, energy)
+    }
+}
+
+/// An element's corotated quantities at one state (see [`Tet::corotated`]).
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct Corotated {
+    /// Elastic forces `−R K (Rᵀ x − X)` on the four nodes, N.
+    pub forces: [Vector3<f64>; 4],
+    /// `R K Rᵀ v` on the four nodes, N/s.
+    pub kv: [Vector3<f64>; 4],
+    /// Rotated shape-function gradients `R ∇N_a`, 1/m.
+    pub rotated_grads: [Vector3<f64>; 4],
+    /// `det F`: the current over the rest volume.
+    pub volume_ratio: f64,
+}
+
+impl Tet {
+    /// Forces, `K v` and rotated gradients with rotation `r`, through stresses rather
+    /// than the 12 × 12 matrix: with `ε = sym(Rᵀ F) − I` and `σ = λ tr(ε) I + 2 μ ε`,
+    /// `f_a = −V R σ ∇N_a`, which equals `−R Σ_b K_ab (Rᵀ x_b − X_b)` exactly; likewise
+    /// for `K v` with the velocity gradient `Ḟ = [v_b − v_0] Dm⁻¹`.
+    pub fn corotated(
+        &self,
+        x: &[Point3<f64>; 4],
+        v: &[Vector3<f64>; 4],
+        r: &Matrix3<f64>,
+    ) -> Corotated {
+        let (lambda, mu) = self.lame;
+        let rt = r.transpose();
+        let f = self.deformation_gradient(x);
+        let fdot = Matrix3::from_columns(&[v[1] - v[0], v[2] - v[0], v[3] - v[0]]) * self.dm_inv;
+        let stress = |g: Matrix3<f64>| {
+            let e = (g + g.transpose()) * 0.5;
+            Matrix3::identity() * (lambda * e.trace()) + e * (2.0 * mu)
+        };
+        let sigma = stress(rt * f - Matrix3::identity());
+        let sigma_dot = stress(rt * fdot);
+        let mut forces = [Vector3::zeros(); 4];
+        let mut kv = [Vector3::zeros(); 4];
+        let mut rotated_grads = [Vector3::zeros(); 4];
+        for a in 0..4 {
+            forces[a] = -(r * (sigma * self.grads[a])) * self.volume;
+            kv[a] = (r * (sigma_dot * self.grads[a])) * self.volume;
+            rotated_grads[a] = r * self.grads[a];
+        }
+        Corotated {
+            forces,
+            kv,
+            rotated_grads,
+            volume_ratio: f.determinant(),
+        }
+    }
+
+    /// The corotated stiffness block `R K_ab Rᵀ` from the rotated gradients `h = R ∇N`:
+    /// `V (λ h_a h_bᵀ + μ h_b h_aᵀ + μ (∇N_a·∇N_b) I)`.
+    pub fn rotated_block(&self, h: &[Vector3<f64>; 4], a: usize, b: usize) -> Matrix3<f64> {
+        let (lambda, mu) = self.lame;
+        (h[a] * h[b].transpose() * lambda
+            + h[b] * h[a].transpose() * mu
+            + Matrix3::identity() * (mu * self.grads[a].dot(&self.grads[b])))
+            * self.volume
     }
 }
 
@@ -237,5 +319,41 @@ mod tests {
         assert!((r.determinant() - 1.0).abs() < 1e-9);
         let (forces, _, _) = t.forces(&x);
         assert!(forces.iter().all(|v| v.iter().all(|c| c.is_finite())));
+    }
+
+    /// The stress-based fast path equals the explicit `R K Rᵀ` products.
+    #[test]
+    fn corotated_fast_path_matches_the_stiffness_blocks() {
+        let t = tet();
+        let r = Rotation3::from_axis_angle(&Unit::new_normalize(Vector3::new(0.3, -1.0, 0.5)), 0.7)
+            .into_inner();
+        let x = [
+            Point3::new(0.001, 0.0, 0.0),
+            Point3::new(0.0105, 0.001, -0.0005),
+            Point3::new(0.0025, 0.0118, 0.0003),
+            Point3::new(0.0028, 0.0015, 0.0113),
+        ];
+        let v = [
+            Vector3::new(0.1, -0.2, 0.05),
+            Vector3::new(0.0, 0.3, -0.1),
+            Vector3::new(-0.2, 0.1, 0.2),
+            Vector3::new(0.05, 0.0, -0.3),
+        ];
+        let c = t.corotated(&x, &v, &r);
+        let (f, _, _) = t.forces_with_rotation(&x, r);
+        let scale = f.iter().map(|v| v.norm()).fold(0.0, f64::max);
+        for (a, fa) in f.iter().enumerate() {
+            assert!((c.forces[a] - fa).norm() < 1e-12 * scale, "{a}");
+            let want: Vector3<f64> = (0..4).map(|b| r * t.k[a][b] * r.transpose() * v[b]).sum();
+            assert!(
+                (c.kv[a] - want).norm() < 1e-10 * want.norm().max(1.0),
+                "{a}"
+            );
+            for b in 0..4 {
+                let want = r * t.k[a][b] * r.transpose();
+                let got = t.rotated_block(&c.rotated_grads, a, b);
+                assert!((got - want).norm() < 1e-10 * want.norm(), "{a}{b}");
+            }
+        }
     }
 }

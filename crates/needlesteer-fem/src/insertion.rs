@@ -172,7 +172,8 @@ pub struct Insertion {
     bevel: Vector3<f64>,
     /// Simulated time, s.
     pub time: f64,
-    /// The smallest element volume ratio seen after any step.
+    /// The smallest element volume ratio seen at the start of any step (see
+    /// [`Tissue::last_min_volume_ratio`]).
     pub min_volume_ratio: f64,
 }
 
@@ -360,7 +361,9 @@ impl Insertion {
         let (ext, friction_force) = self.external(&verts, &seg, &pts, speed);
         self.tissue.step_coupled(h, &ext)?;
         self.time += h;
-        self.min_volume_ratio = self.min_volume_ratio.min(self.tissue.min_volume_ratio());
+        self.min_volume_ratio = self
+            .min_volume_ratio
+            .min(self.tissue.last_min_volume_ratio());
         // The heading and bevel turn with the tissue around the tip.
         let pts: Vec<Point3<f64>> = verts.iter().map(|p| self.position(p)).collect();
         let after = (pts[reference + 1] - pts[reference]).normalize();

@@ -84,6 +84,56 @@ impl Mesh {
     }
 }
 
+/// A nested-dissection order of `nodes` (a fill-reducing order for the Cholesky
+/// factorization): split the node set at the middle distinct coordinate of its longest
+/// extent, order each side recursively, the nodes on the splitting plane last. For a
+/// structured grid the plane is a grid plane and separates the two sides exactly; for
+/// any node set the result is a permutation.
+pub fn nested_dissection(nodes: &[Point3<f64>]) -> Vec<usize> {
+    fn recurse(nodes: &[Point3<f64>], ids: Vec<usize>, out: &mut Vec<usize>) {
+        if ids.len() <= 16 {
+            out.extend(ids);
+            return;
+        }
+        let (mut lo, mut hi) = ([f64::INFINITY; 3], [f64::NEG_INFINITY; 3]);
+        for &i in &ids {
+            for a in 0..3 {
+                lo[a] = lo[a].min(nodes[i][a]);
+                hi[a] = hi[a].max(nodes[i][a]);
+            }
+        }
+        let axis = (0..3)
+            .max_by(|a, b| (hi[*a] - lo[*a]).total_cmp(&(hi[*b] - lo[*b])))
+            .unwrap_or(0);
+        let mut values: Vec<f64> = ids.iter().map(|&i| nodes[i][axis]).collect();
+        values.sort_by(f64::total_cmp);
+        values.dedup_by(|a, b| (*a - *b).abs() <= 1e-12 * (1.0 + b.abs()));
+        if values.len() < 3 {
+            out.extend(ids);
+            return;
+        }
+        let mid = values[values.len() / 2];
+        let tol = 1e-12 * (1.0 + mid.abs());
+        let (mut left, mut right, mut sep) = (Vec::new(), Vec::new(), Vec::new());
+        for i in ids {
+            let v = nodes[i][axis];
+            if (v - mid).abs() <= tol {
+                sep.push(i);
+            } else if v < mid {
+                left.push(i);
+            } else {
+                right.push(i);
+            }
+        }
+        recurse(nodes, left, out);
+        recurse(nodes, right, out);
+        out.extend(sep);
+    }
+    let mut out = Vec::with_capacity(nodes.len());
+    recurse(nodes, (0..nodes.len()).collect(), &mut out);
+    out
+}
+
 /// Signed volume of tetrahedron `t`.
 pub fn signed_volume(nodes: &[Point3<f64>], t: &[usize; 4]) -> f64 {
     let (a, b, c, d) = (nodes[t[0]], nodes[t[1]], nodes[t[2]], nodes[t[3]]);
@@ -103,6 +153,15 @@ mod tests {
         assert!((v - 1e-3).abs() < 1e-15);
         assert!(m.tets.iter().all(|t| signed_volume(&m.nodes, t) > 0.0));
         assert_eq!(Mesh::cube(0.1, 16).unwrap().nodes.len(), 4913);
+    }
+
+    /// The nested-dissection order is a permutation.
+    #[test]
+    fn nested_dissection_is_a_permutation() {
+        let m = Mesh::cube(0.1, 8).unwrap();
+        let mut order = nested_dissection(&m.nodes);
+        order.sort();
+        assert_eq!(order, (0..m.nodes.len()).collect::<Vec<_>>());
     }
 
     /// Conformity: every interior triangular face is shared by exactly two tets.

@@ -8,13 +8,15 @@
 //! coupled to the body (the needle), then sets `v += Δv`, `x += h v`.
 //!
 //! The sparsity pattern only grows when an external term couples two nodes that no
-//! element couples; the symbolic Cholesky analysis (AMD ordering, supernodal) is
+//! element couples; the symbolic Cholesky analysis (nested-dissection ordering of the
+//! nodes, supernodal) is
 //! redone only then, and every step reuses it, the factor's storage and the scratch
 //! buffers.
 
 use crate::element::Tet;
 use crate::{FemError, Material, Mesh};
 use faer::dyn_stack::{MemBuffer, MemStack};
+use faer::perm::PermRef;
 use faer::sparse::linalg::cholesky::{
     factorize_symbolic_cholesky, CholeskySymbolicParams, SymbolicCholesky, SymmetricOrdering,
 };
@@ -88,17 +90,20 @@ pub struct Tissue {
     dof: Vec<Option<usize>>,
     free: usize,
     solver: Solver,
+    /// The fill-reducing DOF order (forward, inverse).
+    order: (Vec<usize>, Vec<usize>),
     /// Each element's corotation at the last step: the warm start of the next.
     rotations: Vec<Matrix3<f64>>,
     /// Number of symbolic analyses so far (1 after construction).
     analyses: usize,
     /// Cumulative phase timings of the steps so far.
     pub timings: StepTimings,
+    /// The smallest element volume ratio at the start of the last step.
+    last_min_volume_ratio: f64,
 }
 
-/// Elastic forces, the per-element rotations and the elastic energy at `x`.
+/// The per-element rotations and the elastic energy at `x`.
 struct Assembly {
-    forces: Vec<Vector3<f64>>,
     rotations: Vec<Matrix3<f64>>,
     energy: f64,
 }
@@ -124,6 +129,7 @@ impl Solver {
         tets: &[Tet],
         dof: &[Option<usize>],
         free: usize,
+        order: &(Vec<usize>, Vec<usize>),
         extra_pairs: BTreeSet<(usize, usize)>,
     ) -> Result<Self, FemError> {
         let mut pairs = Vec::new();
@@ -144,10 +150,11 @@ impl Solver {
         };
         let mut slots: Vec<usize> = pairs.iter().map(|p| slot(p.row, p.col)).collect();
         slots.truncate(tissue_entries + free);
+        let perm = PermRef::new_checked(&order.0, &order.1, free);
         let symbolic = factorize_symbolic_cholesky(
             pattern.as_ref(),
             Side::Lower,
-            SymmetricOrdering::Amd,
+            SymmetricOrdering::Custom(perm),
             CholeskySymbolicParams {
                 supernodal_flop_ratio_threshold: SupernodalThreshold::FORCE_SUPERNODAL,
                 ..Default::default()
@@ -283,7 +290,17 @@ impl Tissue {
                 expected: "at least one",
             });
         }
-        let solver = Solver::new(&tets, &dof, free, BTreeSet::new())?;
+        // Fill-reducing order of the free DOFs: nested dissection of the nodes.
+        let mut fwd = Vec::with_capacity(free);
+        for node in crate::mesh::nested_dissection(&mesh.nodes) {
+            fwd.extend((0..3).filter_map(|axis| dof[3 * node + axis]));
+        }
+        let mut inv = vec![0; free];
+        for (i, d) in fwd.iter().enumerate() {
+            inv[*d] = i;
+        }
+        let order = (fwd, inv);
+        let solver = Solver::new(&tets, &dof, free, &order, BTreeSet::new())?;
         let x = mesh.nodes.clone();
         let rotations = vec![Matrix3::identity(); tets.len()];
         Ok(Self {
@@ -297,8 +314,10 @@ impl Tissue {
             dof,
             free,
             solver,
+            order,
             analyses: 1,
             timings: StepTimings::default(),
+            last_min_volume_ratio: 1.0,
         })
     }
 
@@ -325,30 +344,28 @@ impl Tissue {
         &self.mass
     }
 
+    /// The smallest element volume ratio `det F` at the start of the last step (1
+    /// before any step): no element is inverted while it is positive.
+    pub fn last_min_volume_ratio(&self) -> f64 {
+        self.last_min_volume_ratio
+    }
+
     /// Whether global DOF `3 node + axis` is fixed.
     pub fn is_fixed(&self, node: usize, axis: usize) -> bool {
         self.dof[3 * node + axis].is_none()
     }
 
     fn assemble(&self) -> Assembly {
-        let mut forces = vec![Vector3::zeros(); self.x.len()];
         let mut rotations = Vec::with_capacity(self.tets.len());
         let mut energy = 0.0;
         for (t, guess) in self.tets.iter().zip(&self.rotations) {
             let xs = t.nodes.map(|n| self.x[n]);
             let r = Tet::rotation_from(&t.deformation_gradient(&xs), guess);
-            let (f, r, e) = t.forces_with_rotation(&xs, r);
-            for (a, n) in t.nodes.iter().enumerate() {
-                forces[*n] += f[a];
-            }
+            let (_, r, e) = t.forces_with_rotation(&xs, r);
             rotations.push(r);
             energy += e;
         }
-        Assembly {
-            forces,
-            rotations,
-            energy,
-        }
+        Assembly { rotations, energy }
     }
 
     /// The CSC values of `a_m M + a_k K` (K corotated by `rotations`) on the pattern,
@@ -397,20 +414,6 @@ impl Tissue {
         Ok(SparseColMat::new(self.solver.pattern.clone(), vals))
     }
 
-    /// `K v` over all nodes with the corotated stiffness.
-    fn stiffness_times(&self, rotations: &[Matrix3<f64>], v: &[Vector3<f64>]) -> Vec<Vector3<f64>> {
-        let mut out = vec![Vector3::zeros(); v.len()];
-        for (t, r) in self.tets.iter().zip(rotations) {
-            let rt = r.transpose();
-            let local: [Vector3<f64>; 4] = t.nodes.map(|n| rt * v[n]);
-            for a in 0..4 {
-                let s: Vector3<f64> = t.k[a].iter().zip(&local).map(|(k, lb)| k * lb).sum();
-                out[t.nodes[a]] += r * s;
-            }
-        }
-        out
-    }
-
     /// Makes sure every block of `ext` has slots in the pattern, re-analysing the
     /// pattern if not.
     fn ensure_pattern(&mut self, ext: &External) -> Result<(), FemError> {
@@ -436,7 +439,7 @@ impl Tissue {
             let mut pairs = std::mem::take(&mut self.solver.extra_pairs);
             pairs.extend(missing);
             let t0 = std::time::Instant::now();
-            self.solver = Solver::new(&self.tets, &self.dof, self.free, pairs)?;
+            self.solver = Solver::new(&self.tets, &self.dof, self.free, &self.order, pairs)?;
             self.timings.analyses_s += t0.elapsed().as_secs_f64();
             self.analyses += 1;
             for &(a, b, _) in blocks() {
@@ -494,11 +497,54 @@ impl Tissue {
         let t0 = std::time::Instant::now();
         self.ensure_pattern(ext)?;
         let (alpha, beta) = (self.material.mass_damping, self.material.stiffness_damping);
-        let asm = self.assemble();
-        let kv = self.stiffness_times(&asm.rotations, &self.v);
+        let (a_m, a_k) = (1.0 + h * alpha, h * beta + h * h);
+        // One pass over the elements: rotation, forces, K v and the matrix blocks.
+        let mut f = vec![Vector3::zeros(); n_nodes];
+        let mut kv = vec![Vector3::zeros(); n_nodes];
+        let mut rotations = Vec::with_capacity(self.tets.len());
+        let mut vals = vec![0.0; self.solver.pattern.row_idx().len()];
+        let mut slot = self.solver.slots.iter();
+        let mut min_ratio = f64::INFINITY;
+        for (t, guess) in self.tets.iter().zip(&self.rotations) {
+            let xs = t.nodes.map(|n| self.x[n]);
+            let vs = t.nodes.map(|n| self.v[n]);
+            let r = Tet::rotation_from(&t.deformation_gradient(&xs), guess);
+            let c = t.corotated(&xs, &vs, &r);
+            min_ratio = min_ratio.min(c.volume_ratio);
+            for (a, n) in t.nodes.iter().enumerate() {
+                f[*n] += c.forces[a];
+                kv[*n] += c.kv[a];
+            }
+            for a in 0..4 {
+                let ga = 3 * t.nodes[a];
+                for b in 0..4 {
+                    let gb = 3 * t.nodes[b];
+                    if ga + 2 < gb {
+                        continue;
+                    }
+                    let kab = t.rotated_block(&c.rotated_grads, a, b);
+                    for i in 0..3 {
+                        for j in 0..3 {
+                            if let (Some(rr), Some(cc)) = (self.dof[ga + i], self.dof[gb + j]) {
+                                if rr >= cc {
+                                    let k = *slot.next().expect("one slot per entry");
+                                    vals[k] += a_k * kab[(i, j)];
+                                }
+                            }
+                        }
+                    }
+                }
+            }
+            rotations.push(r);
+        }
+        for (g, d) in self.dof.iter().enumerate() {
+            if d.is_some() {
+                let k = *slot.next().expect("one slot per diagonal entry");
+                vals[k] += a_m * self.mass[g / 3];
+            }
+        }
+        self.last_min_volume_ratio = min_ratio;
         let t1 = std::time::Instant::now();
-        let mut vals = self.matrix_values(&asm.rotations, 1.0 + h * alpha, h * beta + h * h);
-        let mut f = asm.forces;
         for (n, fe) in &ext.forces {
             f[*n] += fe;
         }
@@ -542,7 +588,7 @@ impl Tissue {
         self.timings.elements_s += (t1 - t0).as_secs_f64();
         self.timings.matrix_s += (t2 - t1).as_secs_f64();
         self.timings.solve_s += (t3 - t2).as_secs_f64();
-        self.rotations = asm.rotations;
+        self.rotations = rotations;
         for (g, d) in self.dof.iter().enumerate() {
             let (n, i) = (g / 3, g % 3);
             match d {
