@@ -375,35 +375,58 @@ impl Tissue {
         let mut slot = self.solver.slots.iter();
         for (t, r) in self.tets.iter().zip(rotations) {
             let rt = r.transpose();
-            for a in 0..4 {
-                let ga = 3 * t.nodes[a];
-                for b in 0..4 {
-                    let gb = 3 * t.nodes[b];
-                    // Only blocks with lower-triangle entries.
-                    if ga + 2 < gb {
-                        continue;
-                    }
-                    let kab = r * t.k[a][b] * rt;
-                    for i in 0..3 {
-                        for j in 0..3 {
-                            if let (Some(rr), Some(cc)) = (self.dof[ga + i], self.dof[gb + j]) {
-                                if rr >= cc {
-                                    let k = *slot.next().expect("one slot per entry");
-                                    vals[k] += a_k * kab[(i, j)];
-                                }
+            self.scatter_element(t, |a, b| r * t.k[a][b] * rt, a_k, &mut vals, &mut slot);
+        }
+        self.scatter_mass(a_m, &mut vals, &mut slot);
+        vals
+    }
+
+    /// Adds `a_k` times element `t`'s lower-triangle stiffness entries, block `(a, b)`
+    /// given by `block`, through the slot iterator (in the order of [`visit_entries`]).
+    fn scatter_element<'s>(
+        &self,
+        t: &Tet,
+        block: impl Fn(usize, usize) -> Matrix3<f64>,
+        a_k: f64,
+        vals: &mut [f64],
+        slot: &mut impl Iterator<Item = &'s usize>,
+    ) {
+        for a in 0..4 {
+            let ga = 3 * t.nodes[a];
+            for b in 0..4 {
+                let gb = 3 * t.nodes[b];
+                // Only blocks with lower-triangle entries.
+                if ga + 2 < gb {
+                    continue;
+                }
+                let kab = block(a, b);
+                for i in 0..3 {
+                    for j in 0..3 {
+                        if let (Some(rr), Some(cc)) = (self.dof[ga + i], self.dof[gb + j]) {
+                            if rr >= cc {
+                                let k = *slot.next().expect("one slot per entry");
+                                vals[k] += a_k * kab[(i, j)];
                             }
                         }
                     }
                 }
             }
         }
+    }
+
+    /// Adds `a_m M` (lumped) on the diagonal slots, which follow the element entries.
+    fn scatter_mass<'s>(
+        &self,
+        a_m: f64,
+        vals: &mut [f64],
+        slot: &mut impl Iterator<Item = &'s usize>,
+    ) {
         for (g, d) in self.dof.iter().enumerate() {
             if d.is_some() {
                 let k = *slot.next().expect("one slot per diagonal entry");
                 vals[k] += a_m * self.mass[g / 3];
             }
         }
-        vals
     }
 
     /// The system matrix `a_m M + a_k K` over the free DOFs (lower triangle stored),
@@ -515,34 +538,16 @@ impl Tissue {
                 f[*n] += c.forces[a];
                 kv[*n] += c.kv[a];
             }
-            for a in 0..4 {
-                let ga = 3 * t.nodes[a];
-                for b in 0..4 {
-                    let gb = 3 * t.nodes[b];
-                    if ga + 2 < gb {
-                        continue;
-                    }
-                    let kab = t.rotated_block(&c.rotated_grads, a, b);
-                    for i in 0..3 {
-                        for j in 0..3 {
-                            if let (Some(rr), Some(cc)) = (self.dof[ga + i], self.dof[gb + j]) {
-                                if rr >= cc {
-                                    let k = *slot.next().expect("one slot per entry");
-                                    vals[k] += a_k * kab[(i, j)];
-                                }
-                            }
-                        }
-                    }
-                }
-            }
+            self.scatter_element(
+                t,
+                |a, b| t.rotated_block(&c.rotated_grads, a, b),
+                a_k,
+                &mut vals,
+                &mut slot,
+            );
             rotations.push(r);
         }
-        for (g, d) in self.dof.iter().enumerate() {
-            if d.is_some() {
-                let k = *slot.next().expect("one slot per diagonal entry");
-                vals[k] += a_m * self.mass[g / 3];
-            }
-        }
+        self.scatter_mass(a_m, &mut vals, &mut slot);
         self.last_min_volume_ratio = min_ratio;
         let t1 = std::time::Instant::now();
         for (n, fe) in &ext.forces {
