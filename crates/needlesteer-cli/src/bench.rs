@@ -1,6 +1,7 @@
 //! The `bench` command: controller-iteration latency on fixed suites.
 
 use crate::args::{BenchArgs, Suite};
+use crate::outln;
 use anyhow::Result;
 use nalgebra::Point3;
 use needlesteer_control::{workspace, Controller, ControllerConfig, Step, Workspace};
@@ -113,15 +114,19 @@ pub fn bench(a: &BenchArgs) -> Result<()> {
     }
     let l = latency(&mut times);
     if a.json {
-        println!("{}", serde_json::to_string(&l)?);
+        outln!("{}", serde_json::to_string(&l)?);
     } else {
-        println!(
+        outln!(
             "suite {name}; fastest of {} timings per iteration",
             a.samples
         );
-        println!(
+        outln!(
             "{} controller iterations: mean {:.2} us, median {:.2} us, p99 {:.2} us, max {:.2} us",
-            l.iterations, l.mean_us, l.p50_us, l.p99_us, l.max_us
+            l.iterations,
+            l.mean_us,
+            l.p50_us,
+            l.p99_us,
+            l.max_us
         );
     }
     Ok(())
@@ -189,10 +194,10 @@ fn bench_tissue(a: &BenchArgs) -> Result<()> {
         analyses_s: r.timings.analyses_s,
     };
     if a.json {
-        println!("{}", serde_json::to_string(&out)?);
+        outln!("{}", serde_json::to_string(&out)?);
     } else {
-        println!("{}", out.suite);
-        println!(
+        outln!("{}", out.suite);
+        outln!(
             "  {} steps: {:.0} steps/s, {:.2} s wall for {:.2} s simulated ({:.1}x real time)",
             out.steps,
             out.steps_per_s,
@@ -200,7 +205,7 @@ fn bench_tissue(a: &BenchArgs) -> Result<()> {
             out.sim_time_s,
             out.sim_time_s / out.wall_time_s
         );
-        println!(
+        outln!(
             "  per step: mean {:.2} ms, p50 {:.2} ms, p99 {:.2} ms, max {:.2} ms; elements {:.2} ms, matrix {:.2} ms, Cholesky + solve {:.2} ms",
             out.step.mean_us / 1e3,
             out.step.p50_us / 1e3,
@@ -210,9 +215,10 @@ fn bench_tissue(a: &BenchArgs) -> Result<()> {
             out.matrix_ms,
             out.solve_ms
         );
-        println!(
+        outln!(
             "  {} symbolic re-analyses as the needle reached new elements: {:.2} s in all",
-            out.analyses, out.analyses_s
+            out.analyses,
+            out.analyses_s
         );
     }
     Ok(())

@@ -28,6 +28,21 @@ macro_rules! input_error {
     ($($arg:tt)*) => { anyhow::Error::new($crate::InputError(format!($($arg)*))) };
 }
 
+/// `println!` that ends the program quietly (exit code 0) when the reader of stdout has
+/// gone away (`needlesteer ... | head`), instead of panicking on the broken pipe.
+#[macro_export]
+macro_rules! outln {
+    ($($arg:tt)*) => {{
+        use std::io::Write as _;
+        if let Err(e) = writeln!(std::io::stdout(), $($arg)*) {
+            if e.kind() == std::io::ErrorKind::BrokenPipe {
+                std::process::exit(0);
+            }
+            panic!("failed writing to stdout: {e}");
+        }
+    }};
+}
+
 fn main() -> ExitCode {
     let cli = match Cli::try_parse() {
         Ok(cli) => cli,

@@ -2,6 +2,7 @@
 
 use crate::args::{ControllerArgs, DemoArgs, HelixArgs, SteerArgs};
 use crate::input_error;
+use crate::outln;
 use anyhow::{Context, Result};
 use nalgebra::Point3;
 use needlesteer_control::{Controller, ControllerConfig, StepPolicy, Workspace};
@@ -244,9 +245,9 @@ pub fn helix(a: &HelixArgs) -> Result<()> {
     let rows: Vec<[f64; 3]> = (0..3).map(|i| [m[(i, 0)], m[(i, 1)], m[(i, 2)]]).collect();
     if a.json {
         let v = serde_json::json!({ "position": [p.x, p.y, p.z], "rotation": rows });
-        println!("{v}");
+        outln!("{v}");
     } else {
-        println!(
+        outln!(
             "helix r = {} , phi = {} rad/unit: slope theta = {:.6} rad, helix radius a = {:.6}, pitch b = {:.6} per rad",
             a.radius,
             a.twist,
@@ -254,12 +255,15 @@ pub fn helix(a: &HelixArgs) -> Result<()> {
             h.helix_radius(),
             h.pitch()
         );
-        println!(
+        outln!(
             "tip after d = {}: position [{:.9}, {:.9}, {:.9}]",
-            a.distance, p.x, p.y, p.z
+            a.distance,
+            p.x,
+            p.y,
+            p.z
         );
         for (name, col) in ["x", "y (bevel)", "z (forward)"].iter().zip(0..3) {
-            println!(
+            outln!(
                 "  tip {name:11} axis [{:.9}, {:.9}, {:.9}]",
                 m[(0, col)],
                 m[(1, col)],
@@ -351,10 +355,8 @@ pub fn steer(a: &SteerArgs) -> Result<()> {
 /// `needlesteer demo`: one readable trial and a small sweep over region R.
 pub fn demo(a: &DemoArgs) -> Result<()> {
     let cfg = ControllerConfig::default();
-    println!(
-        "needlesteer demo: rigid tissue, exact kinematic model, r = 1 (lengths in units of r)"
-    );
-    println!(
+    outln!("needlesteer demo: rigid tissue, exact kinematic model, r = 1 (lengths in units of r)");
+    outln!(
         "controller: {} helices, phi_max = {:.4} rad/r, refresh {} r, epsilon {} r, maneuver on, twist refinement on",
         cfg.helices, cfg.max_twist, cfg.refresh, cfg.epsilon
     );
@@ -362,10 +364,10 @@ pub fn demo(a: &DemoArgs) -> Result<()> {
     let target = Point3::new(0.5, -1.5, 4.0);
     let r = run_one(&mut controller, target, 0, 0, false)?;
     let j = trial_json(&target, &r, 1.0);
-    println!(
+    outln!(
         "\none trial: target (0.5, -1.5, 4.0) r from the tip at the origin heading +z, bevel +y"
     );
-    println!(
+    outln!(
         "  {} after {} iterations and {:.3} r of insertion; final error {:.4} % r; {:.1} us per iteration (mean)",
         j.termination, j.iterations, j.inserted_length, j.final_error_pct_r, j.mean_step_us
     );
@@ -383,14 +385,17 @@ pub fn demo(a: &DemoArgs) -> Result<()> {
     let sd = (errors.iter().map(|e| (e - mean).powi(2)).sum::<f64>() / errors.len() as f64).sqrt();
     let max = errors.iter().cloned().fold(0.0, f64::max);
     let stats = crate::bench::latency(&mut times);
-    println!(
+    outln!(
         "\nsweep: {n} x {n} targets over region R (x = 0, y in [-3, 3] r, z in [1.5, 6] r), {:.1} s",
         t0.elapsed().as_secs_f64()
     );
-    println!("  final error: mean {mean:.3} % r, std {sd:.3}, max {max:.3}   (paper, Table I reference: 0.2 (0.2) % r)");
-    println!(
+    outln!("  final error: mean {mean:.3} % r, std {sd:.3}, max {max:.3}   (paper, Table I reference: 0.2 (0.2) % r)");
+    outln!(
         "  controller iteration: median {:.1} us, p99 {:.1} us, max {:.1} us over {} iterations",
-        stats.p50_us, stats.p99_us, stats.max_us, stats.iterations
+        stats.p50_us,
+        stats.p99_us,
+        stats.max_us,
+        stats.iterations
     );
     Ok(())
 }

@@ -2,6 +2,7 @@
 
 use crate::args::{ExperimentArgs, ExperimentName, MergeArgs, ReproduceArgs, RunArgs};
 use crate::input_error;
+use crate::outln;
 use anyhow::Result;
 use indicatif::{ProgressBar, ProgressStyle};
 use needlesteer_experiments::paper::{self, Experiment, Partial, Row};
@@ -87,9 +88,9 @@ fn run_trials(
 
 fn print_rows(rows: &[Row], json: bool) -> Result<()> {
     if json {
-        println!("{}", serde_json::json!({ "rows": rows }));
+        outln!("{}", serde_json::json!({ "rows": rows }));
     } else {
-        print!("{}", report::markdown_table(rows));
+        outln!("{}", report::markdown_table(rows).trim_end());
     }
     Ok(())
 }
@@ -114,10 +115,10 @@ pub fn experiment(a: &ExperimentArgs) -> Result<()> {
         }
         let s = with_threads(a.threads, || crate::tissue::fig9(grid, &out))??;
         if a.json {
-            println!("{}", serde_json::to_string(&s)?);
+            outln!("{}", serde_json::to_string(&s)?);
         } else {
-            println!("{}", crate::tissue::fig9_line(&s));
-            println!("wrote {}", out.join("fig9.png").display());
+            outln!("{}", crate::tissue::fig9_line(&s));
+            outln!("wrote {}", out.join("fig9.png").display());
         }
         return Ok(());
     }
@@ -140,10 +141,10 @@ pub fn experiment(a: &ExperimentArgs) -> Result<()> {
     let done = paper::finish(exp, p.as_ref(), &out).map_err(lib_err)?;
     if done.rows.is_empty() {
         if a.json {
-            println!("{}", serde_json::json!({ "figures": done.figures }));
+            outln!("{}", serde_json::json!({ "figures": done.figures }));
         } else {
             for f in &done.figures {
-                println!("wrote {}", out.join(f).display());
+                outln!("wrote {}", out.join(f).display());
             }
         }
         return Ok(());
@@ -151,7 +152,7 @@ pub fn experiment(a: &ExperimentArgs) -> Result<()> {
     print_rows(&done.rows, a.json)?;
     if !a.json {
         for f in &done.figures {
-            println!("wrote {}", out.join(f).display());
+            outln!("wrote {}", out.join(f).display());
         }
     }
     Ok(())
@@ -209,10 +210,13 @@ pub fn run(a: &RunArgs) -> Result<()> {
 
 fn report_scenario(row: &Row, out: &Path, json: bool) -> Result<()> {
     if json {
-        println!("{}", serde_json::to_string(row)?);
+        outln!("{}", serde_json::to_string(row)?);
     } else {
-        print!("{}", report::markdown_table(std::slice::from_ref(row)));
-        println!("wrote {}", out.display());
+        outln!(
+            "{}",
+            report::markdown_table(std::slice::from_ref(row)).trim_end()
+        );
+        outln!("wrote {}", out.display());
     }
     Ok(())
 }
@@ -319,7 +323,7 @@ pub fn reproduce(a: &ReproduceArgs) -> Result<()> {
         threads,
     };
     paper::write_text(&report_path, &report::report_markdown(&input)).map_err(lib_err)?;
-    println!(
+    outln!(
         "wrote {} ({} mode, {:.1} s)",
         report_path.display(),
         if a.quick { "quick" } else { "full" },

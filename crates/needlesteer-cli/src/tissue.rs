@@ -3,6 +3,7 @@
 
 use crate::args::{CalibrateArgs, ModeName, TissueArgs};
 use crate::input_error;
+use crate::outln;
 use anyhow::Result;
 use indicatif::{ProgressBar, ProgressStyle};
 use needlesteer_experiments::deformable::{self, Frame, Mode, Observer, Scene, VtkFrames};
@@ -228,9 +229,9 @@ pub fn tissue(a: &TissueArgs) -> Result<()> {
     };
     let r = run_one(&scene, mode, a.out.as_deref(), true, true)?;
     if a.json {
-        println!("{}", serde_json::to_string(&r)?);
+        outln!("{}", serde_json::to_string(&r)?);
     } else {
-        println!(
+        outln!(
             "{} {}: final error {:.2} mm after {:.1} mm inserted ({}), target moved {:.2} mm",
             r.scenario,
             r.mode.as_str(),
@@ -239,7 +240,7 @@ pub fn tissue(a: &TissueArgs) -> Result<()> {
             r.termination,
             r.target_displacement_mm
         );
-        println!(
+        outln!(
             "  {} nodes, {} tets, {} steps: {:.2} s simulated in {:.2} s wall ({:.0} steps/s); min volume ratio {:.3}; max tip force {:.2} N, max friction {:.2} N",
             r.nodes,
             r.tets,
@@ -252,7 +253,7 @@ pub fn tissue(a: &TissueArgs) -> Result<()> {
             r.max_friction_n
         );
         if let Some(dir) = &a.out {
-            println!(
+            outln!(
                 "  wrote {}/trial.png, trace.csv, result.json and VTK frames",
                 dir.display()
             );
@@ -276,7 +277,7 @@ pub fn calibrate(a: &CalibrateArgs) -> Result<()> {
     .map_err(anyhow::Error::new)?;
     let wall = t0.elapsed().as_secs_f64();
     if a.json {
-        println!(
+        outln!(
             "{}",
             serde_json::json!({
                 "radius_cm": c.fit.radius * 100.0,
@@ -290,7 +291,7 @@ pub fn calibrate(a: &CalibrateArgs) -> Result<()> {
             })
         );
     } else {
-        println!(
+        outln!(
             "turning radius {:.3} cm (circle fit to {} path points beyond 1 cm, rms {:.3} mm) after {:.1} cm of free insertion; bevel radius r_b = {:.3} cm; {} hexes per side, {:.1} s",
             c.fit.radius * 100.0,
             c.points,
