@@ -3,7 +3,7 @@
 //! The deformable-tissue simulator of Section VII: a tetrahedral mesh
 //! with corotational linear elasticity, lumped mass, Rayleigh damping and linearized
 //! backward-Euler time integration, solved with faer's sparse Cholesky (symbolic analysis
-//! once, numeric factorization per step).
+//! once, redone only when the needle couples new nodes; numeric factorization per step).
 //!
 //! **Units: SI** (metres, kilograms, seconds, pascals, newtons), unlike the rest of
 //! needlesteer. The default scene is the paper's: a 10 cm cube `[0, 0.1]³ m`, `y` up,
