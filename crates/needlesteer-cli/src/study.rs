@@ -12,7 +12,7 @@ use std::path::{Path, PathBuf};
 use std::time::Instant;
 
 /// Maps library errors: scenario, shard and merge problems are the user's input.
-fn lib_err(e: ExperimentError) -> anyhow::Error {
+pub(crate) fn lib_err(e: ExperimentError) -> anyhow::Error {
     match e {
         ExperimentError::Scenario { .. }
         | ExperimentError::InvalidShard(_)
@@ -33,12 +33,12 @@ fn experiment_of(n: ExperimentName) -> Experiment {
     }
 }
 
-/// A progress bar on a terminal (stderr); hidden otherwise.
-fn progress(total: usize, label: &str) -> ProgressBar {
+/// A progress bar on a terminal (stderr; indicatif hides it otherwise) counting `unit`.
+pub(crate) fn progress(total: usize, label: &str, unit: &str) -> ProgressBar {
     let pb = ProgressBar::new(total as u64);
-    if let Ok(style) = ProgressStyle::with_template(
-        "{prefix:>10} [{bar:40}] {pos}/{len} trials, {elapsed} elapsed, ETA {eta}",
-    ) {
+    if let Ok(style) = ProgressStyle::with_template(&format!(
+        "{{prefix:>10}} [{{bar:40}}] {{pos}}/{{len}} {unit}, {{elapsed}} elapsed, ETA {{eta}}"
+    )) {
         pb.set_style(style.progress_chars("=> "));
     }
     pb.set_prefix(label.to_string());
@@ -79,7 +79,7 @@ fn run_trials(
         return Ok(None);
     }
     let sc = paper::scenarios(experiment, grid, seed).map_err(lib_err)?;
-    let pb = progress(paper::trial_count(&sc, shard), experiment.name());
+    let pb = progress(paper::trial_count(&sc, shard), experiment.name(), "trials");
     let tick = || pb.inc(1);
     let p = paper::run_experiment(experiment, grid, seed, shard, &tick).map_err(lib_err)?;
     pb.finish_and_clear();
@@ -178,7 +178,11 @@ pub fn run(a: &RunArgs) -> Result<()> {
                 .map_or("scenario".into(), |s| s.to_string_lossy().into_owned()),
         )
     });
-    let pb = progress(paper::trial_count(std::slice::from_ref(&s), shard), "run");
+    let pb = progress(
+        paper::trial_count(std::slice::from_ref(&s), shard),
+        "run",
+        "trials",
+    );
     let tick = || pb.inc(1);
     let p = with_threads(a.threads, || {
         paper::run(

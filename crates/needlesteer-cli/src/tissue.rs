@@ -4,21 +4,13 @@
 use crate::args::{CalibrateArgs, ModeName, TissueArgs};
 use crate::input_error;
 use crate::outln;
+use crate::study::{lib_err, progress};
 use anyhow::Result;
-use indicatif::{ProgressBar, ProgressStyle};
+use indicatif::ProgressBar;
 use needlesteer_experiments::deformable::{self, Frame, Mode, Observer, Scene, VtkFrames};
 use needlesteer_experiments::{figures, paper, report, ExperimentError};
 use needlesteer_fem::calibration::{self, CalibrationSetup};
-use std::io::IsTerminal;
 use std::path::Path;
-
-/// Scene problems are the user's input; everything else is ours.
-fn lib_err(e: ExperimentError) -> anyhow::Error {
-    match e {
-        ExperimentError::Scenario { .. } => input_error!("{e}"),
-        other => anyhow::Error::new(other),
-    }
-}
 
 /// Loads `fig8`, `fig1` or a scene file.
 pub fn load_scene(name: &str) -> Result<Scene> {
@@ -39,16 +31,7 @@ struct Watch {
 
 impl Watch {
     fn new(label: &str, vtk: Option<VtkFrames>, show: bool) -> Self {
-        let bar = (show && std::io::stderr().is_terminal()).then(|| {
-            let pb = ProgressBar::new(100);
-            if let Ok(style) = ProgressStyle::with_template(
-                "{prefix:>12} [{bar:40}] {pos}/{len} mm inserted, {elapsed} elapsed, ETA {eta}",
-            ) {
-                pb.set_style(style.progress_chars("=> "));
-            }
-            pb.set_prefix(label.to_string());
-            pb
-        });
+        let bar = show.then(|| progress(100, label, "mm inserted"));
         Self { bar, vtk }
     }
 }
@@ -360,25 +343,10 @@ pub fn fig9(n: usize, out: &Path) -> Result<Fig9Summary> {
     std::fs::create_dir_all(out)
         .map_err(|e| input_error!("cannot create --out '{}': {e}", out.display()))?;
     let t0 = std::time::Instant::now();
-    let bar = std::io::stderr().is_terminal().then(|| {
-        let pb = ProgressBar::new((n * n) as u64);
-        if let Ok(style) = ProgressStyle::with_template(
-            "{prefix:>10} [{bar:40}] {pos}/{len} targets, {elapsed} elapsed, ETA {eta}",
-        ) {
-            pb.set_style(style.progress_chars("=> "));
-        }
-        pb.set_prefix("fig9");
-        pb
-    });
-    let tick = || {
-        if let Some(pb) = &bar {
-            pb.inc(1);
-        }
-    };
+    let bar = progress(n * n, "fig9", "targets");
+    let tick = || bar.inc(1);
     let rows = deformable::fig9(n, 8, &tick).map_err(lib_err)?;
-    if let Some(pb) = &bar {
-        pb.finish_and_clear();
-    }
+    bar.finish_and_clear();
     let def: Vec<f64> = rows.iter().map(|r| r.deformable_mm).collect();
     let rig: Vec<f64> = rows.iter().map(|r| r.rigid_mm).collect();
     let (dm, dmed) = mean_median(&def);

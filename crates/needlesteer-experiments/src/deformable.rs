@@ -21,7 +21,7 @@
 //! position when the controller terminates (closed loop) or the schedule ends (open
 //! loop), in mm.
 
-use crate::scenario::key_line;
+use crate::scenario::{key_line, toml_error};
 use crate::ExperimentError;
 use nalgebra::{Matrix3, Point3, Rotation3, UnitQuaternion, Vector3};
 use needlesteer_control::{Controller, ControllerConfig, Step, Termination, Workspace};
@@ -205,13 +205,7 @@ impl Scene {
 
     /// Parses and validates scene `text`; `source` names it in errors.
     pub fn parse(text: &str, source: &str) -> Result<Self, ExperimentError> {
-        let file: SceneFile = toml::from_str(text).map_err(|e| ExperimentError::Scenario {
-            origin: source.to_string(),
-            line: e
-                .span()
-                .map(|s| text[..s.start.min(text.len())].matches('\n').count() + 1),
-            message: e.message().replace('\n', " "),
-        })?;
+        let file: SceneFile = toml::from_str(text).map_err(|e| toml_error(source, text, e))?;
         let bad = |key: &str, value: f64, expected: &str| ExperimentError::Scenario {
             origin: source.to_string(),
             line: key_line(text, key),

@@ -8,7 +8,9 @@ use crate::{ExperimentError, TrialRecord};
 use nalgebra::Vector3;
 use needlesteer_control::Maneuver;
 use needlesteer_math::Helix;
+use plotters::coord::types::RangedCoordf64;
 use plotters::prelude::*;
+use std::ops::Range;
 use std::path::Path;
 use std::sync::Once;
 
@@ -176,6 +178,30 @@ fn minmax(v: &[f64]) -> (f64, f64) {
         })
 }
 
+/// Axis ranges that hold every point of `all`, padded by 5 % of the larger extent
+/// (at least `min_extent`, for a degenerate set).
+fn padded_ranges(all: &[(f64, f64)], min_extent: f64) -> (Range<f64>, Range<f64>) {
+    let (x0, x1) = minmax(&all.iter().map(|p| p.0).collect::<Vec<_>>());
+    let (y0, y1) = minmax(&all.iter().map(|p| p.1).collect::<Vec<_>>());
+    let pad = 0.05 * (x1 - x0).max(y1 - y0).max(min_extent);
+    ((x0 - pad)..(x1 + pad), (y0 - pad)..(y1 + pad))
+}
+
+/// Draws the series legend (white box, black border) of `chart`.
+fn draw_legend<'a, 'b: 'a>(
+    chart: &mut ChartContext<'a, BitMapBackend<'b>, Cartesian2d<RangedCoordf64, RangedCoordf64>>,
+    path: &Path,
+    font_size: u32,
+) -> Result<(), ExperimentError> {
+    chart
+        .configure_series_labels()
+        .background_style(WHITE.mix(0.8))
+        .border_style(BLACK)
+        .label_font(("sans-serif", font_size))
+        .draw()
+        .map_err(|e| fig_err(path, e))
+}
+
 /// A simple camera for perspective views: yaw about the world `x` axis, then pitch.
 fn project(p: &Vector3<f64>, yaw: f64, pitch: f64) -> (f64, f64) {
     let (sy, cy) = yaw.sin_cos();
@@ -224,15 +250,13 @@ pub fn reachable_set(path: &Path) -> Result<(), ExperimentError> {
     ];
     for (panel, (title, xl, yl, f)) in panels.iter().zip(views.iter()) {
         let all: Vec<(f64, f64)> = curves.iter().flat_map(|(_, c)| c.iter().map(f)).collect();
-        let (x0, x1) = minmax(&all.iter().map(|p| p.0).collect::<Vec<_>>());
-        let (y0, y1) = minmax(&all.iter().map(|p| p.1).collect::<Vec<_>>());
-        let pad = 0.05 * (x1 - x0).max(y1 - y0);
+        let (xr, yr) = padded_ranges(&all, 0.0);
         let mut chart = ChartBuilder::on(panel)
             .caption(*title, ("sans-serif", 20))
             .margin(10)
             .x_label_area_size(36)
             .y_label_area_size(44)
-            .build_cartesian_2d((x0 - pad)..(x1 + pad), (y0 - pad)..(y1 + pad))
+            .build_cartesian_2d(xr, yr)
             .map_err(|e| fig_err(path, e))?;
         let mut mesh = chart.configure_mesh();
         mesh.x_desc(*xl).y_desc(*yl).label_style(("sans-serif", 13));
@@ -276,15 +300,13 @@ pub fn maneuvers(path: &Path, twists: &[f64]) -> Result<(), ExperimentError> {
     ]) {
         let get = |p: &Vector3<f64>| (p.z, if sel == 0 { p.x } else { -p.y });
         let all: Vec<(f64, f64)> = paths.iter().flat_map(|(_, c)| c.iter().map(get)).collect();
-        let (x0, x1) = minmax(&all.iter().map(|p| p.0).collect::<Vec<_>>());
-        let (y0, y1) = minmax(&all.iter().map(|p| p.1).collect::<Vec<_>>());
-        let pad = 0.05 * (x1 - x0).max(y1 - y0).max(1e-3);
+        let (xr, yr) = padded_ranges(&all, 1e-3);
         let mut chart = ChartBuilder::on(panel)
             .caption(title, ("sans-serif", 20))
             .margin(10)
             .x_label_area_size(36)
             .y_label_area_size(50)
-            .build_cartesian_2d((x0 - pad)..(x1 + pad), (y0 - pad)..(y1 + pad))
+            .build_cartesian_2d(xr, yr)
             .map_err(|e| fig_err(path, e))?;
         chart
             .configure_mesh()
@@ -301,13 +323,7 @@ pub fn maneuvers(path: &Path, twists: &[f64]) -> Result<(), ExperimentError> {
                 .label(format!("φ = {phi:.2} rad/r"))
                 .legend(move |(x, y)| PathElement::new([(x, y), (x + 18, y)], color));
         }
-        chart
-            .configure_series_labels()
-            .background_style(WHITE.mix(0.8))
-            .border_style(BLACK)
-            .label_font(("sans-serif", 13))
-            .draw()
-            .map_err(|e| fig_err(path, e))?;
+        draw_legend(&mut chart, path, 13)?;
     }
     root.present().map_err(|e| fig_err(path, e))?;
     Ok(())
@@ -349,15 +365,13 @@ pub fn deformable_trial(
             .chain(&r.needle)
             .map(|p| f(&cm(p)))
             .collect();
-        let (x0, x1) = minmax(&all.iter().map(|p| p.0).collect::<Vec<_>>());
-        let (y0, y1) = minmax(&all.iter().map(|p| p.1).collect::<Vec<_>>());
-        let pad = 0.05 * (x1 - x0).max(y1 - y0);
+        let (xr, yr) = padded_ranges(&all, 0.0);
         let mut chart = ChartBuilder::on(panel)
             .caption(*name, ("sans-serif", 18))
             .margin(10)
             .x_label_area_size(36)
             .y_label_area_size(44)
-            .build_cartesian_2d((x0 - pad)..(x1 + pad), (y0 - pad)..(y1 + pad))
+            .build_cartesian_2d(xr, yr)
             .map_err(|e| fig_err(path, e))?;
         let mut mesh = chart.configure_mesh();
         mesh.x_desc(*xl)
@@ -408,13 +422,7 @@ pub fn deformable_trial(
             .label("target")
             .legend(|(x, y)| Circle::new((x + 10, y), 5, RED.filled()));
         if xl.is_empty() {
-            chart
-                .configure_series_labels()
-                .background_style(WHITE.mix(0.8))
-                .border_style(BLACK)
-                .label_font(("sans-serif", 14))
-                .draw()
-                .map_err(|e| fig_err(path, e))?;
+            draw_legend(&mut chart, path, 14)?;
         }
     }
     root.present().map_err(|e| fig_err(path, e))?;

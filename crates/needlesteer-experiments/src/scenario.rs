@@ -265,7 +265,7 @@ pub struct Scenario {
 }
 
 /// One-line error for a TOML problem, with the line number from the span.
-fn toml_error(source: &str, text: &str, e: toml::de::Error) -> ExperimentError {
+pub(crate) fn toml_error(source: &str, text: &str, e: toml::de::Error) -> ExperimentError {
     let line = e
         .span()
         .map(|s| text[..s.start.min(text.len())].matches('\n').count() + 1);

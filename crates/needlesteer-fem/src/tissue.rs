@@ -148,8 +148,11 @@ impl Solver {
             let rows = &pattern.row_idx()[range.clone()];
             range.start + rows.binary_search(&r).unwrap_or(0)
         };
-        let mut slots: Vec<usize> = pairs.iter().map(|p| slot(p.row, p.col)).collect();
-        slots.truncate(tissue_entries + free);
+        // Slots of the tissue entries only: the extra pairs get theirs in `extra_slots`.
+        let slots: Vec<usize> = pairs[..tissue_entries + free]
+            .iter()
+            .map(|p| slot(p.row, p.col))
+            .collect();
         let perm = PermRef::new_checked(&order.0, &order.1, free);
         let symbolic = factorize_symbolic_cholesky(
             pattern.as_ref(),
@@ -392,24 +395,16 @@ impl Tissue {
         slot: &mut impl Iterator<Item = &'s usize>,
     ) {
         for a in 0..4 {
-            let ga = 3 * t.nodes[a];
             for b in 0..4 {
-                let gb = 3 * t.nodes[b];
-                // Only blocks with lower-triangle entries.
-                if ga + 2 < gb {
+                // Only blocks with lower-triangle entries (as in `visit_entries`).
+                if t.nodes[a] < t.nodes[b] {
                     continue;
                 }
                 let kab = block(a, b);
-                for i in 0..3 {
-                    for j in 0..3 {
-                        if let (Some(rr), Some(cc)) = (self.dof[ga + i], self.dof[gb + j]) {
-                            if rr >= cc {
-                                let k = *slot.next().expect("one slot per entry");
-                                vals[k] += a_k * kab[(i, j)];
-                            }
-                        }
-                    }
-                }
+                for_block_entries(&self.dof, t.nodes[a], t.nodes[b], |k, _, _| {
+                    let s = *slot.next().expect("one slot per entry");
+                    vals[s] += a_k * kab[(k / 3, k % 3)];
+                });
             }
         }
     }
@@ -657,21 +652,10 @@ impl Tissue {
 /// the fixed order that [`Tissue::matrix_values`] fills.
 fn visit_entries(tets: &[Tet], dof: &[Option<usize>], mut f: impl FnMut(usize, usize)) {
     for t in tets {
-        for a in 0..4 {
-            let ga = 3 * t.nodes[a];
-            for b in 0..4 {
-                let gb = 3 * t.nodes[b];
-                if ga + 2 < gb {
-                    continue;
-                }
-                for i in 0..3 {
-                    for j in 0..3 {
-                        if let (Some(rr), Some(cc)) = (dof[ga + i], dof[gb + j]) {
-                            if rr >= cc {
-                                f(rr, cc);
-                            }
-                        }
-                    }
+        for a in t.nodes {
+            for b in t.nodes {
+                if a >= b {
+                    for_block_entries(dof, a, b, |_, r, c| f(r, c));
                 }
             }
         }
