@@ -1,4 +1,4 @@
-//! The `needlesteer` command line, exercised as a user would (issue 2).
+//! The `needlesteer` command line, exercised as a user would.
 
 use std::process::{Command, Output};
 
@@ -200,7 +200,7 @@ fn bad_input_exits_2_with_one_line() {
             "line 2",
         ),
         (vec!["bench", "--suite", "nonsense"], "nonsense"),
-        // Issue 3: invalid shapes and a start outside the workspace.
+        // Invalid shapes and a start outside the workspace.
         (
             vec![
                 "steer",
@@ -294,7 +294,7 @@ fn bench_prints_latency_json() {
     }
 }
 
-/// Issue 3: the JSON line reports collision and clearance along the executed path.
+/// The JSON line reports collision and clearance along the executed path.
 #[test]
 fn steer_in_a_workspace_reports_clearance() {
     let o = run(&[
@@ -330,7 +330,7 @@ fn demo_prints_a_readable_summary() {
     assert!(s.contains("% r"));
 }
 
-/// Issue 4: a table's JSON rows, in the paper's order, beside the paper's values.
+/// A table's JSON rows, in the paper's order, beside the paper's values.
 #[test]
 fn experiment_table_json() {
     let dir = tmp("exp-t1");
@@ -373,7 +373,7 @@ fn experiment_table_json() {
     assert!(stdout(&o).contains("| Reference |"));
 }
 
-/// Issue 4: `run` of a user's scenario, sharded and merged, equals the whole run.
+/// `run` of a user's scenario, sharded and merged, equals the whole run.
 #[test]
 fn run_scenario_sharded_and_merged() {
     let dir = tmp_dir("run-scn");
@@ -459,7 +459,7 @@ fn bad_scenarios_exit_2_naming_key_and_line() {
     assert_eq!(o.status.code(), Some(2));
 }
 
-/// Issue 4: `reproduce --quick` writes a complete report with every table and figure.
+/// `reproduce --quick` writes a complete report with every table and figure.
 #[test]
 fn reproduce_quick_writes_the_report() {
     let dir = tmp("repro");
@@ -500,7 +500,7 @@ fn reproduce_quick_writes_the_report() {
     }
 }
 
-/// Issue 5: `tissue --json` prints the documented fields, and `--out` writes the VTK
+/// `tissue --json` prints the documented fields, and `--out` writes the VTK
 /// frames, the PNG rendering, the trace and the result.
 #[test]
 fn tissue_trial_json_and_outputs() {
@@ -556,7 +556,7 @@ fn tissue_trial_json_and_outputs() {
     assert!(trace.lines().count() > 50);
 }
 
-/// Issue 5: the calibration command measures a 5 cm ± 0.3 cm turning radius.
+/// The calibration command measures a 5 cm ± 0.3 cm turning radius.
 #[test]
 fn calibrate_needle_json() {
     let o = run(&["calibrate-needle", "--json"]);
@@ -566,7 +566,7 @@ fn calibrate_needle_json() {
     assert!((r - 5.0).abs() <= 0.3, "{v}");
 }
 
-/// Issue 5: Figure 9 on a 1 x 1 grid writes its image, CSV and summary.
+/// Figure 9 on a 1 x 1 grid writes its image, CSV and summary.
 #[test]
 fn fig9_writes_its_outputs() {
     let dir = tmp_dir("fig9");
@@ -587,7 +587,7 @@ fn fig9_writes_its_outputs() {
     }
 }
 
-/// Issue 5: bad deformable-tissue input exits 2 with one line naming the value.
+/// Bad deformable-tissue input exits 2 with one line naming the value.
 #[test]
 fn bad_tissue_input_exits_2_with_one_line() {
     let bad = tmp("bad-scene.toml");
@@ -628,7 +628,7 @@ fn bad_tissue_input_exits_2_with_one_line() {
 }
 
 /// Closing stdout early (`needlesteer ... | head`) ends the program quietly instead of
-/// panicking on the broken pipe (found in issue 5's session).
+/// panicking on the broken pipe.
 #[test]
 fn closed_stdout_is_not_a_panic() {
     use std::process::Stdio;

@@ -1,4 +1,4 @@
-//! Criterion bench of one controller iteration (issue 2): the full propose / select step
+//! Criterion bench of one controller iteration: the full propose / select step
 //! from a fresh controller (no temporal coherence) and mid-trial (with it).
 
 use criterion::{criterion_group, criterion_main, Criterion};

@@ -7,7 +7,7 @@
 //! controller stops ([`Termination::Converged`]); otherwise it commands the first
 //! twist rate of the best proposal for one refresh distance.
 //!
-//! Choices the paper leaves open (see `ERRATA.md`), made explicit here:
+//! Choices the paper leaves open (see `docs/paper-errata.md`), made explicit here:
 //! * **Termination.** Stop when `‖p‖ − f* ≤ ε`, where `‖p‖` is the current tip–target
 //!   distance and `f*` the best predicted closest distance.
 //! * **Step length.** [`StepPolicy::ClampToClosest`] (default) inserts
@@ -175,8 +175,10 @@ pub enum Selected {
     },
 }
 
-/// Why a trial ended.
+/// Why a trial ended. Its serde form is [`Termination::as_str`].
 #[derive(Debug, Clone, Copy, PartialEq, Eq)]
+#[cfg_attr(feature = "serde", derive(serde::Serialize, serde::Deserialize))]
+#[cfg_attr(feature = "serde", serde(rename_all = "snake_case"))]
 #[non_exhaustive]
 pub enum Termination {
     /// No proposal improves the distance by more than `ε` (Section IV-A).
@@ -188,18 +190,30 @@ pub enum Termination {
     /// Every proposal is truncated to zero length by the workspace (Section V-D), or
     /// the tip is outside it: the controller stops rather than collide.
     Blocked,
+    /// An open-loop schedule has been executed to its end.
+    PlanComplete,
+    /// The needle tip left the simulated tissue (deformable plants).
+    LeftTissue,
 }
 
 impl Termination {
     /// A stable lower-case name (`"converged"`, `"iteration_limit"`, `"length_limit"`,
-    /// `"blocked"`).
+    /// `"blocked"`, `"plan_complete"`, `"left_tissue"`), the same as its serde form.
     pub fn as_str(&self) -> &'static str {
         match self {
             Termination::Converged => "converged",
             Termination::IterationLimit => "iteration_limit",
             Termination::LengthLimit => "length_limit",
             Termination::Blocked => "blocked",
+            Termination::PlanComplete => "plan_complete",
+            Termination::LeftTissue => "left_tissue",
         }
+    }
+}
+
+impl std::fmt::Display for Termination {
+    fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
+        f.write_str(self.as_str())
     }
 }
 

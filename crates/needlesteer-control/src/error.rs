@@ -1,6 +1,6 @@
 //! The error type of the controller layer.
 
-use needlesteer_math::MathError;
+use needlesteer_math::{InvalidValue, MathError};
 
 /// Errors raised by the controller for invalid configuration or input.
 #[derive(Debug, Clone, PartialEq, thiserror::Error)]
@@ -27,4 +27,14 @@ pub enum ControlError {
     /// An error from the math layer.
     #[error(transparent)]
     Math(#[from] MathError),
+}
+
+impl From<InvalidValue> for ControlError {
+    fn from(e: InvalidValue) -> Self {
+        ControlError::InvalidConfig {
+            name: e.name,
+            value: e.value,
+            expected: e.expected,
+        }
+    }
 }

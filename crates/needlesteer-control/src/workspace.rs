@@ -404,7 +404,7 @@ mod tests {
     proptest! {
         #![proptest_config(ProptestConfig::with_cases(200))]
 
-        /// Issue 3: truncation is conservative: every sampled point of t([0, D]) is
+        /// Truncation is conservative: every sampled point of t([0, D]) is
         /// admissible, and it is tight to within about `tol` of the first collision.
         #[test]
         fn truncation_never_admits_a_colliding_point(

@@ -3,7 +3,7 @@
 use crate::deformable::TrialOutcome;
 use crate::paper::Row;
 
-/// Whether `row` is within the paper's mean + 50 % (the acceptance bar of issue 4).
+/// Whether `row` is within the paper's mean + 50 %: the acceptance bar for a reproduced row.
 pub fn within_bar(row: &Row) -> Option<bool> {
     row.paper_mean_pct_r.map(|p| row.mean_pct_r <= 1.5 * p)
 }
@@ -227,8 +227,8 @@ pub fn report_markdown(r: &ReportInput) -> String {
          2 % r, epsilon 0.2 % r, maneuver on, continuous twist refinement on, steps \
          clamped to the predicted closest point) unless a row says otherwise; the row \
          \"Reference, discrete selection\" is the paper's discrete selection. Where Table \
-         II and the text disagree (ERRATA.md), Table II's values are used; each row's \
-         parameters say which.\n\n",
+         II and the text disagree (docs/paper-errata.md), Table II's values are used; \
+         each row's parameters say which.\n\n",
     );
     for (title, rows) in &r.tables {
         s.push_str(&format!("## {title}\n\n"));

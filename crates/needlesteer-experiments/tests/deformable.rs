@@ -1,6 +1,7 @@
-//! Issue 5: the deformable-tissue trials of the shipped scenes (Figures 8 and 1).
+//! The deformable-tissue trials of the shipped scenes (Figures 8 and 1).
 
-use needlesteer_experiments::deformable::{run_trial_fem, Mode, Quiet, Scene, Schedule};
+use needlesteer_control::Termination;
+use needlesteer_experiments::deformable::{run_trial_fem, Mode, Quiet, Scene};
 
 /// Closed loop beats open loop by at least 80 % in both shipped scenes, the Figure 8
 /// closed-loop error is at most 1.5 mm, and no element inverts.
@@ -20,8 +21,8 @@ fn closed_loop_beats_open_loop(name: &str) {
             assert_eq!(r.tets, 3072);
             assert!(r.inserted_length_mm > 50.0);
         }
-        assert_eq!(closed.termination, "converged", "{name}");
-        assert_eq!(open.termination, "plan_complete", "{name}");
+        assert_eq!(closed.termination, Termination::Converged, "{name}");
+        assert_eq!(open.termination, Termination::PlanComplete, "{name}");
         // The plan itself reaches the target in the rigid model: the open-loop error is
         // the deformation's doing.
         assert!(
@@ -52,18 +53,6 @@ fn fig8_closed_loop_beats_open_loop() {
 #[test]
 fn fig1_closed_loop_beats_open_loop() {
     closed_loop_beats_open_loop("fig1");
-}
-
-/// Open-loop schedules integrate the twist rate piecewise.
-#[test]
-fn schedule_integrates_twist_piecewise() {
-    let s = Schedule {
-        segments: vec![(0.01, 2.0), (0.03, -1.0), (0.04, 0.0)],
-    };
-    assert_eq!(s.length(), 0.04);
-    assert!((s.twist_between(0.0, 0.04) - (0.02 - 0.02)).abs() < 1e-15);
-    assert!((s.twist_between(0.005, 0.015) - (0.01 - 0.005)).abs() < 1e-15);
-    assert_eq!(s.twist_between(0.035, 0.05), 0.0);
 }
 
 /// A bad scene value is named with its key and line; unknown keys are refused.

@@ -1,4 +1,4 @@
-//! Sweeps, shards and golden results (issue 4).
+//! Sweeps, shards and golden results.
 
 use needlesteer_experiments::paper::{self, Experiment, Partial};
 use needlesteer_experiments::{Scenario, Shard};
@@ -78,7 +78,7 @@ fn thread_count_does_not_change_results() {
     assert_eq!(one.records, four.records);
 }
 
-/// Issue 4: N shards merged equal one whole run, in any order of the parts.
+/// N shards merged equal one whole run, in any order of the parts.
 #[test]
 fn shards_merged_equal_a_whole_run() {
     let whole = run_golden(2, None);

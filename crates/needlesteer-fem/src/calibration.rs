@@ -211,7 +211,7 @@ mod tests {
         assert!(fit_circle(&pts[..2]).is_none());
     }
 
-    /// Issue 5: the calibrated needle turns with a radius of 5 cm ± 0.3 cm in free
+    /// The calibrated needle turns with a radius of 5 cm ± 0.3 cm in free
     /// insertion into the default tissue on the paper's 729-node mesh.
     #[test]
     fn calibrated_turning_radius_is_five_cm() {

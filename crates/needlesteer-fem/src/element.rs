@@ -239,7 +239,7 @@ mod tests {
         Tet::new(0, [0, 1, 2, 3], rest, &Material::default()).unwrap()
     }
 
-    /// Issue 5: a rigid rotation or translation of a tet gives zero elastic force.
+    /// A rigid rotation or translation of a tet gives zero elastic force.
     #[test]
     fn rigid_motions_give_zero_force() {
         let t = tet();

@@ -35,4 +35,17 @@ pub enum FemError {
         /// World z, m.
         z: f64,
     },
+    /// An error of the controller driving the needle.
+    #[error(transparent)]
+    Control(#[from] needlesteer_control::ControlError),
+}
+
+impl From<needlesteer_math::InvalidValue> for FemError {
+    fn from(e: needlesteer_math::InvalidValue) -> Self {
+        FemError::InvalidParameter {
+            name: e.name,
+            value: e.value,
+            expected: e.expected,
+        }
+    }
 }

@@ -42,7 +42,8 @@
 use crate::embedding::{locate, Embedded};
 use crate::tissue::External;
 use crate::{FemError, Tissue};
-use nalgebra::{Matrix3, Point3, Unit, UnitQuaternion, Vector3};
+use nalgebra::{Matrix3, Point3, Rotation3, Unit, UnitQuaternion, Vector3};
+use needlesteer_math::{non_negative, positive, Pose};
 use std::collections::HashMap;
 
 /// Needle and needle–tissue interaction parameters (SI units).
@@ -151,6 +152,21 @@ pub struct TipPose {
     pub heading: Vector3<f64>,
     /// Unit bevel direction (the tip frame's `y`), orthogonal to the heading.
     pub bevel: Vector3<f64>,
+}
+
+impl TipPose {
+    /// The tip frame as a pose (tip frame → world, m): rotation columns `x = y × z`,
+    /// `y` = the bevel (made orthogonal to the heading), `z` = the heading.
+    pub fn pose(&self) -> Pose {
+        let z = self.heading.normalize();
+        let y = (self.bevel - z * self.bevel.dot(&z)).normalize();
+        let x = y.cross(&z);
+        let r = Rotation3::from_matrix_unchecked(Matrix3::from_columns(&[x, y, z]));
+        Pose::from_parts(
+            self.position.coords.into(),
+            UnitQuaternion::from_rotation_matrix(&r),
+        )
+    }
 }
 
 /// A needle being inserted into a tissue.
@@ -330,13 +346,9 @@ impl Insertion {
 
     /// One step of `h` seconds, feeding the needle at `speed` (m/s).
     pub fn step(&mut self, h: f64, speed: f64) -> Result<StepReport, FemError> {
-        if !(speed.is_finite() && speed >= 0.0) {
-            return Err(FemError::InvalidParameter {
-                name: "insertion speed",
-                value: speed,
-                expected: "a finite speed >= 0 m/s",
-            });
-        }
+        // Both checked before anything changes, so an error leaves the insertion as it was.
+        positive("time step", h)?;
+        non_negative("insertion speed", speed)?;
         self.feed += speed * h;
         // Cut first: the front advances as far as the tip force exceeds F_c, so the
         // tissue never carries more than F_c at the tip.
@@ -589,7 +601,7 @@ mod tests {
         .unwrap()
     }
 
-    /// Issue 5: the cutting-force threshold holds. The tip only advances into new tissue
+    /// The cutting-force threshold holds. The tip only advances into new tissue
     /// once its axial force exceeds the cutting force; before that the tissue is
     /// indented (it moves) but the cut path does not grow.
     #[test]

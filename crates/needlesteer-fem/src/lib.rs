@@ -15,7 +15,9 @@
 //! energy enters the tissue's implicit step ([`External`] terms), so needle and tissue
 //! are solved together. The tip cuts only above the cutting force, the bevel bends the
 //! cut, friction acts along the shaft. [`calibration`] measures the turning radius.
-//! The closed-loop experiments are in `needlesteer-experiments::deformable`.
+//! [`plant`] drives the insertion as a `needlesteer_sim::Plant`, so the same trial
+//! runner closes the loop in rigid and in deformable tissue. The experiments (Figures
+//! 1, 8 and 9) are in `needlesteer-experiments::deformable`.
 #![warn(missing_docs)]
 
 pub mod calibration;
@@ -26,6 +28,7 @@ pub mod insertion;
 pub mod material;
 pub mod mesh;
 pub mod needle;
+pub mod plant;
 pub mod tissue;
 pub mod vtk;
 
@@ -36,4 +39,5 @@ pub use insertion::{Insertion, NeedleParams, TipPose};
 pub use material::Material;
 pub use mesh::Mesh;
 pub use needle::Rod;
+pub use plant::{Drive, FemPlant};
 pub use tissue::{External, StepTimings, Tissue};

@@ -218,7 +218,7 @@ mod tests {
         }
     }
 
-    /// Issue 5: a cantilevered rod under a tip load matches beam theory, F L³ / (3 EI),
+    /// A cantilevered rod under a tip load matches beam theory, F L³ / (3 EI),
     /// within a few percent (small deflection: 1 % of the length), and converges to it
     /// at first order in the segment length (the clamp holds the first edge).
     #[test]

@@ -692,7 +692,7 @@ mod tests {
         f
     }
 
-    /// Issue 5: uniaxial compression under a known pressure matches E. With roller
+    /// Uniaxial compression under a known pressure matches E. With roller
     /// conditions on the planes x = 0, y = 0, z = 0 the exact solution is uniform
     /// uniaxial stress: the top moves by −pL/E and the sides expand by ν pL/E, which
     /// linear tetrahedra represent exactly.
@@ -733,7 +733,7 @@ mod tests {
         assert!((p / strain / m.youngs_modulus - 1.0).abs() < 1e-6);
     }
 
-    /// Issue 5: the assembled system matrix is symmetric positive definite, also in a
+    /// The assembled system matrix is symmetric positive definite, also in a
     /// deformed state: its Cholesky factorization succeeds and `zᵀ A z > 0` for random z.
     #[test]
     fn system_matrix_is_spd() {
@@ -775,7 +775,7 @@ mod tests {
         assert!(t.solver.solve(a.as_ref().val(), &mut rhs).is_ok());
     }
 
-    /// Issue 5: with damping and no forcing, the total energy decays monotonically.
+    /// With damping and no forcing, the total energy decays monotonically.
     #[test]
     fn energy_decays_under_damping() {
         let mut t = Tissue::paper_cube(4, Material::default()).unwrap();

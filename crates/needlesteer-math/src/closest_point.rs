@@ -441,7 +441,7 @@ mod tests {
             }
         }
 
-        /// Issue 2: branch and bound is global. It is never worse than dense sampling by
+        /// Branch and bound is global. It is never worse than dense sampling by
         /// more than the tolerance, on random helices, points and intervals (incl. φ = 0
         /// and huge |φ|).
         #[test]

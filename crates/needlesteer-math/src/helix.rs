@@ -181,7 +181,7 @@ mod tests {
     proptest! {
         #![proptest_config(ProptestConfig::with_cases(512))]
 
-        /// Issue 2: the closed form matches the screw exponential exp(d V̂) to 1e-9 r
+        /// The closed form matches the screw exponential exp(d V̂) to 1e-9 r
         /// for φ ∈ [-60, 60]/r and d ∈ [0, 12 r].
         #[test]
         fn closed_form_matches_screw_exponential(phi in -60.0f64..60.0, d in 0.0f64..12.0) {

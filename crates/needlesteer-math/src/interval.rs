@@ -145,7 +145,7 @@ mod tests {
     proptest! {
         #![proptest_config(ProptestConfig::with_cases(400))]
 
-        /// Issue 3: the interval box contains every point of the segment, on random
+        /// The interval box contains every point of the segment, on random
         /// segments including φ = 0 and huge |φ|.
         #[test]
         fn segment_box_contains_dense_samples(

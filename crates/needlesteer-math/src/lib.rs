@@ -19,6 +19,7 @@
 //!   erratum: the angle argument is `(d/r) sec θ = q d`, and `a = r cos²θ = 1/(r q²)`).
 //! * [`closest_point`]: the branch-and-bound closest point of Section V-A to V-C.
 //! * [`interval`]: conservative bounding boxes of helix segments (Section V-D).
+//! * [`validate`]: the range checks every layer uses on its scalar inputs.
 #![warn(missing_docs)]
 
 pub mod closest_point;
@@ -26,12 +27,14 @@ pub mod error;
 pub mod helix;
 pub mod interval;
 pub mod kinematics;
+pub mod validate;
 
 pub use closest_point::{ClosestPoint, HelixQuery, SearchStats};
 pub use error::MathError;
 pub use helix::Helix;
 pub use interval::Aabb;
 pub use kinematics::{screw_exp, Pose};
+pub use validate::{finite, non_negative, positive, InvalidValue};
 
 /// Returns `Ok(value)` if `value` is finite, else a [`MathError::NonFiniteInput`] naming it.
 pub fn check_finite(name: &'static str, value: f64) -> Result<f64, MathError> {

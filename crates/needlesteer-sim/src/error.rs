@@ -1,6 +1,7 @@
 //! The error type of the simulator layer.
 
 use needlesteer_control::ControlError;
+use needlesteer_math::InvalidValue;
 
 /// Errors raised by the simulators.
 #[derive(Debug, Clone, PartialEq, thiserror::Error)]
@@ -19,4 +20,14 @@ pub enum SimError {
     /// An error from the controller.
     #[error(transparent)]
     Control(#[from] ControlError),
+}
+
+impl From<InvalidValue> for SimError {
+    fn from(e: InvalidValue) -> Self {
+        SimError::InvalidParameter {
+            name: e.name,
+            value: e.value,
+            expected: e.expected,
+        }
+    }
 }

@@ -5,8 +5,11 @@
 //! * [`tissue`]: the rigid-tissue simulator. It executes each command with the exact
 //!   kinematic model of Section III-B (the screw exponential), with its own true curvature
 //!   radius, and images the exact tip pose and target.
-//! * [`trial`]: runs one closed-loop trial and records the trace, per-step timing and
-//!   branch-and-bound node counts.
+//! * [`plant`]: the [`Plant`] trait every simulator implements: observe, execute, truth.
+//! * [`policy`]: the [`Policy`] trait that closes the loop: the controller, or an
+//!   open-loop [`Replay`] of planned commands.
+//! * [`trial`]: the one runner of every trial, for any plant and policy; records the
+//!   trace, per-step timing and branch-and-bound node counts.
 //!
 //! ## Units and frames
 //! Lengths are in the controller's unit (default: units of the curvature radius `r`).
@@ -19,6 +22,8 @@
 
 pub mod error;
 pub mod perturbation;
+pub mod plant;
+pub mod policy;
 pub mod tissue;
 pub mod trial;
 
@@ -26,8 +31,13 @@ pub use error::SimError;
 pub use perturbation::{
     Deflection, DeflectionScaling, Perturbations, PoseNoise, TargetNoise, TwistLag,
 };
+pub use plant::{Executed, Plant, Truth};
+pub use policy::{Policy, Replay};
 pub use tissue::RigidTissue;
-pub use trial::{region_r_grid, run_trial, trial_rng, TraceRow, TrialConfig, TrialResult};
+pub use trial::{
+    region_r_grid, run_observed, run_trial, trial_rng, Observer, TraceRow, TrialConfig,
+    TrialResult, Unobserved,
+};
 
 /// The README's Rust examples, compiled and run as doctests.
 #[cfg(doctest)]

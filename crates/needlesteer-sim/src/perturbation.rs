@@ -6,8 +6,8 @@
 //! independently `N(0, σ²)`. A rotation "about a uniformly random axis by a Gaussian
 //! angle" uses an axis uniform on the sphere and an angle `N(0, σ²)`.
 //!
-//! Where the paper's text and Table II disagree (see `ERRATA.md`), the constructors named
-//! `table_ii` give the table's values and `text` the text's.
+//! Where the paper's text and Table II disagree (see `docs/paper-errata.md`), the
+//! constructors named `table_ii` give the table's values and `text` the text's.
 
 use nalgebra::{Point3, Unit, UnitQuaternion, Vector3};
 use needlesteer_math::Pose;

@@ -2,11 +2,12 @@
 //! model (Section III-B).
 
 use crate::perturbation::{DeflectionScaling, Perturbations};
+use crate::plant::{Executed, Plant, Truth};
 use crate::SimError;
 use nalgebra::Point3;
 use needlesteer_control::{Command, Estimate, Workspace};
-use needlesteer_math::{kinematics::advance, Pose};
-use rand::Rng;
+use needlesteer_math::{finite, kinematics::advance, positive, Pose};
+use rand::{Rng, RngCore};
 
 /// The true state of a needle in rigid tissue.
 ///
@@ -37,21 +38,9 @@ pub struct RigidTissue {
 impl RigidTissue {
     /// A needle at `tip` with true radius `radius` (> 0) and a target at `target`.
     pub fn new(tip: Pose, target: Point3<f64>, radius: f64) -> Result<Self, SimError> {
-        if !(radius.is_finite() && radius > 0.0) {
-            return Err(SimError::InvalidParameter {
-                name: "radius",
-                value: radius,
-                expected: "a finite number > 0",
-            });
-        }
+        positive("radius", radius)?;
         for v in target.coords.iter().chain(tip.translation.vector.iter()) {
-            if !v.is_finite() {
-                return Err(SimError::InvalidParameter {
-                    name: "start or target coordinate",
-                    value: *v,
-                    expected: "a finite number",
-                });
-            }
+            finite("start or target coordinate", *v)?;
         }
         Ok(Self {
             tip,
@@ -156,6 +145,34 @@ impl RigidTissue {
     /// Distance from the true tip to the true target.
     pub fn error(&self) -> f64 {
         (self.tip.translation.vector - self.target.coords).norm()
+    }
+}
+
+impl Plant for RigidTissue {
+    type Error = SimError;
+
+    fn observe(&mut self, mut rng: &mut dyn RngCore) -> Estimate {
+        self.image(&mut rng)
+    }
+
+    fn execute(
+        &mut self,
+        command: &Command,
+        max_substep: f64,
+        mut rng: &mut dyn RngCore,
+        visit: &mut dyn FnMut(&Self),
+    ) -> Result<Executed, SimError> {
+        RigidTissue::execute(self, command, max_substep, &mut rng, visit);
+        Ok(Executed::Completed)
+    }
+
+    fn truth(&self) -> Truth {
+        Truth {
+            tip: Point3::from(self.tip.translation.vector),
+            target: self.target,
+            inserted: self.inserted,
+            clearance: self.clearance(),
+        }
     }
 }
 

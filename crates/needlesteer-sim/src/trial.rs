@@ -1,9 +1,12 @@
-//! One closed-loop trial: image, step the controller, execute, repeat.
+//! One closed-loop trial, for every plant and every policy: image, choose a command,
+//! execute, repeat.
 
-use crate::{RigidTissue, SimError};
+use crate::plant::{Executed, Plant, Truth};
+use crate::policy::Policy;
 use nalgebra::Point3;
-use needlesteer_control::{Controller, Step, Termination};
-use rand::{Rng, SeedableRng};
+use needlesteer_control::{Command, ControlError, Estimate, Step, Termination};
+use needlesteer_math::positive;
+use rand::{RngCore, SeedableRng};
 use rand_pcg::Pcg64;
 
 /// The portable generator of trial `index` under `master` seed: PCG-64 seeded from a
@@ -107,73 +110,103 @@ pub struct TrialResult {
     pub collided: bool,
 }
 
-/// Runs `controller` (reset first) against `tissue` until it terminates or a limit of
-/// `config` is reached.
-pub fn run_trial(
-    controller: &mut Controller,
-    tissue: &mut RigidTissue,
+/// Watches a trial as it runs. Every hook has a default that does nothing.
+pub trait Observer<P: Plant> {
+    /// After each policy call, before its command runs (or the trial ends).
+    fn refresh(&mut self, _plant: &P, _estimate: &Estimate, _step: &Step) {}
+    /// After each executed sub-step of iteration `iteration` (from 1).
+    fn substep(&mut self, _plant: &P, _command: &Command, _iteration: usize) {}
+    /// Once, when the trial has ended.
+    fn finish(&mut self, _plant: &P, _termination: Termination) {}
+}
+
+/// An observer that watches nothing.
+#[derive(Debug, Clone, Copy, Default)]
+pub struct Unobserved;
+impl<P: Plant> Observer<P> for Unobserved {}
+
+/// Runs `policy` (reset first) against `plant` until the policy ends the trial, the plant
+/// stops, or a limit of `config` is reached; randomness is drawn from `rng`.
+///
+/// The loop of Section IV-A: at each refresh the plant is imaged
+/// ([`Plant::observe`]), the policy chooses a command, and the plant executes it
+/// ([`Plant::execute`]), the insertion cut short at the length limit. The final error,
+/// the inserted length and the clearance are the plant's [`Plant::truth`].
+pub fn run_trial<P: Plant, C: Policy + ?Sized>(
+    policy: &mut C,
+    plant: &mut P,
     config: &TrialConfig,
-    rng: &mut impl Rng,
-) -> Result<TrialResult, SimError> {
-    if !(config.trace_spacing.is_finite() && config.trace_spacing > 0.0) {
-        return Err(SimError::InvalidParameter {
-            name: "trace_spacing",
-            value: config.trace_spacing,
-            expected: "a finite number > 0",
-        });
-    }
-    controller.reset();
+    rng: &mut impl RngCore,
+) -> Result<TrialResult, P::Error> {
+    run_observed(policy, plant, config, rng, &mut Unobserved)
+}
+
+/// [`run_trial`] with an [`Observer`].
+pub fn run_observed<P: Plant, C: Policy + ?Sized>(
+    policy: &mut C,
+    plant: &mut P,
+    config: &TrialConfig,
+    rng: &mut impl RngCore,
+    observer: &mut dyn Observer<P>,
+) -> Result<TrialResult, P::Error> {
+    positive("trace_spacing", config.trace_spacing).map_err(ControlError::from)?;
+    let rng: &mut dyn RngCore = rng;
+    policy.reset();
     let mut trace = Vec::new();
-    let row = |t: &RigidTissue, twist: f64, iteration: usize| {
-        let p = t.tip.translation.vector;
-        TraceRow {
-            s: t.inserted,
-            x: p.x,
-            y: p.y,
-            z: p.z,
-            twist,
-            iteration,
-        }
+    let row = |truth: Truth, twist: f64, iteration: usize| TraceRow {
+        s: truth.inserted,
+        x: truth.tip.x,
+        y: truth.tip.y,
+        z: truth.tip.z,
+        twist,
+        iteration,
     };
     if config.record_trace {
-        trace.push(row(tissue, 0.0, 0));
+        trace.push(row(plant.truth(), 0.0, 0));
     }
     let mut times = Vec::new();
     let mut nodes = Vec::new();
-    let mut min_clearance = tissue.clearance();
+    let mut min_clearance = plant.truth().clearance;
     let mut iterations = 0;
     let termination = loop {
         if iterations >= config.max_iterations {
             break Termination::IterationLimit;
         }
-        if tissue.inserted >= config.max_insertion {
+        let inserted = plant.truth().inserted;
+        if inserted >= config.max_insertion {
             break Termination::LengthLimit;
         }
-        let estimate = tissue.image(rng);
-        let step = controller.step(&estimate)?;
+        let estimate = plant.observe(rng);
+        let step = policy.step(&estimate)?;
         times.push(step.report().elapsed_s);
         nodes.push(step.report().stats.nodes);
+        observer.refresh(plant, &estimate, &step);
         match step {
             Step::Done { termination, .. } => break termination,
             Step::Insert { mut command, .. } => {
                 iterations += 1;
-                command.insertion = command
-                    .insertion
-                    .min(config.max_insertion - tissue.inserted);
+                command.insertion = command.insertion.min(config.max_insertion - inserted);
                 let it = iterations;
-                tissue.execute(&command, config.trace_spacing, rng, |t| {
-                    min_clearance = min_clearance.min(t.clearance());
+                let executed = plant.execute(&command, config.trace_spacing, rng, &mut |p| {
+                    let truth = p.truth();
+                    min_clearance = min_clearance.min(truth.clearance);
                     if config.record_trace {
-                        trace.push(row(t, command.twist_rate, it));
+                        trace.push(row(truth, command.twist_rate, it));
                     }
-                });
+                    observer.substep(p, &command, it);
+                })?;
+                if let Executed::Stopped(termination) = executed {
+                    break termination;
+                }
             }
         }
     };
+    observer.finish(plant, termination);
+    let truth = plant.truth();
     Ok(TrialResult {
-        final_error: tissue.error(),
+        final_error: truth.error(),
         iterations,
-        inserted_length: tissue.inserted,
+        inserted_length: truth.inserted,
         termination,
         step_times_s: times,
         step_nodes: nodes,
@@ -186,7 +219,8 @@ pub fn run_trial(
 #[cfg(test)]
 mod tests {
     use super::*;
-    use needlesteer_control::ControllerConfig;
+    use crate::RigidTissue;
+    use needlesteer_control::{Controller, ControllerConfig};
     use needlesteer_math::Pose;
     use rand::RngCore;
 

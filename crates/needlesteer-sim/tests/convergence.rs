@@ -1,4 +1,4 @@
-//! Closed-loop convergence in rigid tissue (issue 2): golden sweeps with fixed seeds.
+//! Closed-loop convergence in rigid tissue: golden sweeps with fixed seeds.
 
 use nalgebra::Point3;
 use needlesteer_control::{Controller, ControllerConfig, StepPolicy, Termination};
@@ -24,7 +24,7 @@ fn mean(v: &[(f64, Termination)]) -> f64 {
     v.iter().map(|x| x.0).sum::<f64>() / v.len() as f64
 }
 
-/// Issue 2 acceptance: mean final error over region R with default parameters ≤ 0.3 % r.
+/// Mean final error over region R with default parameters ≤ 0.3 % r.
 #[test]
 fn issue_2_default_controller_is_accurate_over_region_r() {
     let grid = region_r_grid(8, 1.0);
@@ -34,7 +34,7 @@ fn issue_2_default_controller_is_accurate_over_region_r() {
     assert!(m <= 0.003, "mean final error {:.4} % r", 100.0 * m);
 }
 
-/// Issue 2: stepping exactly to d* (the default) beats overshooting with full
+/// Stepping exactly to d* (the default) beats overshooting with full
 /// refreshes, the failure mode of a plain implementation.
 #[test]
 fn issue_2_clamped_steps_beat_full_refreshes() {
@@ -54,7 +54,7 @@ fn issue_2_clamped_steps_beat_full_refreshes() {
     assert!(clamped < full, "clamped {clamped} vs full {full}");
 }
 
-/// Random targets in R (fixed seed): the distribution of the issue's own check.
+/// Random targets in R (fixed seed) meet the same mean bound, ≤ 0.3 % r, as the grid.
 #[test]
 fn random_targets_in_region_r() {
     use rand::Rng;

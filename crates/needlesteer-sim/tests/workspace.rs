@@ -1,4 +1,4 @@
-//! Safe execution in bounded workspaces with obstacles (issue 3).
+//! Safe execution in bounded workspaces with obstacles.
 
 use nalgebra::Point3;
 use needlesteer_control::{workspace, Controller, ControllerConfig, Termination, Workspace};
@@ -23,7 +23,7 @@ fn trial(
     run_trial(&mut c, &mut tissue, &tc, &mut trial_rng(3, index)).unwrap()
 }
 
-/// Issue 3: with the exact model, the executed tip path never leaves the box or enters an
+/// With the exact model, the executed tip path never leaves the box or enters an
 /// obstacle, over many random scenes of boxes, spheres, box obstacles and capsules.
 #[test]
 fn issue_3_executed_paths_never_collide() {
@@ -81,7 +81,7 @@ fn issue_3_executed_paths_never_collide() {
     assert!(trials >= 60, "only {trials} trials ran");
 }
 
-/// Issue 3 accuracy goal: mean ≤ 1.0 % r over region R in the Table I box (paper: 1.0).
+/// Mean ≤ 1.0 % r over region R in the Table I box (paper: 1.0).
 #[test]
 fn issue_3_accuracy_in_the_paper_box() {
     let ws = workspace::paper_box(1.0);
@@ -99,7 +99,7 @@ fn issue_3_accuracy_in_the_paper_box() {
     assert!(mean <= 0.01, "mean {:.3} % r", 100.0 * mean);
 }
 
-/// Issue 3: when every proposal is blocked the controller stops with `blocked` instead
+/// When every proposal is blocked the controller stops with `blocked` instead
 /// of colliding. Here the workspace is a slab 0.001 r thick around the insertion point.
 #[test]
 fn issue_3_blocked_when_every_proposal_is_cut() {

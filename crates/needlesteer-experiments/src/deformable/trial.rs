@@ -1,0 +1,176 @@
+//! One deformable-tissue trial: closed-loop control or open-loop replay of the rigid
+//! plan, through the same runner as every rigid trial.
+
+use super::observer::{boundary_grid, Observer, Recorder, TissueTraceRow};
+use super::plan::plan_rigid;
+use super::scene::{cube_workspace, Mode, Scene};
+use crate::ExperimentError;
+use nalgebra::Point3;
+use needlesteer_control::{Controller, ControllerConfig, Termination};
+use needlesteer_fem::embedding::locate_rest;
+use needlesteer_fem::{Drive, FemPlant, Insertion, Tissue};
+use needlesteer_sim::{run_observed, trial_rng, Policy, TrialConfig};
+use serde::Serialize;
+use std::time::Instant;
+
+/// The outcome of a deformable trial. Lengths in mm in the `_mm` fields.
+#[derive(Debug, Clone, PartialEq, Serialize)]
+pub struct TrialOutcome {
+    /// Scene name.
+    pub scenario: String,
+    /// `closed` or `open`.
+    pub mode: Mode,
+    /// Tip–target distance at the end, mm.
+    pub final_error_mm: f64,
+    /// Mesh nodes.
+    pub nodes: usize,
+    /// Mesh tetrahedra.
+    pub tets: usize,
+    /// Time steps.
+    pub steps: usize,
+    /// Simulated time, s.
+    pub sim_time_s: f64,
+    /// Wall time, s.
+    pub wall_time_s: f64,
+    /// Inserted length, mm.
+    pub inserted_length_mm: f64,
+    /// Why the trial ended (`converged`, `blocked`, `length_limit`, `plan_complete`,
+    /// `left_tissue`).
+    pub termination: Termination,
+    /// Controller iterations (closed loop).
+    pub controller_iterations: usize,
+    /// Open loop: the final error of the plan in the rigid model, mm.
+    pub plan_error_mm: Option<f64>,
+    /// How far the target moved, mm.
+    pub target_displacement_mm: f64,
+    /// Smallest element volume ratio over the trial (no inversion if > 0).
+    pub min_volume_ratio: f64,
+    /// Largest tip force, N.
+    pub max_tip_force_n: f64,
+    /// Largest total friction force on the shaft, N.
+    pub max_friction_n: f64,
+    /// Final needle path from the guide to the front, m.
+    #[serde(skip)]
+    pub needle: Vec<Point3<f64>>,
+    /// Final target position, m.
+    #[serde(skip)]
+    pub target: Point3<f64>,
+    /// The path predicted at the start (closed loop: the first selected helix; open
+    /// loop: the rigid plan), m.
+    #[serde(skip)]
+    pub predicted: Vec<Point3<f64>>,
+    /// The deformed boundary grid lines of the cube at the end, m.
+    #[serde(skip)]
+    pub grid: Vec<Vec<Point3<f64>>>,
+    /// The trace: one row per refresh (closed) or millimetre (open).
+    #[serde(skip)]
+    pub trace: Vec<TissueTraceRow>,
+    /// Wall time of every simulation step (needle coupling and tissue solve), s.
+    #[serde(skip)]
+    pub step_times_s: Vec<f64>,
+    /// The tissue solver's cumulative phase timings.
+    #[serde(skip)]
+    pub timings: needlesteer_fem::StepTimings,
+    /// Symbolic analyses of the tissue's system (1 + one per growth of the pattern).
+    pub analyses: usize,
+}
+
+/// Runs one trial of `scene` in `mode`; `frame_spacing` (m) spaces the snapshots handed
+/// to `observer`.
+///
+/// Closed loop: the controller (Section IV, `r` = the scene's radius, workspace = the
+/// tissue cube) is imaged at every refresh. Open loop: the rigid plan's commands are
+/// replayed with no feedback. Either way the trial is [`needlesteer_sim::run_trial`]
+/// on a [`FemPlant`], with the scene's insertion limit.
+pub fn run_trial_fem(
+    scene: &Scene,
+    mode: Mode,
+    frame_spacing: f64,
+    observer: &mut dyn Observer,
+) -> Result<TrialOutcome, ExperimentError> {
+    let wall = Instant::now();
+    let tissue = Tissue::paper_cube(scene.cells, scene.material)?;
+    let (nodes, tets) = (tissue.x.len(), tissue.mesh.tets.len());
+    let target = locate_rest(&tissue, &scene.target).ok_or_else(|| ExperimentError::Scenario {
+        origin: scene.name.clone(),
+        line: None,
+        message: "the target is outside the tissue".into(),
+    })?;
+    let insertion = Insertion::new(
+        tissue,
+        scene.needle,
+        scene.entry,
+        scene.heading,
+        scene.bevel,
+    )?;
+    let drive = Drive {
+        speed: scene.speed,
+        time_step: scene.time_step,
+    };
+    let mut plant = FemPlant::new(insertion, target, drive)?;
+    let (mut policy, plan, expected): (Box<dyn Policy>, _, _) = match mode {
+        Mode::Closed => {
+            let controller = Controller::new(ControllerConfig::for_radius(scene.radius))?
+                .with_workspace(cube_workspace());
+            let expected = (scene.target - scene.entry).norm() * 1.15;
+            (Box::new(controller), None, expected)
+        }
+        Mode::Open => {
+            let plan = plan_rigid(scene)?;
+            let expected = plan.replay.length();
+            (Box::new(plan.replay.clone()), Some(plan), expected)
+        }
+    };
+    let predicted = plan.as_ref().map(|p| p.path.clone()).unwrap_or_default();
+    let mut recorder = Recorder::new(
+        observer,
+        scene.radius,
+        frame_spacing,
+        expected,
+        predicted,
+        plan.is_none(),
+    );
+    let cfg = TrialConfig {
+        max_insertion: scene.max_insertion,
+        ..TrialConfig::for_radius(scene.radius)
+    };
+    // The FEM plant draws no random numbers.
+    let r = run_observed(
+        policy.as_mut(),
+        &mut plant,
+        &cfg,
+        &mut trial_rng(0, 0),
+        &mut recorder,
+    )?;
+    if let Some(e) = recorder.error.take() {
+        return Err(e);
+    }
+    let ins = plant.insertion();
+    let goal = plant.target();
+    Ok(TrialOutcome {
+        scenario: scene.name.clone(),
+        mode,
+        final_error_mm: r.final_error * 1e3,
+        nodes,
+        tets,
+        steps: plant.steps(),
+        sim_time_s: ins.time,
+        wall_time_s: wall.elapsed().as_secs_f64(),
+        inserted_length_mm: r.inserted_length * 1e3,
+        termination: r.termination,
+        controller_iterations: if plan.is_none() { r.iterations } else { 0 },
+        plan_error_mm: plan.as_ref().map(|p| p.error * 1e3),
+        target_displacement_mm: (goal - scene.target).norm() * 1e3,
+        min_volume_ratio: ins.min_volume_ratio.min(ins.tissue.min_volume_ratio()),
+        max_tip_force_n: plant.max_tip_force(),
+        max_friction_n: plant.max_friction(),
+        needle: ins.path_points(),
+        target: goal,
+        predicted: recorder.initial_predicted,
+        grid: boundary_grid(&ins.tissue),
+        trace: recorder.trace,
+        step_times_s: plant.step_times_s().to_vec(),
+        timings: ins.tissue.timings,
+        analyses: ins.tissue.symbolic_analyses(),
+    })
+}

@@ -1,0 +1,77 @@
+//! Range checks on scalar inputs, shared by every layer: each returns the value when it
+//! is in range and otherwise an [`InvalidValue`] naming it, so an error message always
+//! says which input was wrong, what it was and what was expected.
+
+/// An input outside its allowed range.
+#[derive(Debug, Clone, Copy, PartialEq, thiserror::Error)]
+#[error("invalid {name} = {value}: {expected}")]
+pub struct InvalidValue {
+    /// The input's name (a parameter, flag or key).
+    pub name: &'static str,
+    /// The value that was given.
+    pub value: f64,
+    /// What was expected.
+    pub expected: &'static str,
+}
+
+fn check(
+    name: &'static str,
+    value: f64,
+    ok: bool,
+    expected: &'static str,
+) -> Result<f64, InvalidValue> {
+    if ok {
+        Ok(value)
+    } else {
+        Err(InvalidValue {
+            name,
+            value,
+            expected,
+        })
+    }
+}
+
+/// `value` if it is finite and `> 0`.
+pub fn positive(name: &'static str, value: f64) -> Result<f64, InvalidValue> {
+    check(
+        name,
+        value,
+        value.is_finite() && value > 0.0,
+        "a finite number > 0",
+    )
+}
+
+/// `value` if it is finite and `≥ 0`.
+pub fn non_negative(name: &'static str, value: f64) -> Result<f64, InvalidValue> {
+    check(
+        name,
+        value,
+        value.is_finite() && value >= 0.0,
+        "a finite number >= 0",
+    )
+}
+
+/// `value` if it is finite.
+pub fn finite(name: &'static str, value: f64) -> Result<f64, InvalidValue> {
+    check(name, value, value.is_finite(), "a finite number")
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn ranges_and_messages() {
+        assert_eq!(positive("refresh", 0.5), Ok(0.5));
+        for bad in [0.0, -1.0, f64::NAN, f64::INFINITY] {
+            assert!(positive("refresh", bad).is_err());
+        }
+        assert_eq!(non_negative("margin", 0.0), Ok(0.0));
+        assert!(non_negative("margin", -1e-300).is_err());
+        assert!(non_negative("margin", f64::INFINITY).is_err());
+        assert_eq!(finite("x", -3.0), Ok(-3.0));
+        assert!(finite("x", f64::NEG_INFINITY).is_err());
+        let e = positive("refresh", -2.0).unwrap_err();
+        assert_eq!(e.to_string(), "invalid refresh = -2: a finite number > 0");
+    }
+}
