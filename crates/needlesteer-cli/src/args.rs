@@ -29,7 +29,8 @@ pub enum Command {
     Bench(BenchArgs),
     /// Run one of the paper's experiments: table1, table2, fig4, fig5, fig7 or fig9.
     Experiment(ExperimentArgs),
-    /// Reproduce every rigid-tissue table and figure of the paper into DIR/REPORT.md.
+    /// Reproduce every table and figure of the paper, rigid and deformable tissue, into
+    /// DIR/REPORT.md.
     Reproduce(ReproduceArgs),
     /// Run a study described by a scenario file (TOML; see scenarios/).
     Run(RunArgs),

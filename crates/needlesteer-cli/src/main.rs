@@ -2,6 +2,7 @@
 
 mod args;
 mod bench;
+mod progress;
 mod steer;
 mod study;
 mod tissue;
@@ -41,6 +42,24 @@ macro_rules! outln {
             panic!("failed writing to stdout: {e}");
         }
     }};
+}
+
+/// The one place errors become exit codes: 2 for the user's input (an [`InputError`], or
+/// a library error about a scenario, scene, shard or parameter), 1 for anything else.
+fn exit_code(e: &anyhow::Error) -> u8 {
+    use needlesteer_experiments::ExperimentError;
+    let input = e.downcast_ref::<InputError>().is_some()
+        || e.downcast_ref::<ExperimentError>()
+            .is_some_and(ExperimentError::is_input)
+        || matches!(
+            e.downcast_ref::<needlesteer_control::ControlError>(),
+            Some(needlesteer_control::ControlError::InvalidConfig { .. })
+        );
+    if input {
+        2
+    } else {
+        1
+    }
 }
 
 fn main() -> ExitCode {
@@ -85,11 +104,7 @@ fn main() -> ExitCode {
         Err(e) => {
             let msg = format!("{e:#}").replace('\n', " ");
             eprintln!("error: {msg}");
-            if e.downcast_ref::<InputError>().is_some() {
-                ExitCode::from(2)
-            } else {
-                ExitCode::FAILURE
-            }
+            ExitCode::from(exit_code(&e))
         }
     }
 }

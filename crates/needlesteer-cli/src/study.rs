@@ -3,24 +3,14 @@
 use crate::args::{ExperimentArgs, ExperimentName, MergeArgs, ReproduceArgs, RunArgs};
 use crate::input_error;
 use crate::outln;
+use crate::progress::Bars;
 use anyhow::Result;
-use indicatif::{ProgressBar, ProgressStyle};
+use needlesteer_experiments::deformable::write_fig9;
 use needlesteer_experiments::paper::{self, Experiment, Partial, Row};
-use needlesteer_experiments::report::{self, ReportInput};
-use needlesteer_experiments::{ExperimentError, Scenario, Shard};
+use needlesteer_experiments::report;
+use needlesteer_experiments::reproduce::run_trials;
+use needlesteer_experiments::{ReproduceOptions, Scenario, Shard};
 use std::path::{Path, PathBuf};
-use std::time::Instant;
-
-/// Maps library errors: scenario, shard and merge problems are the user's input.
-pub(crate) fn lib_err(e: ExperimentError) -> anyhow::Error {
-    match e {
-        ExperimentError::Scenario { .. }
-        | ExperimentError::InvalidShard(_)
-        | ExperimentError::Merge(_)
-        | ExperimentError::UnknownExperiment(_) => input_error!("{e}"),
-        other => anyhow::Error::new(other),
-    }
-}
 
 fn experiment_of(n: ExperimentName) -> Experiment {
     match n {
@@ -31,18 +21,6 @@ fn experiment_of(n: ExperimentName) -> Experiment {
         ExperimentName::Fig7 => Experiment::Fig7,
         ExperimentName::Fig9 => unreachable!("fig9 is a deformable-tissue experiment"),
     }
-}
-
-/// A progress bar on a terminal (stderr; indicatif hides it otherwise) counting `unit`.
-pub(crate) fn progress(total: usize, label: &str, unit: &str) -> ProgressBar {
-    let pb = ProgressBar::new(total as u64);
-    if let Ok(style) = ProgressStyle::with_template(&format!(
-        "{{prefix:>10}} [{{bar:40}}] {{pos}}/{{len}} {unit}, {{elapsed}} elapsed, ETA {{eta}}"
-    )) {
-        pb.set_style(style.progress_chars("=> "));
-    }
-    pb.set_prefix(label.to_string());
-    pb
 }
 
 /// Runs `f` in a rayon pool with `threads` workers (all cores if `None`).
@@ -59,31 +37,12 @@ fn with_threads<T: Send>(threads: Option<u32>, f: impl FnOnce() -> T + Send) -> 
 }
 
 fn parse_shard(s: &Option<String>) -> Result<Option<Shard>> {
-    s.as_deref()
-        .map(|s| Shard::parse(s).map_err(lib_err))
-        .transpose()
+    s.as_deref().map(|s| Ok(Shard::parse(s)?)).transpose()
 }
 
 fn partial_name(p: &Partial) -> String {
     let s = p.shard.expect("a shard");
     format!("partial-{}-{}-of-{}.json", p.experiment, s.index, s.count)
-}
-
-fn run_trials(
-    experiment: Experiment,
-    grid: Option<usize>,
-    seed: Option<u64>,
-    shard: Option<Shard>,
-) -> Result<Option<Partial>> {
-    if experiment.files().is_empty() {
-        return Ok(None);
-    }
-    let sc = paper::scenarios(experiment, grid, seed).map_err(lib_err)?;
-    let pb = progress(paper::trial_count(&sc, shard), experiment.name(), "trials");
-    let tick = || pb.inc(1);
-    let p = paper::run_experiment(experiment, grid, seed, shard, &tick).map_err(lib_err)?;
-    pb.finish_and_clear();
-    Ok(Some(p))
 }
 
 fn print_rows(rows: &[Row], json: bool) -> Result<()> {
@@ -113,11 +72,12 @@ pub fn experiment(a: &ExperimentArgs) -> Result<()> {
                 "invalid --grid {grid} for fig9: expected 1 to 64"
             ));
         }
-        let s = with_threads(a.threads, || crate::tissue::fig9(grid, &out))??;
+        let bars = Bars::default();
+        let s = with_threads(a.threads, || write_fig9(grid, &out, &bars))??;
         if a.json {
             outln!("{}", serde_json::to_string(&s)?);
         } else {
-            outln!("{}", crate::tissue::fig9_line(&s));
+            outln!("{s}");
             outln!("wrote {}", out.join("fig9.png").display());
         }
         return Ok(());
@@ -129,16 +89,17 @@ pub fn experiment(a: &ExperimentArgs) -> Result<()> {
         .clone()
         .unwrap_or_else(|| PathBuf::from("out").join(exp.name()));
     let grid = a.grid.map(|g| g as usize);
-    let p = with_threads(a.threads, || run_trials(exp, grid, a.seed, shard))??;
+    let bars = Bars::default();
+    let p = with_threads(a.threads, || run_trials(exp, grid, a.seed, shard, &bars))??;
     if let (Some(_), Some(p)) = (shard, &p) {
         std::fs::create_dir_all(&out)
             .map_err(|e| input_error!("cannot create --out '{}': {e}", out.display()))?;
         let path = out.join(partial_name(p));
-        paper::write_json(&path, p).map_err(lib_err)?;
+        paper::write_json(&path, p)?;
         eprintln!("wrote partial result {}", path.display());
         return Ok(());
     }
-    let done = paper::finish(exp, p.as_ref(), &out).map_err(lib_err)?;
+    let done = paper::finish(exp, p.as_ref(), &out)?;
     if done.rows.is_empty() {
         if a.json {
             outln!("{}", serde_json::json!({ "figures": done.figures }));
@@ -170,7 +131,7 @@ pub fn run(a: &RunArgs) -> Result<()> {
         ));
     }
     let grid = a.grid.map(|g| g as usize);
-    let s = Scenario::parse(&text, &source, grid).map_err(lib_err)?;
+    let s = Scenario::parse(&text, &source, grid)?;
     let shard = parse_shard(&a.shard)?;
     let out = a.out.clone().unwrap_or_else(|| {
         PathBuf::from("out").join(
@@ -178,12 +139,14 @@ pub fn run(a: &RunArgs) -> Result<()> {
                 .map_or("scenario".into(), |s| s.to_string_lossy().into_owned()),
         )
     });
-    let pb = progress(
-        paper::trial_count(std::slice::from_ref(&s), shard),
+    let bars = Bars::default();
+    needlesteer_experiments::Progress::begin(
+        &bars,
         "run",
+        paper::trial_count(std::slice::from_ref(&s), shard),
         "trials",
     );
-    let tick = || pb.inc(1);
+    let tick = || needlesteer_experiments::Progress::tick(&bars);
     let p = with_threads(a.threads, || {
         paper::run(
             paper::RunHeader {
@@ -197,18 +160,17 @@ pub fn run(a: &RunArgs) -> Result<()> {
             vec![source.clone()],
             &tick,
         )
-    })?
-    .map_err(lib_err)?;
-    pb.finish_and_clear();
+    })??;
+    needlesteer_experiments::Progress::end(&bars, "");
     if shard.is_some() {
         std::fs::create_dir_all(&out)
             .map_err(|e| input_error!("cannot create --out '{}': {e}", out.display()))?;
         let file = out.join(partial_name(&p));
-        paper::write_json(&file, &p).map_err(lib_err)?;
+        paper::write_json(&file, &p)?;
         eprintln!("wrote partial result {}", file.display());
         return Ok(());
     }
-    let row = paper::finish_scenario(&p, &out).map_err(lib_err)?;
+    let row = paper::finish_scenario(&p, &out)?;
     report_scenario(&row, &out, a.json)
 }
 
@@ -238,100 +200,36 @@ pub fn merge(a: &MergeArgs) -> Result<()> {
                 .map_err(|e| input_error!("'{}' is not a partial result: {e}", path.display()))
         })
         .collect::<Result<Vec<_>>>()?;
-    let whole = paper::merge(parts).map_err(lib_err)?;
+    let whole = paper::merge(parts)?;
     if whole.experiment == "scenario" {
-        let row = paper::finish_scenario(&whole, &a.out).map_err(lib_err)?;
+        let row = paper::finish_scenario(&whole, &a.out)?;
         return report_scenario(&row, &a.out, a.json);
     }
-    let exp: Experiment = whole.experiment.parse().map_err(lib_err)?;
-    let done = paper::finish(exp, Some(&whole), &a.out).map_err(lib_err)?;
+    let exp: Experiment = whole.experiment.parse()?;
+    let done = paper::finish(exp, Some(&whole), &a.out)?;
     print_rows(&done.rows, a.json)
 }
 
-/// `needlesteer reproduce`: every rigid-tissue table and figure into DIR/REPORT.md.
+/// `needlesteer reproduce`: every table and figure, rigid and deformable, into
+/// DIR/REPORT.md.
 pub fn reproduce(a: &ReproduceArgs) -> Result<()> {
-    let out = a
-        .out
-        .clone()
-        .unwrap_or_else(|| PathBuf::from("out").join("reproduce"));
-    std::fs::create_dir_all(&out)
-        .map_err(|e| input_error!("cannot create --out '{}': {e}", out.display()))?;
-    // Remove a previous report first, so a failed run never leaves one looking complete.
-    let report_path = out.join("REPORT.md");
-    let _ = std::fs::remove_file(&report_path);
-    let grid = if a.quick { 10 } else { 50 };
-    let start = Instant::now();
-    let threads = a
-        .threads
-        .map_or_else(rayon::current_num_threads, |t| t as usize);
-    let mut tables = Vec::new();
-    let mut figures = Vec::new();
-    let mut timings = Vec::new();
-    for (exp, title) in [
-        (
-            Experiment::Table1,
-            "Table I: accuracy under varying controller parameters",
-        ),
-        (
-            Experiment::Table2,
-            "Table II: accuracy under simulated perturbations",
-        ),
-        (
-            Experiment::Fig7,
-            "Figure 7: accuracy over the z,-y plane (mean per slice)",
-        ),
-        (Experiment::Fig4, ""),
-        (Experiment::Fig5, ""),
-    ] {
-        let t0 = Instant::now();
-        let p = with_threads(a.threads, || {
-            run_trials(exp, Some(grid), Some(a.seed), None)
-        })??;
-        let done = paper::finish(exp, p.as_ref(), &out.join(exp.name())).map_err(lib_err)?;
-        if !done.rows.is_empty() {
-            tables.push((title.to_string(), done.rows));
-        }
-        for f in done.figures {
-            let caption = match exp {
-                Experiment::Fig4 => {
-                    "Figure 4: constant-twist reachable set, d in [0, 2 pi r]".to_string()
-                }
-                Experiment::Fig5 => {
-                    "Figure 5: alternating-twist maneuvers (two cycles)".to_string()
-                }
-                _ => format!(
-                    "Figure 7: final error (% r, capped at 10) at {}",
-                    f.trim_end_matches(".png")
-                ),
-            };
-            figures.push((caption, format!("{}/{f}", exp.name())));
-        }
-        timings.push((exp.name().to_string(), t0.elapsed().as_secs_f64()));
-        eprintln!("{} done in {:.1} s", exp.name(), t0.elapsed().as_secs_f64());
-    }
-    let t0 = Instant::now();
-    let deformable = with_threads(a.threads, || {
-        crate::tissue::reproduce_section(&out, a.quick)
-    })??;
-    timings.push(("tissue".to_string(), t0.elapsed().as_secs_f64()));
-    eprintln!("tissue done in {:.1} s", t0.elapsed().as_secs_f64());
-    let input = ReportInput {
-        deformable: Some(deformable),
+    let options = ReproduceOptions {
+        out: a
+            .out
+            .clone()
+            .unwrap_or_else(|| PathBuf::from("out").join("reproduce")),
         quick: a.quick,
-        grid,
         seed: a.seed,
-        tables,
-        figures,
-        wall_s: start.elapsed().as_secs_f64(),
-        timings,
-        threads,
     };
-    paper::write_text(&report_path, &report::report_markdown(&input)).map_err(lib_err)?;
+    let bars = Bars::default();
+    let done = with_threads(a.threads, || {
+        needlesteer_experiments::reproduce(&options, &bars)
+    })??;
     outln!(
         "wrote {} ({} mode, {:.1} s)",
-        report_path.display(),
+        done.report.display(),
         if a.quick { "quick" } else { "full" },
-        input.wall_s
+        done.wall_s
     );
     Ok(())
 }

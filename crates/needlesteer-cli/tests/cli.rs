@@ -628,18 +628,23 @@ fn bad_tissue_input_exits_2_with_one_line() {
 }
 
 /// Closing stdout early (`needlesteer ... | head`) ends the program quietly instead of
-/// panicking on the broken pipe.
+/// panicking on the broken pipe. The run writes into a temporary folder: this test once
+/// wrote its outputs into the crate's own directory, where they were committed.
 #[test]
-fn closed_stdout_is_not_a_panic() {
+fn closed_stdout_is_not_a_panic_nor_a_write_into_the_crate() {
     use std::process::Stdio;
+    let out = tmp_dir("closed-stdout");
     let mut child = Command::new(env!("CARGO_BIN_EXE_needlesteer"))
-        .args(["experiment", "table1", "--grid", "3"])
+        .args(["experiment", "table1", "--grid", "3", "--out"])
+        .arg(&out)
         .stdout(Stdio::piped())
         .stderr(Stdio::piped())
         .spawn()
         .unwrap();
     drop(child.stdout.take());
-    let out = child.wait_with_output().unwrap();
-    let err = String::from_utf8_lossy(&out.stderr);
+    let done = child.wait_with_output().unwrap();
+    let err = String::from_utf8_lossy(&done.stderr);
     assert!(!err.contains("panicked"), "{err}");
+    let crate_out = std::path::Path::new(env!("CARGO_MANIFEST_DIR")).join("out");
+    assert!(!crate_out.exists(), "{} was written", crate_out.display());
 }

@@ -61,3 +61,23 @@ pub enum ExperimentError {
     #[error(transparent)]
     Fem(#[from] needlesteer_fem::FemError),
 }
+
+impl ExperimentError {
+    /// Whether the error is the user's input (a scenario or scene file, a shard, a merge
+    /// of mismatched parts, an unknown name, an invalid parameter) rather than a failure
+    /// of the run (I/O, a figure, a solver). Command-line tools exit with code 2 for
+    /// these.
+    pub fn is_input(&self) -> bool {
+        use needlesteer_fem::FemError;
+        matches!(
+            self,
+            ExperimentError::Scenario { .. }
+                | ExperimentError::InvalidShard(_)
+                | ExperimentError::Merge(_)
+                | ExperimentError::UnknownExperiment(_)
+                | ExperimentError::Control(ControlError::InvalidConfig { .. })
+                | ExperimentError::Sim(SimError::InvalidParameter { .. })
+                | ExperimentError::Fem(FemError::InvalidParameter { .. })
+        )
+    }
+}

@@ -12,10 +12,15 @@ pub mod deformable;
 pub mod error;
 pub mod figures;
 pub mod paper;
+pub mod progress;
 pub mod report;
+pub mod reproduce;
 pub mod scenario;
+pub mod stats;
 pub mod sweep;
 
 pub use error::ExperimentError;
+pub use progress::{Progress, Silent};
+pub use reproduce::{reproduce, ReproduceOptions, Reproduced};
 pub use scenario::Scenario;
 pub use sweep::{run_scenario, Shard, Summary, TrialRecord};

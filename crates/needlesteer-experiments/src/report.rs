@@ -101,8 +101,11 @@ pub struct DeformableReport {
     pub refined: Vec<(TrialOutcome, TrialOutcome)>,
     /// Turning-radius calibration: hexes per side, measured radius (cm), bevel radius (cm).
     pub calibration: Vec<(usize, f64, f64)>,
-    /// The tissue's Poisson ratio.
-    pub poisson_ratio: f64,
+    /// The tissue's material.
+    pub material: needlesteer_fem::Material,
+    /// Worker threads: that many trials run at a time, so each step rate is measured
+    /// with the machine shared.
+    pub threads: usize,
     /// Figure 9's summary line, if run.
     pub fig9: Option<String>,
     /// Figures: caption, file (relative to the report).
@@ -122,13 +125,14 @@ pub fn deformable_markdown(d: &DeformableReport) -> String {
     );
     s.push_str(&format!(
         "FEM tissue: the 10 cm cube, bottom face fixed, corotational linear tetrahedra, \
-         E = 60 kPa, Poisson ratio {}, linearized backward Euler; flexible bevel-tip needle \
+         E = {} kPa, Poisson ratio {}, linearized backward Euler; flexible bevel-tip needle \
          coupled to the tissue (cutting force, friction coefficient as in each scene). \
          Errors are tip-to-target distances (mm) at the end; open loop replays the plan \
          made in rigid tissue. Improvement = 1 - closed/open.\n\n",
-        d.poisson_ratio
+        d.material.youngs_modulus / 1e3,
+        d.material.poisson_ratio
     ));
-    s.push_str("| scene | mesh | closed (mm) | open (mm) | improvement | paper closed / open (mm) | paper improvement | target moved (mm) | min volume ratio | steps/s (trials run 2 at a time) | wall / simulated (s), closed, open |\n|---|---|---|---|---|---|---|---|---|---|---|\n");
+    s.push_str(&format!("| scene | mesh | closed (mm) | open (mm) | improvement | paper closed / open (mm) | paper improvement | target moved (mm) | min volume ratio | steps/s (trials run {} at a time) | wall / simulated (s), closed, open |\n|---|---|---|---|---|---|---|---|---|---|---|\n", d.threads));
     let row = |s: &mut String, c: &TrialOutcome, o: &TrialOutcome, paper: Option<(f64, f64)>| {
         let rate = (c.steps + o.steps) as f64 / (c.wall_time_s + o.wall_time_s).max(1e-9);
         s.push_str(&format!(

@@ -5,7 +5,7 @@
 //! or on how the trials are split into shards. Rayon runs the trials in parallel.
 
 use crate::{ExperimentError, Scenario};
-use needlesteer_control::Controller;
+use needlesteer_control::{Controller, Termination};
 use needlesteer_math::Pose;
 use needlesteer_sim::{run_trial, trial_rng, RigidTissue, TrialConfig};
 use rayon::prelude::*;
@@ -29,8 +29,9 @@ pub struct TrialRecord {
     pub iterations: usize,
     /// Inserted length.
     pub inserted_length: f64,
-    /// `converged`, `blocked`, `iteration_limit` or `length_limit`.
-    pub termination: String,
+    /// Why the trial ended (`converged`, `blocked`, `iteration_limit` or
+    /// `length_limit` in files).
+    pub termination: Termination,
     /// Whether the true path left the workspace or entered an obstacle.
     pub collided: bool,
     /// Smallest clearance along the path (empty when unbounded).
@@ -85,7 +86,7 @@ pub fn run_one(scenario: &Scenario, index: usize) -> Result<TrialRecord, Experim
         final_error: r.final_error,
         iterations: r.iterations,
         inserted_length: r.inserted_length,
-        termination: r.termination.as_str().to_string(),
+        termination: r.termination,
         collided: r.collided,
         min_clearance: r.min_clearance.is_finite().then_some(r.min_clearance),
     })
@@ -140,8 +141,12 @@ impl Summary {
         let n = e.len().max(1) as f64;
         let mean = e.iter().sum::<f64>() / n;
         let var = e.iter().map(|x| (x - mean).powi(2)).sum::<f64>() / n;
+        let median = if e.is_empty() {
+            0.0
+        } else {
+            crate::stats::median(&e)
+        };
         e.sort_by(f64::total_cmp);
-        let median = if e.is_empty() { 0.0 } else { e[e.len() / 2] };
         Self {
             trials: records.len(),
             mean_pct_r: mean,
@@ -151,11 +156,16 @@ impl Summary {
             collided: records.iter().filter(|r| r.collided).count(),
             blocked: records
                 .iter()
-                .filter(|r| r.termination == "blocked")
+                .filter(|r| r.termination == Termination::Blocked)
                 .count(),
             limited: records
                 .iter()
-                .filter(|r| r.termination.ends_with("_limit"))
+                .filter(|r| {
+                    matches!(
+                        r.termination,
+                        Termination::IterationLimit | Termination::LengthLimit
+                    )
+                })
                 .count(),
         }
     }

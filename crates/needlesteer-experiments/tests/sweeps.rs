@@ -42,7 +42,9 @@ fn golden_3x3_sweep() {
     let p = run_golden(2, None);
     let errors: Vec<f64> = p.records[0].iter().map(|r| r.final_error).collect();
     assert_eq!(errors.len(), 9);
-    assert!(p.records[0].iter().all(|r| r.termination == "converged"));
+    assert!(p.records[0]
+        .iter()
+        .all(|r| r.termination == needlesteer_control::Termination::Converged));
     // Target noise sigma = 2 % r: errors of a few % r, none wild.
     let mean = errors.iter().sum::<f64>() / 9.0;
     assert!(mean > 0.002 && mean < 0.08, "mean {mean}");

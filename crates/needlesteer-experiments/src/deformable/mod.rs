@@ -25,10 +25,12 @@ mod fig9;
 mod observer;
 mod plan;
 mod scene;
+pub(crate) mod section;
 mod trial;
 
 pub use fig9::{fig9, fig9_targets, Fig9Row};
 pub use observer::{boundary_grid, Frame, Observer, Quiet, TissueTraceRow, VtkFrames};
 pub use plan::{plan_rigid, rigid_trial, Plan};
 pub use scene::{cube_workspace, Mode, Scene, ENTRY_FACE_SLACK, FIG1, FIG8};
+pub use section::{reproduce_section, write_fig9, write_trial, Fig9Summary};
 pub use trial::{run_trial_fem, TrialOutcome};

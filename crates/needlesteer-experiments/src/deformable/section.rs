@@ -1,0 +1,226 @@
+//! Deformable-tissue outputs: a trial written to a folder (picture, trace, result), the
+//! Figure 9 summary and files, and the deformable section of the report.
+
+use super::fig9::fig9;
+use super::observer::{Observer, Quiet};
+use super::scene::{Mode, Scene};
+use super::trial::{run_trial_fem, TrialOutcome};
+use crate::paper::{write_json, write_records_csv};
+use crate::progress::Progress;
+use crate::reproduce::create_dir;
+use crate::stats::{mean, median};
+use crate::{figures, report, ExperimentError};
+use needlesteer_fem::calibration::{self, CalibrationSetup};
+use std::path::Path;
+
+/// Runs one trial of `scene` in `mode` and writes `trial.png` (Figure 8 style),
+/// `trace.csv` and `result.json` into `dir`; `observer` sees snapshots every 2 cm. A
+/// previous `result.json` is removed first, so it never looks like this run's.
+pub fn write_trial(
+    scene: &Scene,
+    mode: Mode,
+    dir: &Path,
+    observer: &mut dyn Observer,
+) -> Result<TrialOutcome, ExperimentError> {
+    create_dir(dir)?;
+    let _ = std::fs::remove_file(dir.join("result.json"));
+    let r = run_trial_fem(scene, mode, 0.02, observer)?;
+    let title = format!(
+        "{} {} ({} nodes): final error {:.2} mm",
+        scene.name,
+        mode.as_str(),
+        r.nodes,
+        r.final_error_mm
+    );
+    figures::deformable_trial(&dir.join("trial.png"), &title, &r)?;
+    write_records_csv(&dir.join("trace.csv"), &r.trace)?;
+    write_json(&dir.join("result.json"), &r)?;
+    Ok(r)
+}
+
+/// The deformable-tissue part of `reproduce`: the Figure 8 and Figure 1 trials (both
+/// modes) and the calibration; in full mode also the trials at half the mesh spacing,
+/// the calibration there, and Figure 9. Writes under `out/tissue`; returns the report
+/// section.
+pub fn reproduce_section(
+    out: &Path,
+    quick: bool,
+    progress: &dyn Progress,
+) -> Result<String, ExperimentError> {
+    use rayon::prelude::*;
+    let dir = out.join("tissue");
+    let scenes = [Scene::builtin("fig8")?, Scene::builtin("fig1")?];
+    let jobs: Vec<(usize, Mode, usize)> = [8usize]
+        .into_iter()
+        .chain((!quick).then_some(16))
+        .flat_map(|cells| {
+            (0..scenes.len()).flat_map(move |k| [(k, Mode::Closed, cells), (k, Mode::Open, cells)])
+        })
+        .collect();
+    let results: Vec<TrialOutcome> = jobs
+        .par_iter()
+        .map(|(k, mode, cells)| {
+            let scene = Scene {
+                cells: *cells,
+                ..scenes[*k].clone()
+            };
+            let sub = dir.join(format!("{}-{}-{}cells", scene.name, mode.as_str(), cells));
+            write_trial(&scene, *mode, &sub, &mut Quiet)
+        })
+        .collect::<Result<_, ExperimentError>>()?;
+    let pick = |cells: usize| -> Vec<(TrialOutcome, TrialOutcome)> {
+        jobs.iter()
+            .zip(&results)
+            .filter(|((_, m, c), _)| *c == cells && *m == Mode::Closed)
+            .map(|((k, _, _), closed)| {
+                let open = jobs
+                    .iter()
+                    .zip(&results)
+                    .find(|((k2, m2, c2), _)| k2 == k && *m2 == Mode::Open && *c2 == cells)
+                    .map(|(_, r)| r.clone())
+                    .expect("both modes run");
+                (closed.clone(), open)
+            })
+            .collect()
+    };
+    let trials = pick(8)
+        .into_iter()
+        .zip(&scenes)
+        .map(|((c, o), sc)| (c, o, sc.paper_mm))
+        .collect();
+    let refined = if quick { Vec::new() } else { pick(16) };
+    let mut calibration = Vec::new();
+    for cells in [8usize].into_iter().chain((!quick).then_some(16)) {
+        let setup = CalibrationSetup {
+            cells,
+            ..CalibrationSetup::default()
+        };
+        let c = calibration::free_insertion(&setup)?;
+        calibration.push((cells, c.fit.radius * 100.0, c.bevel_radius * 100.0));
+    }
+    let mut figures = Vec::new();
+    for sc in &scenes {
+        for mode in [Mode::Closed, Mode::Open] {
+            figures.push((
+                format!(
+                    "{} ({}), {} loop, 729 nodes",
+                    match sc.name.as_str() {
+                        "fig8" => "Figure 8",
+                        "fig1" => "Figure 1",
+                        other => other,
+                    },
+                    sc.description,
+                    mode.as_str()
+                ),
+                format!("tissue/{}-{}-8cells/trial.png", sc.name, mode.as_str()),
+            ));
+        }
+    }
+    let fig9 = if quick {
+        None
+    } else {
+        let s = write_fig9(8, &dir.join("fig9"), progress)?;
+        figures.push((
+            "Figure 9: final error over the x, z slice at y = 5 cm, deformable vs rigid".into(),
+            "tissue/fig9/fig9.png".into(),
+        ));
+        Some(s.to_string())
+    };
+    Ok(report::deformable_markdown(&report::DeformableReport {
+        trials,
+        refined,
+        calibration,
+        material: scenes[0].material,
+        threads: rayon::current_num_threads(),
+        fig9,
+        figures,
+    }))
+}
+
+/// Summary of a Figure 9 run (errors in mm).
+#[derive(Debug, Clone, serde::Serialize)]
+pub struct Fig9Summary {
+    /// Targets per side.
+    pub grid: usize,
+    /// Mean and median final error in deformable tissue, mm.
+    pub deformable_mean_mm: f64,
+    /// Median, mm.
+    pub deformable_median_mm: f64,
+    /// Mean final error in rigid tissue, mm.
+    pub rigid_mean_mm: f64,
+    /// Median, mm.
+    pub rigid_median_mm: f64,
+    /// Targets where both reach within 1 mm.
+    pub both_within_1mm: usize,
+    /// Smallest element volume ratio over all FEM trials.
+    pub min_volume_ratio: f64,
+    /// Wall time, s.
+    pub wall_time_s: f64,
+}
+
+impl std::fmt::Display for Fig9Summary {
+    fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
+        let s = self;
+        write!(
+            f,
+        "fig9 ({0}x{0} targets at y = 5 cm): deformable mean {1:.2} mm (median {2:.2}), rigid mean {3:.2} mm (median {4:.2}); {5} targets within 1 mm in both; {6:.0} s",
+        s.grid,
+        s.deformable_mean_mm,
+        s.deformable_median_mm,
+        s.rigid_mean_mm,
+        s.rigid_median_mm,
+        s.both_within_1mm,
+        s.wall_time_s
+        )
+    }
+}
+
+/// Runs Figure 9 on an `n × n` grid and writes `fig9.csv`, `fig9.json` and
+/// `fig9.png` into `out`.
+pub fn write_fig9(
+    n: usize,
+    out: &Path,
+    progress: &dyn Progress,
+) -> Result<Fig9Summary, ExperimentError> {
+    create_dir(out)?;
+    let t0 = std::time::Instant::now();
+    progress.begin("fig9", n * n, "targets");
+    let rows = fig9(n, 8, &|| progress.tick())?;
+    progress.end("");
+    let def: Vec<f64> = rows.iter().map(|r| r.deformable_mm).collect();
+    let rig: Vec<f64> = rows.iter().map(|r| r.rigid_mm).collect();
+    let (dm, dmed) = (mean(&def), median(&def));
+    let (rm, rmed) = (mean(&rig), median(&rig));
+    let s = Fig9Summary {
+        grid: n,
+        deformable_mean_mm: dm,
+        deformable_median_mm: dmed,
+        rigid_mean_mm: rm,
+        rigid_median_mm: rmed,
+        both_within_1mm: rows
+            .iter()
+            .filter(|r| r.deformable_mm <= 1.0 && r.rigid_mm <= 1.0)
+            .count(),
+        min_volume_ratio: rows
+            .iter()
+            .map(|r| r.min_volume_ratio)
+            .fold(f64::INFINITY, f64::min),
+        wall_time_s: t0.elapsed().as_secs_f64(),
+    };
+    write_records_csv(&out.join("fig9.csv"), &rows)?;
+    let x: Vec<f64> = rows.iter().map(|r| r.x_cm).collect();
+    let z: Vec<f64> = rows.iter().map(|r| r.z_cm).collect();
+    figures::accuracy_images(
+        &out.join("fig9.png"),
+        &x,
+        &z,
+        [
+            ("(a) deformable tissue (FEM), final error", &def),
+            ("(b) rigid tissue, final error", &rig),
+        ],
+        10.0 / n as f64,
+        50.0,
+    )?;
+    write_json(&out.join("fig9.json"), &s)?;
+    Ok(s)
+}
