@@ -20,6 +20,10 @@
 //!   first, then the helices nearest it in twist, so its closest point becomes the
 //!   initial upper bound that prunes the rest.
 
+use crate::config::{ControllerConfig, StepPolicy};
+use crate::maneuver::ManeuverSearch;
+use crate::step::{Command, Estimate, Selected, Step, StepReport, Termination};
+use crate::workspace::Truncation;
 use crate::{ControlError, Maneuver, ProposalSet, Workspace};
 use nalgebra::Point3;
 use needlesteer_math::{ClosestPoint, Helix, HelixQuery, Pose, SearchStats};
@@ -28,239 +32,6 @@ use needlesteer_math::{ClosestPoint, Helix, HelixQuery, Pose, SearchStats};
 /// 0.618 per iteration: 24 iterations take the paper's 100-helix spacing to ~1e-6 rad).
 const REFINE_ITERATIONS: usize = 24;
 use std::time::Instant;
-
-/// How far to insert each iteration (see the module documentation).
-#[derive(Debug, Clone, Copy, PartialEq, Eq, Default)]
-pub enum StepPolicy {
-    /// Insert `min(refresh, d*)`: never past the predicted closest point (default).
-    #[default]
-    ClampToClosest,
-    /// Always insert the full refresh distance (one reading of the paper).
-    FullRefresh,
-}
-
-/// Controller parameters. Lengths are in the unit of `radius` (default `r = 1`).
-#[derive(Debug, Clone, PartialEq)]
-pub struct ControllerConfig {
-    /// Curvature radius `r` of the needle model (> 0).
-    pub radius: f64,
-    /// Maximum twist rate `φ_max`, rad per unit length (paper: `10π rad / r`).
-    pub max_twist: f64,
-    /// Number of constant-twist helices `n` (paper: 100).
-    pub helices: usize,
-    /// Refresh distance: insertion per iteration (paper: `2 % r`).
-    pub refresh: f64,
-    /// Termination threshold `ε` (paper: `0.2 % r`).
-    pub epsilon: f64,
-    /// Include the alternating-twist maneuver at `φ_max` (Section IV-D).
-    pub maneuver: bool,
-    /// Branch-and-bound tolerance on the closest distance (default `1e-6 r`).
-    pub tolerance: f64,
-    /// How far to insert each iteration.
-    pub step_policy: StepPolicy,
-    /// Longest insertion any proposal may predict, or `None` for unbounded.
-    pub horizon: Option<f64>,
-    /// Refine the selected helix's twist continuously between its neighbours (an
-    /// extension of the paper; `false` gives the paper's discrete selection).
-    pub refine: bool,
-    /// Clearance every admitted proposal keeps from the obstacles (default 0).
-    pub margin: f64,
-}
-
-impl Default for ControllerConfig {
-    fn default() -> Self {
-        Self::for_radius(1.0)
-    }
-}
-
-impl ControllerConfig {
-    /// The paper's reference controller (Section VI-A) for a needle of radius `radius`:
-    /// `φ_max = 10π / r`, 100 helices, refresh `0.02 r`, `ε = 0.002 r`, maneuver on.
-    pub fn for_radius(radius: f64) -> Self {
-        Self {
-            radius,
-            max_twist: 10.0 * std::f64::consts::PI / radius,
-            helices: 100,
-            refresh: 0.02 * radius,
-            epsilon: 0.002 * radius,
-            maneuver: true,
-            tolerance: 1e-6 * radius,
-            step_policy: StepPolicy::ClampToClosest,
-            horizon: None,
-            refine: true,
-            margin: 0.0,
-        }
-    }
-
-    /// Checks every value, naming the first bad one.
-    pub fn validate(&self) -> Result<(), ControlError> {
-        let positive = |name: &'static str, value: f64| {
-            if value.is_finite() && value > 0.0 {
-                Ok(())
-            } else {
-                Err(ControlError::InvalidConfig {
-                    name,
-                    value,
-                    expected: "a finite number > 0",
-                })
-            }
-        };
-        positive("radius", self.radius)?;
-        positive("refresh", self.refresh)?;
-        positive("epsilon", self.epsilon)?;
-        positive("tolerance", self.tolerance)?;
-        if !(self.max_twist.is_finite() && self.max_twist >= 0.0) {
-            return Err(ControlError::InvalidConfig {
-                name: "max_twist",
-                value: self.max_twist,
-                expected: "a finite twist rate >= 0",
-            });
-        }
-        if self.helices == 0 {
-            return Err(ControlError::InvalidConfig {
-                name: "helices",
-                value: 0.0,
-                expected: "at least 1",
-            });
-        }
-        if let Some(h) = self.horizon {
-            positive("horizon", h)?;
-        }
-        if !(self.margin.is_finite() && self.margin >= 0.0) {
-            return Err(ControlError::InvalidConfig {
-                name: "margin",
-                value: self.margin,
-                expected: "a finite clearance >= 0",
-            });
-        }
-        Ok(())
-    }
-}
-
-/// What the imaging system reports at a refresh: the tip pose and the target, in world
-/// coordinates (same length unit as the controller).
-#[derive(Debug, Clone, Copy, PartialEq)]
-pub struct Estimate {
-    /// Estimated tip pose (tip frame → world).
-    pub tip: Pose,
-    /// Estimated target position `p_g`.
-    pub target: Point3<f64>,
-}
-
-/// The command for the robot: insert `insertion` while twisting at `twist_rate`.
-#[derive(Debug, Clone, Copy, PartialEq)]
-pub struct Command {
-    /// Twist rate at the base, rad per unit insertion.
-    pub twist_rate: f64,
-    /// Insertion length for this iteration.
-    pub insertion: f64,
-}
-
-/// Which proposal was selected.
-#[derive(Debug, Clone, Copy, PartialEq)]
-pub enum Selected {
-    /// No proposal beats staying put (only when terminating).
-    None,
-    /// Constant-twist helix number `index` of the proposal set, twist rate `twist`.
-    Helix {
-        /// Index into [`ProposalSet::helices`].
-        index: usize,
-        /// Its twist rate.
-        twist: f64,
-    },
-    /// The alternating-twist maneuver, entered at `phase` (insertion into its cycle).
-    Maneuver {
-        /// Phase at the start of this iteration.
-        phase: f64,
-    },
-}
-
-/// Why a trial ended. Its serde form is [`Termination::as_str`].
-#[derive(Debug, Clone, Copy, PartialEq, Eq)]
-#[cfg_attr(feature = "serde", derive(serde::Serialize, serde::Deserialize))]
-#[cfg_attr(feature = "serde", serde(rename_all = "snake_case"))]
-#[non_exhaustive]
-pub enum Termination {
-    /// No proposal improves the distance by more than `ε` (Section IV-A).
-    Converged,
-    /// The iteration limit of the caller was reached.
-    IterationLimit,
-    /// The insertion-length limit of the caller was reached.
-    LengthLimit,
-    /// Every proposal is truncated to zero length by the workspace (Section V-D), or
-    /// the tip is outside it: the controller stops rather than collide.
-    Blocked,
-    /// An open-loop schedule has been executed to its end.
-    PlanComplete,
-    /// The needle tip left the simulated tissue (deformable plants).
-    LeftTissue,
-}
-
-impl Termination {
-    /// A stable lower-case name (`"converged"`, `"iteration_limit"`, `"length_limit"`,
-    /// `"blocked"`, `"plan_complete"`, `"left_tissue"`), the same as its serde form.
-    pub fn as_str(&self) -> &'static str {
-        match self {
-            Termination::Converged => "converged",
-            Termination::IterationLimit => "iteration_limit",
-            Termination::LengthLimit => "length_limit",
-            Termination::Blocked => "blocked",
-            Termination::PlanComplete => "plan_complete",
-            Termination::LeftTissue => "left_tissue",
-        }
-    }
-}
-
-impl std::fmt::Display for Termination {
-    fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
-        f.write_str(self.as_str())
-    }
-}
-
-/// Instrumentation of one controller iteration.
-#[derive(Debug, Clone, Copy, PartialEq)]
-pub struct StepReport {
-    /// Current tip–target distance `‖p‖`.
-    pub current_distance: f64,
-    /// Best predicted closest distance `f*` over all proposals.
-    pub predicted_distance: f64,
-    /// Insertion `d*` at which the best proposal is closest.
-    pub predicted_insertion: f64,
-    /// The selected proposal.
-    pub selected: Selected,
-    /// Branch-and-bound counters for this iteration.
-    pub stats: SearchStats,
-    /// Wall-clock time of this iteration, in seconds.
-    pub elapsed_s: f64,
-}
-
-/// The outcome of one iteration.
-#[derive(Debug, Clone, Copy, PartialEq)]
-pub enum Step {
-    /// Execute `command`, then call [`Controller::step`] again.
-    Insert {
-        /// What to execute.
-        command: Command,
-        /// Instrumentation.
-        report: StepReport,
-    },
-    /// The controller has terminated.
-    Done {
-        /// Why.
-        termination: Termination,
-        /// Instrumentation of the final iteration.
-        report: StepReport,
-    },
-}
-
-impl Step {
-    /// The instrumentation of this iteration.
-    pub fn report(&self) -> &StepReport {
-        match self {
-            Step::Insert { report, .. } | Step::Done { report, .. } => report,
-        }
-    }
-}
 
 /// The model-predictive helical controller. Holds the proposal set and the state that
 /// carries over between iterations (previous selection, maneuver phase).
@@ -337,6 +108,7 @@ impl Controller {
         let tol = cfg.tolerance;
         let ws = &self.workspace;
         let bounded = !ws.is_unbounded();
+        let how = self.truncation();
         let mut best = ClosestPoint {
             distance: p.coords.norm(),
             insertion: 0.0,
@@ -355,7 +127,7 @@ impl Controller {
                     st.pruned += 1;
                     return false;
                 };
-                ws.truncate(tip, h, 0.0, d_bar, cfg.epsilon, cfg.margin, &mut st.boxes)
+                ws.truncate(tip, h, 0.0..d_bar, &how, &mut st.boxes)
             } else {
                 horizon
             };
@@ -373,17 +145,15 @@ impl Controller {
             };
             let mut boxes = 0;
             let mut limit = |start: &Pose, h: &Helix, len: f64| {
-                ws.truncate(
-                    &(tip * start),
-                    h,
-                    0.0,
-                    len,
-                    cfg.epsilon,
-                    cfg.margin,
-                    &mut boxes,
-                )
+                ws.truncate(&(tip * start), h, 0.0..len, &how, &mut boxes)
             };
-            let found = m.closest(phase, p, horizon, best.distance, tol, st, &mut limit);
+            let search = ManeuverSearch {
+                phase,
+                horizon,
+                upper: best.distance,
+                tolerance: tol,
+            };
+            let found = m.closest(p, &search, st, &mut limit);
             st.boxes += boxes;
             match found {
                 Some(c) => {
@@ -451,9 +221,13 @@ impl Controller {
     }
 
     /// Continuous refinement of the twist rate between the neighbours of helix `index`
-    /// (golden-section search on `g(θ) = min_d ‖t_θ(d) − p‖` over `[θ_{i−1}, θ_{i+1}]`,
-    /// each `g` evaluated globally by branch and bound). Returns a twist and closest point
-    /// only if it beats `best`; the result is never worse than the discrete selection.
+    /// (golden-section search on `g(θ) = min_d ‖t_θ(d) − p‖` over `[θ_{i−1}, θ_{i+1}]`).
+    /// Each `g` is a local minimisation in `d` (Newton iterations from the best insertion
+    /// so far, [`HelixQuery::local_min`]), not a global branch-and-bound search: inside
+    /// one bracket the closest point moves continuously with `θ`. The evaluations are
+    /// counted in [`SearchStats::refinements`]. Returns a twist and closest point only if
+    /// it beats `best`, so the result is never worse than the discrete selection, whose
+    /// closest point is global.
     fn refine(
         &self,
         index: usize,
@@ -478,7 +252,7 @@ impl Controller {
             let Ok(h) = Helix::from_slope(cfg.radius, theta) else {
                 return f64::INFINITY;
             };
-            stats.nodes += 1;
+            stats.refinements += 1;
             let c = HelixQuery::new(&h, p).local_min(d_start, 0.0, horizon, 9);
             let current = found.map_or(best.distance, |f| f.1.distance);
             if c.distance < current {
@@ -516,10 +290,8 @@ impl Controller {
             let d = self.workspace.truncate(
                 tip,
                 &h,
-                0.0,
-                c.insertion,
-                cfg.epsilon,
-                cfg.margin,
+                0.0..c.insertion,
+                &self.truncation(),
                 &mut stats.boxes,
             );
             if d < c.insertion {
@@ -583,10 +355,8 @@ impl Controller {
             insertion = ws.truncate(
                 &tip,
                 &h,
-                0.0,
-                insertion,
-                self.config.epsilon,
-                self.config.margin,
+                0.0..insertion,
+                &self.truncation(),
                 &mut report.stats.boxes,
             );
         }
@@ -608,6 +378,14 @@ impl Controller {
         })
     }
 
+    /// How proposals are truncated to the workspace: to `ε`, keeping the margin.
+    fn truncation(&self) -> Truncation {
+        Truncation {
+            tolerance: self.config.epsilon,
+            margin: self.config.margin,
+        }
+    }
+
     /// Ends the trial: clears the carried state and stamps the time.
     fn finish(&mut self, termination: Termination, mut report: StepReport, start: Instant) -> Step {
         self.previous = Selected::None;
@@ -626,16 +404,16 @@ impl Controller {
         if ws.is_unbounded() {
             return true;
         }
-        let (r, eps, margin) = (self.config.refresh, self.config.epsilon, self.config.margin);
+        let (r, how) = (self.config.refresh, self.truncation());
         let helix_moves = self
             .proposals
             .helices()
             .iter()
-            .any(|h| ws.truncate(tip, h, 0.0, r, eps, margin, &mut stats.boxes) > 0.0);
+            .any(|h| ws.truncate(tip, h, 0.0..r, &how, &mut stats.boxes) > 0.0);
         helix_moves
             || self.maneuver.as_ref().is_some_and(|m| {
                 let mut limit = |start: &Pose, h: &Helix, len: f64| {
-                    ws.truncate(&(tip * start), h, 0.0, len, eps, margin, &mut stats.boxes)
+                    ws.truncate(&(tip * start), h, 0.0..len, &how, &mut stats.boxes)
                 };
                 m.admissible_length(self.phase.unwrap_or(0.0), r, &mut limit) > 0.0
             })

@@ -33,17 +33,18 @@
 //! ```
 #![warn(missing_docs)]
 
+pub mod config;
 pub mod controller;
 pub mod error;
 pub mod maneuver;
 pub mod proposal;
+pub mod step;
 pub mod workspace;
 
-pub use controller::{
-    Command, Controller, ControllerConfig, Estimate, Selected, Step, StepPolicy, StepReport,
-    Termination,
-};
+pub use config::{ControllerConfig, StepPolicy};
+pub use controller::Controller;
 pub use error::ControlError;
-pub use maneuver::Maneuver;
+pub use maneuver::{Maneuver, ManeuverSearch};
 pub use proposal::ProposalSet;
-pub use workspace::{Shape, Workspace};
+pub use step::{Command, Estimate, Selected, Step, StepReport, Termination};
+pub use workspace::{Shape, Truncation, Workspace};

@@ -20,6 +20,19 @@ use needlesteer_math::{ClosestPoint, Helix, HelixQuery, Pose, SearchStats};
 /// Safety cap on the number of maneuver segments examined in one search.
 const MAX_SEGMENTS: usize = 100_000;
 
+/// What a maneuver closest-point search looks for (lengths in the controller's unit).
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct ManeuverSearch {
+    /// Where in its cycle the maneuver starts (insertion into the cycle).
+    pub phase: f64,
+    /// Longest insertion considered.
+    pub horizon: f64,
+    /// Best distance known so far: only closer points are returned.
+    pub upper: f64,
+    /// A point must beat `upper` by more than this.
+    pub tolerance: f64,
+}
+
 /// The alternating-twist maneuver at twist rate `±φ` (Section IV-D).
 #[derive(Debug, Clone)]
 pub struct Maneuver {
@@ -109,24 +122,27 @@ impl Maneuver {
         f1 * Point3::from(local) - Point3::origin()
     }
 
-    /// The closest point of the maneuver trajectory from `phase` to `p` (tip frame),
-    /// over insertions in `[0, horizon]`, if one beats `upper` by more than `tol`.
-    /// The returned insertion is measured along the whole maneuver.
+    /// The closest point of the maneuver trajectory from `search.phase` to `p` (tip
+    /// frame), over insertions in `[0, search.horizon]`, if one beats `search.upper` by
+    /// more than `search.tolerance`. The returned insertion is measured along the whole
+    /// maneuver.
     ///
     /// `limit(start, helix, len)` truncates each segment (Section V-D): given the
     /// segment's start pose in the tip frame, its helix and its length, it returns the
     /// admissible length `≤ len`. The maneuver ends at the first truncated segment.
-    #[allow(clippy::too_many_arguments)]
     pub fn closest(
         &self,
-        phase: f64,
         p: &Point3<f64>,
-        horizon: f64,
-        upper: f64,
-        tol: f64,
+        search: &ManeuverSearch,
         stats: &mut SearchStats,
         limit: &mut dyn FnMut(&Pose, &Helix, f64) -> f64,
     ) -> Option<ClosestPoint> {
+        let ManeuverSearch {
+            phase,
+            horizon,
+            upper,
+            tolerance: tol,
+        } = *search;
         let (first, second) = self.helix_at(phase);
         let (_, len0) = self.segment_at(phase);
         let mut best: Option<ClosestPoint> = None;
@@ -270,11 +286,13 @@ mod tests {
             let mut st = SearchStats::default();
             let got = m
                 .closest(
-                    phase,
                     p,
-                    8.0,
-                    f64::INFINITY,
-                    1e-9,
+                    &ManeuverSearch {
+                        phase,
+                        horizon: 8.0,
+                        upper: f64::INFINITY,
+                        tolerance: 1e-9,
+                    },
                     &mut st,
                     &mut |_, _, l| l,
                 )

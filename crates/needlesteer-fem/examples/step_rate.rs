@@ -7,8 +7,8 @@ fn main() {
     for cells in [8, 16] {
         let mut t = Tissue::paper_cube(cells, Material::default()).unwrap();
         // A lateral push on the top face, then free vibration.
-        let mut f = vec![Vector3::zeros(); t.x.len()];
-        for (i, p) in t.mesh.nodes.iter().enumerate() {
+        let mut f = vec![Vector3::zeros(); t.positions().len()];
+        for (i, p) in t.mesh().nodes.iter().enumerate() {
             if (p.y - 0.1).abs() < 1e-12 {
                 f[i].x = 0.05;
             }
@@ -21,8 +21,8 @@ fn main() {
         let dt = t0.elapsed().as_secs_f64();
         println!(
             "{} nodes, {} tets, {} free DOFs: {:.0} steps/s (h = 1 ms), min volume ratio {:.3}",
-            t.x.len(),
-            t.mesh.tets.len(),
+            t.positions().len(),
+            t.mesh().tets.len(),
             t.free_dofs(),
             steps as f64 / dt,
             t.min_volume_ratio()

@@ -11,6 +11,7 @@
 
 use crate::{FemError, Insertion, Material, NeedleParams, Tissue};
 use nalgebra::{Matrix3, Point3, SymmetricEigen, Vector2, Vector3};
+use needlesteer_math::{non_negative, positive};
 
 /// A circle fitted to points in 3D.
 #[derive(Debug, Clone, Copy, PartialEq)]
@@ -60,10 +61,7 @@ pub fn fit_circle(points: &[Point3<f64>]) -> Option<CircleFit> {
     }
     let sol = a.try_inverse()? * b;
     let c2 = Vector2::new(-sol.x / 2.0, -sol.y / 2.0);
-    let r2 = c2.norm_squared() - sol.z;
-    if !(r2.is_finite() && r2 > 0.0) {
-        return None;
-    }
+    let r2 = positive("squared radius", c2.norm_squared() - sol.z).ok()?;
     let radius = r2.sqrt();
     let rms = (uv
         .iter()
@@ -110,6 +108,42 @@ impl Default for CalibrationSetup {
     }
 }
 
+/// The finest mesh a calibration run accepts, hexes per side (35 937 nodes).
+pub const MAX_CELLS: usize = 32;
+
+/// The most time steps a calibration run may take, `length / (speed · time_step)`.
+pub const MAX_STEPS: f64 = 1e6;
+
+impl CalibrationSetup {
+    /// Checks every value, naming the first bad one: `cells` in `1..=`[`MAX_CELLS`],
+    /// the material and needle, a finite length, time step and speed `> 0`, and at most
+    /// [`MAX_STEPS`] time steps.
+    pub fn validate(&self) -> Result<(), FemError> {
+        if !(1..=MAX_CELLS).contains(&self.cells) {
+            return Err(FemError::InvalidParameter {
+                name: "cells",
+                value: self.cells as f64,
+                expected: "1 to 32 hexes per side",
+            });
+        }
+        self.material.validate()?;
+        self.needle.validate()?;
+        positive("inserted length", self.length)?;
+        positive("time step", self.time_step)?;
+        positive("insertion speed", self.speed)?;
+        // Never NaN here: a finite length over a product `≥ 0` (`+∞` if it underflows).
+        let steps = self.length / (self.speed * self.time_step);
+        if steps > MAX_STEPS {
+            return Err(FemError::InvalidParameter {
+                name: "time steps (inserted length / (speed × time step))",
+                value: steps,
+                expected: "at most 1e6",
+            });
+        }
+        Ok(())
+    }
+}
+
 /// The result of a free insertion.
 #[derive(Debug, Clone, PartialEq)]
 pub struct Calibration {
@@ -127,8 +161,11 @@ pub struct Calibration {
     pub path: Vec<Point3<f64>>,
 }
 
-/// Inserts the needle freely (no twist) and measures its turning radius.
+/// Inserts the needle freely (no twist) and measures its turning radius. The setup is
+/// checked first ([`CalibrationSetup::validate`]), and every step must advance the
+/// inserted length, so the insertion ends.
 pub fn free_insertion(setup: &CalibrationSetup) -> Result<Calibration, FemError> {
+    setup.validate()?;
     let tissue = Tissue::paper_cube(setup.cells, setup.material)?;
     let mut ins = Insertion::new(
         tissue,
@@ -139,8 +176,16 @@ pub fn free_insertion(setup: &CalibrationSetup) -> Result<Calibration, FemError>
     )?;
     let mut steps = 0;
     while ins.inserted_length() < setup.length {
+        let before = ins.inserted_length();
         ins.step(setup.time_step, setup.speed)?;
         steps += 1;
+        if ins.inserted_length() <= before {
+            return Err(FemError::InvalidParameter {
+                name: "feed per step (speed × time step)",
+                value: setup.speed * setup.time_step,
+                expected: "large enough to advance the inserted length",
+            });
+        }
     }
     let path = ins.path_points();
     // Skip the guide points and the first centimetre (the clamp's transition).
@@ -173,6 +218,8 @@ pub fn tune(
     tolerance: f64,
     iterations: usize,
 ) -> Result<Calibration, FemError> {
+    positive("target turning radius", target)?;
+    non_negative("turning radius tolerance", tolerance)?;
     let mut s = *setup;
     let mut last = free_insertion(&s)?;
     for _ in 1..iterations {
@@ -209,6 +256,53 @@ mod tests {
         assert!((fit.center - c).norm() < 1e-12);
         assert!(fit.rms < 1e-12);
         assert!(fit_circle(&pts[..2]).is_none());
+    }
+
+    /// A setup that cannot finish (zero, negative or NaN speed; a bad time step,
+    /// length or mesh) is an error naming the value, returned at once instead of an
+    /// insertion that never ends.
+    #[test]
+    fn zero_speed_free_insertion_is_an_error_not_an_endless_loop() {
+        let (tx, rx) = std::sync::mpsc::channel();
+        std::thread::spawn(move || {
+            let setup = CalibrationSetup {
+                speed: 0.0,
+                ..CalibrationSetup::default()
+            };
+            let _ = tx.send(free_insertion(&setup));
+        });
+        let result = rx
+            .recv_timeout(std::time::Duration::from_secs(30))
+            .expect("free insertion at speed 0 did not return within 30 s");
+        assert_eq!(
+            result.unwrap_err(),
+            FemError::InvalidParameter {
+                name: "insertion speed",
+                value: 0.0,
+                expected: "a finite number > 0",
+            }
+        );
+        let bad = |s: CalibrationSetup| match free_insertion(&s) {
+            Err(FemError::InvalidParameter { name, .. }) => name,
+            other => panic!("{other:?}"),
+        };
+        let d = CalibrationSetup::default();
+        for speed in [-0.01, f64::NAN, f64::INFINITY] {
+            assert_eq!(bad(CalibrationSetup { speed, ..d }), "insertion speed");
+        }
+        for time_step in [0.0, -0.02, f64::NAN] {
+            assert_eq!(bad(CalibrationSetup { time_step, ..d }), "time step");
+        }
+        for length in [0.0, f64::NAN] {
+            assert_eq!(bad(CalibrationSetup { length, ..d }), "inserted length");
+        }
+        for cells in [0, MAX_CELLS + 1] {
+            assert_eq!(bad(CalibrationSetup { cells, ..d }), "cells");
+        }
+        let creep = CalibrationSetup { speed: 1e-12, ..d };
+        assert!(bad(creep).starts_with("time steps"));
+        assert!(tune(&CalibrationSetup { speed: 0.0, ..d }, 0.05, 1e-4, 3).is_err());
+        assert!(tune(&d, f64::NAN, 1e-4, 3).is_err());
     }
 
     /// The calibrated needle turns with a radius of 5 cm ± 0.3 cm in free

@@ -102,7 +102,7 @@ pub fn locate(
 
 /// Embeds the rest point `p` of `tissue`'s structured mesh (rest configuration).
 pub fn locate_rest(tissue: &Tissue, p: &Point3<f64>) -> Option<Embedded> {
-    locate(&tissue.mesh, &tissue.mesh.nodes, p, p, 0)
+    locate(tissue.mesh(), &tissue.mesh().nodes, p, p, 0)
 }
 
 #[cfg(test)]
@@ -114,7 +114,7 @@ mod tests {
     /// exactly (linear interpolation is exact for affine fields).
     #[test]
     fn embedded_points_follow_affine_motion() {
-        let mut t = Tissue::paper_cube(4, Material::default()).unwrap();
+        let t = Tissue::paper_cube(4, Material::default()).unwrap();
         let pts = [
             Point3::new(0.0, 0.05, 0.05),
             Point3::new(0.013, 0.071, 0.0999),
@@ -123,20 +123,23 @@ mod tests {
         ];
         let embedded: Vec<Embedded> = pts.iter().map(|p| locate_rest(&t, p).unwrap()).collect();
         for (e, p) in embedded.iter().zip(&pts) {
-            assert!((e.position(&t.x) - p).norm() < 1e-15);
+            assert!((e.position(t.positions()) - p).norm() < 1e-15);
             assert!((e.weights.iter().sum::<f64>() - 1.0).abs() < 1e-12);
         }
         let a = Matrix3::new(1.01, 0.02, 0.0, -0.01, 0.98, 0.03, 0.0, 0.01, 1.02);
         let b = Vector3::new(0.001, -0.002, 0.0005);
-        for x in t.x.iter_mut() {
-            *x = Point3::from(a * x.coords + b);
-        }
+        // Any configuration of the nodes, also one that moves the fixed bottom face.
+        let x: Vec<Point3<f64>> = t
+            .positions()
+            .iter()
+            .map(|x| Point3::from(a * x.coords + b))
+            .collect();
         for (e, p) in embedded.iter().zip(&pts) {
             let want = a * p.coords + b;
-            assert!((e.position(&t.x).coords - want).norm() < 1e-15);
+            assert!((e.position(&x).coords - want).norm() < 1e-15);
             // And it is found again from its deformed position.
-            let again = locate(&t.mesh, &t.x, &Point3::from(want), p, 1).unwrap();
-            assert!((again.position(&t.x).coords - want).norm() < 1e-14);
+            let again = locate(t.mesh(), &x, &Point3::from(want), p, 1).unwrap();
+            assert!((again.position(&x).coords - want).norm() < 1e-14);
         }
         assert!(locate_rest(&t, &Point3::new(0.11, 0.05, 0.05)).is_none());
     }

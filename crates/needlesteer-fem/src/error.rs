@@ -22,6 +22,36 @@ pub enum FemError {
         /// Its signed volume, m³.
         volume: f64,
     },
+    /// A node index at or beyond the tissue's node count.
+    #[error("{what} names node {index}, but the tissue has {nodes} nodes (indices below {nodes})")]
+    NodeOutOfRange {
+        /// What named the node.
+        what: &'static str,
+        /// The bad index.
+        index: usize,
+        /// The node count: the exclusive limit of valid indices.
+        nodes: usize,
+    },
+    /// A per-node array with the wrong number of entries.
+    #[error("{what} has {given} entries for {nodes} nodes")]
+    NodeCount {
+        /// The array.
+        what: &'static str,
+        /// Its length.
+        given: usize,
+        /// The node count it must match.
+        nodes: usize,
+    },
+    /// An entry that the sparsity pattern of the system matrix does not hold (the
+    /// pattern is built from every entry that is later written, so this is a broken
+    /// invariant of the solver, reported rather than written elsewhere).
+    #[error("the sparsity pattern has no entry at row {row}, column {col}")]
+    MissingPatternEntry {
+        /// Free-DOF row.
+        row: usize,
+        /// Free-DOF column.
+        col: usize,
+    },
     /// The system matrix is not positive definite (or the solver failed).
     #[error("the system matrix could not be factorized: {0}")]
     Factorization(String),

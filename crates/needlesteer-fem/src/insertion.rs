@@ -10,11 +10,12 @@
 //! `E_b = Σ_i EI (l_a + l_b)/4 · |κ_i|²`, with the discrete curvature
 //! `κ_i = 2/(l_a + l_b) · ((q_{i+1} − q_i)/l_b − (q_i − q_{i−1})/l_a)` at every path
 //! vertex with rest neighbour spacings `l_a`, `l_b` (for uniform spacing
-//! `E_b = EI/(2 l³) Σ |q_{i+1} − 2 q_i + q_{i−1}|²`, the same energy as [`crate::Rod`]
-//! to second order in the turning angle). As the path points are tissue points, `E_b`
-//! is a function of the tissue's node positions: its gradient and (constant) Hessian
-//! enter the tissue's implicit step as [`External`] terms, so the needle bends the
-//! tissue and the tissue bends the needle in one solve.
+//! `E_b = EI/(2 l³) Σ |q_{i+1} − 2 q_i + q_{i−1}|²`, the same energy as
+//! [`crate::needle::Rod`] to second order in the turning angle). As the path points are
+//! tissue points, `E_b` is a function of the tissue's node positions: its gradient and
+//! (constant) Hessian enter the tissue's implicit step as [`External`] terms
+//! ([`crate::coupling`]), so the needle bends the tissue and the tissue bends the needle
+//! in one solve.
 //!
 //! **Cutting.** The needle is axially rigid: its tip lies at arc length `L` (the fed
 //! length) along the path from the guide. When `L` exceeds the path's current length
@@ -39,12 +40,11 @@
 //! twist at the base reaches the tip directly (the place to add torsional friction is
 //! [`Insertion::twist`]).
 
+use crate::coupling::{Accumulator, External};
 use crate::embedding::{locate, Embedded};
-use crate::tissue::External;
 use crate::{FemError, Tissue};
 use nalgebra::{Matrix3, Point3, Rotation3, Unit, UnitQuaternion, Vector3};
 use needlesteer_math::{non_negative, positive, Pose};
-use std::collections::HashMap;
 
 /// Needle and needle–tissue interaction parameters (SI units).
 #[derive(Debug, Clone, Copy, PartialEq)]
@@ -97,30 +97,15 @@ pub const CALIBRATED_BEVEL_RADIUS: f64 = 0.0510;
 impl NeedleParams {
     /// Checks every value, naming the first bad one.
     pub fn validate(&self) -> Result<(), FemError> {
-        let checks = [
-            ("bending stiffness", self.bending_stiffness, false),
-            ("needle segment", self.segment, false),
-            ("bevel radius", self.bevel_radius, false),
-            ("cutting force", self.cutting_force, true),
-            ("friction coefficient", self.friction_coefficient, true),
-            ("clamping load", self.clamping_load, true),
-            ("viscous friction", self.viscous_friction, true),
-            ("stick speed", self.stick_speed, false),
-            ("contact stiffness", self.contact_stiffness, false),
-        ];
-        for (name, value, zero_ok) in checks {
-            if !(value.is_finite() && (value > 0.0 || (zero_ok && value == 0.0))) {
-                return Err(FemError::InvalidParameter {
-                    name,
-                    value,
-                    expected: if zero_ok {
-                        "a finite value >= 0"
-                    } else {
-                        "a finite value > 0"
-                    },
-                });
-            }
-        }
+        positive("bending stiffness", self.bending_stiffness)?;
+        positive("needle segment", self.segment)?;
+        positive("bevel radius", self.bevel_radius)?;
+        non_negative("cutting force", self.cutting_force)?;
+        non_negative("friction coefficient", self.friction_coefficient)?;
+        non_negative("clamping load", self.clamping_load)?;
+        non_negative("viscous friction", self.viscous_friction)?;
+        positive("stick speed", self.stick_speed)?;
+        positive("contact stiffness", self.contact_stiffness)?;
         Ok(())
     }
 }
@@ -173,9 +158,9 @@ impl TipPose {
 #[derive(Debug)]
 pub struct Insertion {
     /// The tissue.
-    pub tissue: Tissue,
+    tissue: Tissue,
     /// The needle's parameters.
-    pub params: NeedleParams,
+    params: NeedleParams,
     guide: [Point3<f64>; 2],
     /// Committed path points, `l` apart (the first is the entry point).
     path: Vec<Embedded>,
@@ -187,10 +172,10 @@ pub struct Insertion {
     heading: Vector3<f64>,
     bevel: Vector3<f64>,
     /// Simulated time, s.
-    pub time: f64,
+    time: f64,
     /// The smallest element volume ratio seen at the start of any step (see
     /// [`Tissue::last_min_volume_ratio`]).
-    pub min_volume_ratio: f64,
+    min_volume_ratio: f64,
 }
 
 impl Insertion {
@@ -218,7 +203,7 @@ impl Insertion {
                 value: bevel.norm(),
                 expected: "a direction not parallel to the heading",
             })?;
-        let p0 = locate(&tissue.mesh, &tissue.x, &entry, &entry, 1).ok_or(
+        let p0 = locate(tissue.mesh(), tissue.positions(), &entry, &entry, 1).ok_or(
             FemError::InvalidParameter {
                 name: "entry point x",
                 value: entry.x,
@@ -241,6 +226,27 @@ impl Insertion {
         })
     }
 
+    /// The tissue.
+    pub fn tissue(&self) -> &Tissue {
+        &self.tissue
+    }
+
+    /// The needle's parameters.
+    pub fn params(&self) -> &NeedleParams {
+        &self.params
+    }
+
+    /// Simulated time, s.
+    pub fn time(&self) -> f64 {
+        self.time
+    }
+
+    /// The smallest element volume ratio seen at the start of any step (see
+    /// [`Tissue::last_min_volume_ratio`]; the ratio at construction before any step).
+    pub fn min_volume_ratio(&self) -> f64 {
+        self.min_volume_ratio
+    }
+
     /// The needle polyline: guide points, committed points, front; with the rest arc
     /// length of each segment.
     fn vertices(&self) -> (Vec<Vertex>, Vec<f64>) {
@@ -258,7 +264,7 @@ impl Insertion {
     fn position(&self, v: &Vertex) -> Point3<f64> {
         match v {
             Vertex::Fixed(p) => *p,
-            Vertex::Material(e) => e.position(&self.tissue.x),
+            Vertex::Material(e) => e.position(self.tissue.positions()),
         }
     }
 
@@ -409,19 +415,20 @@ impl Insertion {
             let half = h * (0.5 * angle).cos() - b * (0.5 * angle).sin();
             let (from, from_rest) = match self.front {
                 Some((f, _)) => (
-                    f.position(&self.tissue.x),
-                    f.position(&self.tissue.mesh.nodes),
+                    f.position(self.tissue.positions()),
+                    f.position(&self.tissue.mesh().nodes),
                 ),
                 None => {
                     let p = self.path.last().expect("the path is never empty");
                     (
-                        p.position(&self.tissue.x),
-                        p.position(&self.tissue.mesh.nodes),
+                        p.position(self.tissue.positions()),
+                        p.position(&self.tissue.mesh().nodes),
                     )
                 }
             };
             let to = from + half * chunk;
-            let Some(e) = locate(&self.tissue.mesh, &self.tissue.x, &to, &from_rest, 1) else {
+            let mesh = self.tissue.mesh();
+            let Some(e) = locate(mesh, self.tissue.positions(), &to, &from_rest, 1) else {
                 return Err(FemError::LeftTissue {
                     x: to.x,
                     y: to.y,
@@ -451,10 +458,24 @@ impl Insertion {
         pts: &[Point3<f64>],
         speed: f64,
     ) -> (External, f64) {
+        let mut acc = Accumulator::default();
+        self.bending_terms(&mut acc, verts, seg, pts);
+        self.contact_terms(&mut acc, verts, pts);
+        let friction = self.friction_terms(&mut acc, verts, seg, pts, speed);
+        (acc.finish(), friction)
+    }
+
+    /// Bending: the forces `−∂E_b/∂q` on every path point and the (constant) Hessian
+    /// blocks of `E_b`, vertex by vertex of the polyline.
+    fn bending_terms(
+        &self,
+        acc: &mut Accumulator,
+        verts: &[Vertex],
+        seg: &[f64],
+        pts: &[Point3<f64>],
+    ) {
         let p = &self.params;
         let l = p.segment;
-        let mut acc = Accumulator::default();
-        // Bending: forces on every vertex and blocks.
         let mut bend = vec![Vector3::zeros(); verts.len()];
         for i in 1..verts.len() - 1 {
             let (la, lb) = (seg[i - 1], seg[i]);
@@ -484,7 +505,12 @@ impl Insertion {
                 acc.force(e, *f);
             }
         }
-        // Tip contact on the front.
+    }
+
+    /// Tip contact on the front: `k_c g` along the heading while the fed length exceeds
+    /// the path by `g > 0`, with stiffness `k_c t tᵀ`.
+    fn contact_terms(&self, acc: &mut Accumulator, verts: &[Vertex], pts: &[Point3<f64>]) {
+        let p = &self.params;
         let last = verts.len() - 1;
         let gap = self.feed - self.path_length(pts);
         if gap > 0.0 {
@@ -494,7 +520,20 @@ impl Insertion {
                 acc.stiffness(e, e, t * t.transpose() * p.contact_stiffness);
             }
         }
-        // Friction at every covered tissue point.
+    }
+
+    /// Friction at every covered tissue point (see the module documentation), with its
+    /// velocity derivative as damping blocks; returns the total axial friction, N.
+    fn friction_terms(
+        &self,
+        acc: &mut Accumulator,
+        verts: &[Vertex],
+        seg: &[f64],
+        pts: &[Point3<f64>],
+        speed: f64,
+    ) -> f64 {
+        let p = &self.params;
+        let last = verts.len() - 1;
         let mut friction = 0.0;
         for i in 2..verts.len() {
             let Vertex::Material(e) = &verts[i] else {
@@ -510,7 +549,7 @@ impl Insertion {
                 continue;
             }
             let coulomb = p.friction_coefficient * p.clamping_load;
-            let u = speed - t.dot(&e.velocity(&self.tissue.v));
+            let u = speed - t.dot(&e.velocity(self.tissue.velocities()));
             let stick = u.abs() < p.stick_speed;
             let per_length =
                 coulomb * (u / p.stick_speed).clamp(-1.0, 1.0) + p.viscous_friction * u;
@@ -523,64 +562,7 @@ impl Insertion {
             acc.damping(e, e, t * t.transpose() * (weight * damping));
             friction += weight * per_length;
         }
-        (acc.finish(), friction)
-    }
-}
-
-/// Sums point forces and point-pair blocks into node terms.
-#[derive(Default)]
-struct Accumulator {
-    forces: HashMap<usize, Vector3<f64>>,
-    stiffness: HashMap<(usize, usize), Matrix3<f64>>,
-    damping: HashMap<(usize, usize), Matrix3<f64>>,
-}
-
-impl Accumulator {
-    fn force(&mut self, e: &Embedded, f: Vector3<f64>) {
-        for (n, w) in e.nodes.iter().zip(&e.weights) {
-            *self.forces.entry(*n).or_insert_with(Vector3::zeros) += f * *w;
-        }
-    }
-
-    /// Adds the block `m` of the point pair `(p, q)` (of a symmetric matrix given in
-    /// full over ordered point pairs) to the lower node blocks.
-    fn add(
-        map: &mut HashMap<(usize, usize), Matrix3<f64>>,
-        p: &Embedded,
-        q: &Embedded,
-        m: Matrix3<f64>,
-    ) {
-        for (a, wa) in p.nodes.iter().zip(&p.weights) {
-            for (b, wb) in q.nodes.iter().zip(&q.weights) {
-                if a >= b {
-                    *map.entry((*a, *b)).or_insert_with(Matrix3::zeros) += m * (wa * wb);
-                }
-            }
-        }
-    }
-
-    fn stiffness(&mut self, p: &Embedded, q: &Embedded, m: Matrix3<f64>) {
-        Self::add(&mut self.stiffness, p, q, m);
-    }
-
-    /// A point's own damping block (`p = q`: the full matrix over its node pairs).
-    fn damping(&mut self, p: &Embedded, q: &Embedded, m: Matrix3<f64>) {
-        Self::add(&mut self.damping, p, q, m);
-    }
-
-    fn finish(self) -> External {
-        let blocks = |m: HashMap<(usize, usize), Matrix3<f64>>| {
-            let mut v: Vec<_> = m.into_iter().map(|((a, b), k)| (a, b, k)).collect();
-            v.sort_by_key(|(a, b, _)| (*a, *b));
-            v
-        };
-        let mut forces: Vec<_> = self.forces.into_iter().collect();
-        forces.sort_by_key(|(n, _)| *n);
-        External {
-            forces,
-            stiffness: blocks(self.stiffness),
-            damping: blocks(self.damping),
-        }
+        friction
     }
 }
 
@@ -676,18 +658,19 @@ mod tests {
         let f0 = e0.forces.iter().find(|(n, _)| *n == node).unwrap().1;
         assert!(f0.norm() > 1e-4, "a loaded node: {}", f0.norm());
         let delta = 1e-7;
+        let x0 = ins.tissue.positions().to_vec();
         for axis in 0..3 {
-            let mut plus = ins.tissue.x.clone();
+            let mut plus = x0.clone();
             plus[node][axis] += delta;
-            let mut minus = ins.tissue.x.clone();
+            let mut minus = x0.clone();
             minus[node][axis] -= delta;
-            let x0 = std::mem::replace(&mut ins.tissue.x, plus);
+            ins.tissue.set_positions(&plus).unwrap();
             let ep = ins.bending_energy();
             let fp = ext(&ins);
-            ins.tissue.x = minus;
+            ins.tissue.set_positions(&minus).unwrap();
             let em = ins.bending_energy();
             let fm = ext(&ins);
-            ins.tissue.x = x0;
+            ins.tissue.set_positions(&x0).unwrap();
             let grad = (ep - em) / (2.0 * delta);
             assert!(
                 (grad + f0[axis]).abs() < 1e-6 * f0.norm().max(1.0),

@@ -2,8 +2,9 @@
 //!
 //! The deformable-tissue simulator of Section VII: a tetrahedral mesh
 //! with corotational linear elasticity, lumped mass, Rayleigh damping and linearized
-//! backward-Euler time integration, solved with faer's sparse Cholesky (symbolic analysis
-//! once, redone only when the needle couples new nodes; numeric factorization per step).
+//! backward-Euler time integration ([`tissue`]), solved with faer's sparse Cholesky
+//! (symbolic analysis once, redone only when the needle couples new nodes; numeric
+//! factorization per step).
 //!
 //! **Units: SI** (metres, kilograms, seconds, pascals, newtons), unlike the rest of
 //! needlesteer. The default scene is the paper's: a 10 cm cube `[0, 0.1]³ m`, `y` up,
@@ -12,15 +13,16 @@
 //!
 //! The needle ([`insertion`]) is a flexible bevel-tip needle that follows the path it
 //! cuts: a polyline of material points [`embedding`] in the tissue, whose bending
-//! energy enters the tissue's implicit step ([`External`] terms), so needle and tissue
-//! are solved together. The tip cuts only above the cutting force, the bevel bends the
-//! cut, friction acts along the shaft. [`calibration`] measures the turning radius.
+//! energy enters the tissue's implicit step ([`External`] terms, [`coupling`]), so
+//! needle and tissue are solved together. The tip cuts only above the cutting force,
+//! the bevel bends the cut, friction acts along the shaft. [`calibration`] measures the turning radius.
 //! [`plant`] drives the insertion as a `needlesteer_sim::Plant`, so the same trial
 //! runner closes the loop in rigid and in deformable tissue. The experiments (Figures
 //! 1, 8 and 9) are in `needlesteer-experiments::deformable`.
 #![warn(missing_docs)]
 
 pub mod calibration;
+pub mod coupling;
 pub mod element;
 pub mod embedding;
 pub mod error;
@@ -29,15 +31,16 @@ pub mod material;
 pub mod mesh;
 pub mod needle;
 pub mod plant;
+mod solver;
 pub mod tissue;
 pub mod vtk;
 
+pub use coupling::External;
 pub use element::Tet;
 pub use embedding::Embedded;
 pub use error::FemError;
 pub use insertion::{Insertion, NeedleParams, TipPose};
 pub use material::Material;
 pub use mesh::Mesh;
-pub use needle::Rod;
 pub use plant::{Drive, FemPlant};
-pub use tissue::{External, StepTimings, Tissue};
+pub use tissue::{StepTimings, Tissue};

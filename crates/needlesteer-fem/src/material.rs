@@ -1,6 +1,7 @@
 //! Linear elastic material with Rayleigh damping (SI units).
 
 use crate::FemError;
+use needlesteer_math::{non_negative, positive};
 
 /// Material constants.
 #[derive(Debug, Clone, Copy, PartialEq)]
@@ -34,42 +35,20 @@ impl Default for Material {
 impl Material {
     /// Checks every value, naming the first bad one.
     pub fn validate(&self) -> Result<(), FemError> {
-        let check = |name, value: f64, ok: bool, expected| {
-            if value.is_finite() && ok {
-                Ok(())
-            } else {
-                Err(FemError::InvalidParameter {
-                    name,
-                    value,
-                    expected,
-                })
-            }
-        };
-        check(
-            "youngs_modulus",
-            self.youngs_modulus,
-            self.youngs_modulus > 0.0,
-            "> 0 Pa",
-        )?;
-        check(
-            "poisson_ratio",
-            self.poisson_ratio,
-            self.poisson_ratio > -1.0 && self.poisson_ratio < 0.5,
-            "in (-1, 0.5)",
-        )?;
-        check("density", self.density, self.density > 0.0, "> 0 kg/m^3")?;
-        check(
-            "mass_damping",
-            self.mass_damping,
-            self.mass_damping >= 0.0,
-            ">= 0 /s",
-        )?;
-        check(
-            "stiffness_damping",
-            self.stiffness_damping,
-            self.stiffness_damping >= 0.0,
-            ">= 0 s",
-        )
+        positive("youngs_modulus", self.youngs_modulus)?;
+        // The open interval also excludes NaN and the infinities.
+        let nu = self.poisson_ratio;
+        if !(nu > -1.0 && nu < 0.5) {
+            return Err(FemError::InvalidParameter {
+                name: "poisson_ratio",
+                value: nu,
+                expected: "in (-1, 0.5)",
+            });
+        }
+        positive("density", self.density)?;
+        non_negative("mass_damping", self.mass_damping)?;
+        non_negative("stiffness_damping", self.stiffness_damping)?;
+        Ok(())
     }
 
     /// Lamé parameters `(λ, μ)`.

@@ -2,6 +2,7 @@
 
 use crate::FemError;
 use nalgebra::Point3;
+use needlesteer_math::positive;
 
 /// A tetrahedral mesh: rest node positions and tetrahedra (node indices, positively
 /// oriented).
@@ -23,13 +24,7 @@ impl Mesh {
     /// neighbours): `(cells + 1)³` nodes and `6 cells³` tets. `Mesh::cube(0.1, 8)` is the
     /// paper's 729-node, 3072-tet mesh.
     pub fn cube(size: f64, cells: usize) -> Result<Self, FemError> {
-        if !(size.is_finite() && size > 0.0) {
-            return Err(FemError::InvalidParameter {
-                name: "size",
-                value: size,
-                expected: "a length > 0 m",
-            });
-        }
+        positive("size", size)?;
         if cells == 0 {
             return Err(FemError::InvalidParameter {
                 name: "cells",

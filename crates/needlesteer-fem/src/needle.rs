@@ -12,6 +12,7 @@
 
 use crate::FemError;
 use nalgebra::{DMatrix, DVector, Point3, Vector3};
+use needlesteer_math::positive;
 
 /// Bending stiffness `EI` (N m²) of a solid round wire of Young's modulus `e` (Pa) and
 /// diameter `d` (m): `E π d⁴ / 64`.
@@ -19,7 +20,9 @@ pub fn wire_bending_stiffness(e: f64, d: f64) -> f64 {
     e * std::f64::consts::PI * d.powi(4) / 64.0
 }
 
-/// A discrete elastic rod.
+/// A discrete elastic rod: the reference model of the needle's bending energy. The
+/// insertion uses the quadratic form of this energy on the embedded path
+/// ([`crate::insertion`]); the full rod here is checked against beam theory.
 #[derive(Debug, Clone, PartialEq)]
 pub struct Rod {
     /// Node positions, m.
@@ -42,17 +45,6 @@ impl Rod {
         bending_stiffness: f64,
         axial_stiffness: f64,
     ) -> Result<Self, FemError> {
-        let positive = |name, v: f64| {
-            if v.is_finite() && v > 0.0 {
-                Ok(())
-            } else {
-                Err(FemError::InvalidParameter {
-                    name,
-                    value: v,
-                    expected: "a finite number > 0",
-                })
-            }
-        };
         positive("length", length)?;
         positive("bending_stiffness", bending_stiffness)?;
         positive("axial_stiffness", axial_stiffness)?;

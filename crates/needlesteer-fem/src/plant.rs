@@ -72,7 +72,7 @@ impl FemPlant {
 
     /// The target's current world position, m.
     pub fn target(&self) -> Point3<f64> {
-        self.target.position(&self.insertion.tissue.x)
+        self.target.position(self.insertion.tissue().positions())
     }
 
     /// Time steps taken.

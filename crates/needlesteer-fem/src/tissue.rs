@@ -8,39 +8,17 @@
 //! coupled to the body (the needle), then sets `v += Δv`, `x += h v`.
 //!
 //! The sparsity pattern only grows when an external term couples two nodes that no
-//! element couples; the symbolic Cholesky analysis (nested-dissection ordering of the
-//! nodes, supernodal) is
-//! redone only then, and every step reuses it, the factor's storage and the scratch
-//! buffers.
+//! element couples; the symbolic Cholesky analysis of the sparse solver is redone only
+//! then, and every step reuses it, the factor's storage and the scratch buffers.
 
+use crate::coupling::External;
 use crate::element::Tet;
+use crate::solver::{for_block_entries, Solver};
 use crate::{FemError, Material, Mesh};
-use faer::dyn_stack::{MemBuffer, MemStack};
-use faer::perm::PermRef;
-use faer::sparse::linalg::cholesky::{
-    factorize_symbolic_cholesky, CholeskySymbolicParams, SymbolicCholesky, SymmetricOrdering,
-};
-use faer::sparse::linalg::SupernodalThreshold;
-use faer::sparse::{Pair, SparseColMat, SparseColMatRef, SymbolicSparseColMat};
-use faer::{Conj, MatMut, Par, Side};
+use faer::sparse::SparseColMat;
 use nalgebra::{Matrix3, Point3, Vector3};
-use std::collections::{BTreeSet, HashMap};
-
-/// Forces and their derivatives from something coupled to the tissue, for one step.
-///
-/// Blocks are 3×3 and indexed by node pairs `(a, b)`; only pairs with `a ≥ b` are
-/// read (the lower triangle of a symmetric matrix: for `a > b` give the block
-/// `(a, b)` once, for `a = b` the whole diagonal block). Entries on fixed DOFs are
-/// ignored.
-#[derive(Debug, Clone, Default)]
-pub struct External {
-    /// Forces on nodes, N (a node may appear more than once; they add).
-    pub forces: Vec<(usize, Vector3<f64>)>,
-    /// Stiffness blocks `K_e = −∂f_e/∂x`, N/m.
-    pub stiffness: Vec<(usize, usize, Matrix3<f64>)>,
-    /// Damping blocks `C_e = −∂f_e/∂v`, N·s/m.
-    pub damping: Vec<(usize, usize, Matrix3<f64>)>,
-}
+use needlesteer_math::{finite, positive};
+use std::time::Instant;
 
 /// Cumulative wall time of the phases of [`Tissue::step_coupled`], seconds.
 #[derive(Debug, Clone, Copy, Default, PartialEq)]
@@ -57,47 +35,30 @@ pub struct StepTimings {
     pub analyses_s: f64,
 }
 
-/// The sparse system: pattern, slots, symbolic factorization and reusable storage.
-struct Solver {
-    pattern: SymbolicSparseColMat<usize>,
-    /// For each tissue entry in assembly order, its position in the CSC values.
-    slots: Vec<usize>,
-    /// Node pairs `(a ≥ b)` coupled only by external terms.
-    extra_pairs: BTreeSet<(usize, usize)>,
-    /// CSC slots of the lower-triangle entries of each extra pair (row-major 3×3, or
-    /// `usize::MAX` for entries on fixed DOFs or above the diagonal).
-    extra_slots: HashMap<(usize, usize), [usize; 9]>,
-    symbolic: SymbolicCholesky<usize>,
-    factor: Vec<f64>,
-    factor_scratch: MemBuffer,
-    solve_scratch: MemBuffer,
-}
-
 /// A deformable body.
+///
+/// Fixed degrees of freedom (Dirichlet conditions) stay at their rest positions with
+/// zero velocity; every state change goes through methods that keep it so.
 #[derive(Debug)]
 pub struct Tissue {
     /// The mesh (rest configuration).
-    pub mesh: Mesh,
+    mesh: Mesh,
     /// The material.
-    pub material: Material,
+    material: Material,
     /// Current node positions, m.
-    pub x: Vec<Point3<f64>>,
+    x: Vec<Point3<f64>>,
     /// Current node velocities, m/s.
-    pub v: Vec<Vector3<f64>>,
+    v: Vec<Vector3<f64>>,
     tets: Vec<Tet>,
     mass: Vec<f64>,
     /// Global DOF `3 node + axis` → free index.
     dof: Vec<Option<usize>>,
     free: usize,
     solver: Solver,
-    /// The fill-reducing DOF order (forward, inverse).
-    order: (Vec<usize>, Vec<usize>),
     /// Each element's corotation at the last step: the warm start of the next.
     rotations: Vec<Matrix3<f64>>,
-    /// Number of symbolic analyses so far (1 after construction).
-    analyses: usize,
     /// Cumulative phase timings of the steps so far.
-    pub timings: StepTimings,
+    timings: StepTimings,
     /// The smallest element volume ratio at the start of the last step.
     last_min_volume_ratio: f64,
 }
@@ -108,149 +69,57 @@ struct Assembly {
     energy: f64,
 }
 
-impl std::fmt::Debug for Solver {
-    fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
-        f.debug_struct("Solver")
-            .field("dofs", &self.pattern.ncols())
-            .field("entries", &self.pattern.row_idx().len())
-            .field("factor_entries", &self.factor.len())
-            .field("extra_pairs", &self.extra_pairs.len())
-            .finish()
-    }
+/// What one pass over the elements gives for a step.
+struct ElementPass {
+    /// Elastic node forces `f_el(x)`, N.
+    forces: Vec<Vector3<f64>>,
+    /// `K v`, N/s.
+    kv: Vec<Vector3<f64>>,
+    /// Each element's corotation.
+    rotations: Vec<Matrix3<f64>>,
+    /// CSC values of `a_m M + a_k K`.
+    values: Vec<f64>,
+    /// The smallest element volume ratio `det F`.
+    min_volume_ratio: f64,
 }
 
-fn factorization_error(e: impl std::fmt::Debug) -> FemError {
-    FemError::Factorization(format!("{e:?}"))
+/// Lumped node masses (kg): each element gives a quarter of its mass `ρ V` to each of
+/// its nodes.
+fn lumped_masses(tets: &[Tet], density: f64, nodes: usize) -> Vec<f64> {
+    let mut mass = vec![0.0; nodes];
+    for t in tets {
+        for a in t.nodes {
+            mass[a] += 0.25 * density * t.volume;
+        }
+    }
+    mass
 }
 
-impl Solver {
-    /// Builds the pattern of the tissue entries plus `extra_pairs`, and analyses it.
-    fn new(
-        tets: &[Tet],
-        dof: &[Option<usize>],
-        free: usize,
-        order: &(Vec<usize>, Vec<usize>),
-        extra_pairs: BTreeSet<(usize, usize)>,
-    ) -> Result<Self, FemError> {
-        let mut pairs = Vec::new();
-        visit_entries(tets, dof, |r, c| pairs.push(Pair::new(r, c)));
-        let tissue_entries = pairs.len();
-        for d in 0..free {
-            pairs.push(Pair::new(d, d));
-        }
-        for &(a, b) in &extra_pairs {
-            for_block_entries(dof, a, b, |_, r, c| pairs.push(Pair::new(r, c)));
-        }
-        let (pattern, _) = SymbolicSparseColMat::try_new_from_indices(free, free, &pairs)
-            .map_err(factorization_error)?;
-        let slot = |r: usize, c: usize| -> usize {
-            let range = pattern.col_range(c);
-            let rows = &pattern.row_idx()[range.clone()];
-            range.start + rows.binary_search(&r).unwrap_or(0)
-        };
-        // Slots of the tissue entries only: the extra pairs get theirs in `extra_slots`.
-        let slots: Vec<usize> = pairs[..tissue_entries + free]
-            .iter()
-            .map(|p| slot(p.row, p.col))
-            .collect();
-        let perm = PermRef::new_checked(&order.0, &order.1, free);
-        let symbolic = factorize_symbolic_cholesky(
-            pattern.as_ref(),
-            Side::Lower,
-            SymmetricOrdering::Custom(perm),
-            CholeskySymbolicParams {
-                supernodal_flop_ratio_threshold: SupernodalThreshold::FORCE_SUPERNODAL,
-                ..Default::default()
-            },
-        )
-        .map_err(factorization_error)?;
-        let factor = vec![0.0; symbolic.len_val()];
-        let factor_scratch = MemBuffer::new(
-            symbolic.factorize_numeric_llt_scratch::<f64>(Par::Seq, Default::default()),
-        );
-        let solve_scratch = MemBuffer::new(symbolic.solve_in_place_scratch::<f64>(1, Par::Seq));
-        let mut solver = Self {
-            pattern,
-            slots,
-            extra_pairs,
-            extra_slots: HashMap::new(),
-            symbolic,
-            factor,
-            factor_scratch,
-            solve_scratch,
-        };
-        solver.extra_slots = solver
-            .extra_pairs
-            .iter()
-            .map(|&(a, b)| {
-                (
-                    (a, b),
-                    solver.block_slots(dof, a, b).unwrap_or([usize::MAX; 9]),
-                )
-            })
-            .collect();
-        Ok(solver)
-    }
-
-    /// The CSC slots of block `(a, b)`, or `None` if an entry is not in the pattern.
-    fn block_slots(&self, dof: &[Option<usize>], a: usize, b: usize) -> Option<[usize; 9]> {
-        let mut out = [usize::MAX; 9];
-        let mut ok = true;
-        for_block_entries(dof, a, b, |k, r, c| {
-            let range = self.pattern.col_range(c);
-            let rows = &self.pattern.row_idx()[range.clone()];
-            match rows.binary_search(&r) {
-                Ok(i) => out[k] = range.start + i,
-                Err(_) => ok = false,
+/// Numbers the free DOFs in global order (`3 node + axis`), `fixed(p)` saying which
+/// axes of the node at rest position `p` are held; returns the numbering and the count.
+fn number_dofs(
+    nodes: &[Point3<f64>],
+    fixed: impl Fn(&Point3<f64>) -> [bool; 3],
+) -> Result<(Vec<Option<usize>>, usize), FemError> {
+    let mut dof = vec![None; 3 * nodes.len()];
+    let mut free = 0;
+    for (i, p) in nodes.iter().enumerate() {
+        let f = fixed(p);
+        for axis in 0..3 {
+            if !f[axis] {
+                dof[3 * i + axis] = Some(free);
+                free += 1;
             }
+        }
+    }
+    if free == 0 {
+        return Err(FemError::InvalidParameter {
+            name: "free degrees of freedom",
+            value: 0.0,
+            expected: "at least one",
         });
-        ok.then_some(out)
     }
-
-    /// Factorizes the matrix with CSC values `vals` and solves `A y = rhs` in place.
-    fn solve(&mut self, vals: &[f64], rhs: &mut [f64]) -> Result<(), FemError> {
-        let mat = SparseColMatRef::new(self.pattern.as_ref(), vals);
-        let llt = self
-            .symbolic
-            .factorize_numeric_llt(
-                &mut self.factor,
-                mat,
-                Side::Lower,
-                Default::default(),
-                Par::Seq,
-                MemStack::new(&mut self.factor_scratch),
-                Default::default(),
-            )
-            .map_err(factorization_error)?;
-        let n = rhs.len();
-        let b = MatMut::from_column_major_slice_mut(rhs, n, 1);
-        llt.solve_in_place_with_conj(
-            Conj::No,
-            b,
-            Par::Seq,
-            MemStack::new(&mut self.solve_scratch),
-        );
-        Ok(())
-    }
-}
-
-/// Calls `f(k, row, col)` for the lower-triangle free entries of node block `(a, b)`,
-/// `k = 3 i + j` being the entry's index in the row-major 3×3 block.
-fn for_block_entries(
-    dof: &[Option<usize>],
-    a: usize,
-    b: usize,
-    mut f: impl FnMut(usize, usize, usize),
-) {
-    for i in 0..3 {
-        for j in 0..3 {
-            if let (Some(r), Some(c)) = (dof[3 * a + i], dof[3 * b + j]) {
-                if r >= c {
-                    f(3 * i + j, r, c);
-                }
-            }
-        }
-    }
+    Ok((dof, free))
 }
 
 impl Tissue {
@@ -269,41 +138,9 @@ impl Tissue {
             .map(|(i, t)| Tet::new(i, *t, t.map(|n| mesh.nodes[n]), &material))
             .collect::<Result<Vec<_>, _>>()?;
         let n = mesh.nodes.len();
-        let mut mass = vec![0.0; n];
-        for t in &tets {
-            for a in t.nodes {
-                mass[a] += 0.25 * material.density * t.volume;
-            }
-        }
-        let mut dof = vec![None; 3 * n];
-        let mut free = 0;
-        for (i, p) in mesh.nodes.iter().enumerate() {
-            let f = fixed(p);
-            for axis in 0..3 {
-                if !f[axis] {
-                    dof[3 * i + axis] = Some(free);
-                    free += 1;
-                }
-            }
-        }
-        if free == 0 {
-            return Err(FemError::InvalidParameter {
-                name: "free degrees of freedom",
-                value: 0.0,
-                expected: "at least one",
-            });
-        }
-        // Fill-reducing order of the free DOFs: nested dissection of the nodes.
-        let mut fwd = Vec::with_capacity(free);
-        for node in crate::mesh::nested_dissection(&mesh.nodes) {
-            fwd.extend((0..3).filter_map(|axis| dof[3 * node + axis]));
-        }
-        let mut inv = vec![0; free];
-        for (i, d) in fwd.iter().enumerate() {
-            inv[*d] = i;
-        }
-        let order = (fwd, inv);
-        let solver = Solver::new(&tets, &dof, free, &order, BTreeSet::new())?;
+        let mass = lumped_masses(&tets, material.density, n);
+        let (dof, free) = number_dofs(&mesh.nodes, fixed)?;
+        let solver = Solver::new(&mesh.nodes, &tets, &dof, free)?;
         let x = mesh.nodes.clone();
         let rotations = vec![Matrix3::identity(); tets.len()];
         Ok(Self {
@@ -317,8 +154,6 @@ impl Tissue {
             dof,
             free,
             solver,
-            order,
-            analyses: 1,
             timings: StepTimings::default(),
             last_min_volume_ratio: 1.0,
         })
@@ -331,6 +166,73 @@ impl Tissue {
         Self::new(mesh, material, |p| [p.y <= 1e-12; 3])
     }
 
+    /// The mesh (rest configuration).
+    pub fn mesh(&self) -> &Mesh {
+        &self.mesh
+    }
+
+    /// The material.
+    pub fn material(&self) -> &Material {
+        &self.material
+    }
+
+    /// Current node positions, m (one per mesh node).
+    pub fn positions(&self) -> &[Point3<f64>] {
+        &self.x
+    }
+
+    /// Current node velocities, m/s (one per mesh node).
+    pub fn velocities(&self) -> &[Vector3<f64>] {
+        &self.v
+    }
+
+    /// Sets the node positions (m, one per node). Fixed DOFs must keep their rest
+    /// positions. The elements' corotations from the last step stay the warm start of
+    /// the next (a starting guess only: see [`Tet::rotation_from`]).
+    pub fn set_positions(&mut self, x: &[Point3<f64>]) -> Result<(), FemError> {
+        self.check_node_count("node positions", x.len())?;
+        for (g, d) in self.dof.iter().enumerate() {
+            let (n, i) = (g / 3, g % 3);
+            let c = finite("node position coordinate", x[n][i])?;
+            if d.is_none() && c != self.mesh.nodes[n][i] {
+                return Err(FemError::InvalidParameter {
+                    name: "position of a fixed degree of freedom",
+                    value: c,
+                    expected: "its rest position",
+                });
+            }
+        }
+        self.x.copy_from_slice(x);
+        Ok(())
+    }
+
+    /// Sets the node velocities (m/s, one per node). Fixed DOFs must have zero velocity.
+    pub fn set_velocities(&mut self, v: &[Vector3<f64>]) -> Result<(), FemError> {
+        self.check_node_count("node velocities", v.len())?;
+        for (g, d) in self.dof.iter().enumerate() {
+            let (n, i) = (g / 3, g % 3);
+            let c = finite("node velocity component", v[n][i])?;
+            if d.is_none() && c != 0.0 {
+                return Err(FemError::InvalidParameter {
+                    name: "velocity of a fixed degree of freedom",
+                    value: c,
+                    expected: "0 m/s",
+                });
+            }
+        }
+        self.v.copy_from_slice(v);
+        Ok(())
+    }
+
+    fn check_node_count(&self, what: &'static str, given: usize) -> Result<(), FemError> {
+        let nodes = self.x.len();
+        if given == nodes {
+            Ok(())
+        } else {
+            Err(FemError::NodeCount { what, given, nodes })
+        }
+    }
+
     /// Number of free degrees of freedom.
     pub fn free_dofs(&self) -> usize {
         self.free
@@ -339,7 +241,12 @@ impl Tissue {
     /// Number of symbolic analyses done so far (1 after construction; one more each
     /// time an external term coupled two nodes for the first time).
     pub fn symbolic_analyses(&self) -> usize {
-        self.analyses
+        self.solver.analyses()
+    }
+
+    /// Cumulative phase timings of the steps so far.
+    pub fn timings(&self) -> StepTimings {
+        self.timings
     }
 
     /// Lumped node masses, kg.
@@ -372,10 +279,11 @@ impl Tissue {
     }
 
     /// The CSC values of `a_m M + a_k K` (K corotated by `rotations`) on the pattern,
-    /// summed through the precomputed slots in the order of [`visit_entries`].
+    /// summed through the precomputed slots in the order of
+    /// [`crate::solver::visit_entries`].
     fn matrix_values(&self, rotations: &[Matrix3<f64>], a_m: f64, a_k: f64) -> Vec<f64> {
-        let mut vals = vec![0.0; self.solver.pattern.row_idx().len()];
-        let mut slot = self.solver.slots.iter();
+        let mut vals = self.solver.zero_values();
+        let mut slot = self.solver.tissue_slots().iter();
         for (t, r) in self.tets.iter().zip(rotations) {
             let rt = r.transpose();
             self.scatter_element(t, |a, b| r * t.k[a][b] * rt, a_k, &mut vals, &mut slot);
@@ -385,7 +293,8 @@ impl Tissue {
     }
 
     /// Adds `a_k` times element `t`'s lower-triangle stiffness entries, block `(a, b)`
-    /// given by `block`, through the slot iterator (in the order of [`visit_entries`]).
+    /// given by `block`, through the slot iterator (in the order of
+    /// [`crate::solver::visit_entries`]).
     fn scatter_element<'s>(
         &self,
         t: &Tet,
@@ -429,43 +338,17 @@ impl Tissue {
     pub fn system_matrix(&self, a_m: f64, a_k: f64) -> Result<SparseColMat<usize, f64>, FemError> {
         let asm = self.assemble();
         let vals = self.matrix_values(&asm.rotations, a_m, a_k);
-        Ok(SparseColMat::new(self.solver.pattern.clone(), vals))
+        Ok(SparseColMat::new(self.solver.pattern().clone(), vals))
     }
 
     /// Makes sure every block of `ext` has slots in the pattern, re-analysing the
     /// pattern if not.
     fn ensure_pattern(&mut self, ext: &External) -> Result<(), FemError> {
-        let blocks = || {
-            ext.stiffness
-                .iter()
-                .chain(&ext.damping)
-                .filter(|(a, b, _)| a >= b)
-        };
-        let mut missing = Vec::new();
-        for &(a, b, _) in blocks() {
-            if self.solver.extra_slots.contains_key(&(a, b)) {
-                continue;
-            }
-            match self.solver.block_slots(&self.dof, a, b) {
-                Some(s) => {
-                    self.solver.extra_slots.insert((a, b), s);
-                }
-                None => missing.push((a, b)),
-            }
-        }
-        if !missing.is_empty() {
-            let mut pairs = std::mem::take(&mut self.solver.extra_pairs);
-            pairs.extend(missing);
-            let t0 = std::time::Instant::now();
-            self.solver = Solver::new(&self.tets, &self.dof, self.free, &self.order, pairs)?;
-            self.timings.analyses_s += t0.elapsed().as_secs_f64();
-            self.analyses += 1;
-            for &(a, b, _) in blocks() {
-                let s = self.solver.block_slots(&self.dof, a, b).ok_or_else(|| {
-                    factorization_error("an external block is missing from the pattern")
-                })?;
-                self.solver.extra_slots.insert((a, b), s);
-            }
+        if let Some(seconds) =
+            self.solver
+                .ensure_blocks(&self.tets, &self.dof, ext.lower_blocks())?
+        {
+            self.timings.analyses_s += seconds;
         }
         Ok(())
     }
@@ -481,47 +364,44 @@ impl Tissue {
     }
 
     /// One linearized backward-Euler step of `h` seconds with the external terms `ext`
-    /// (see the module documentation). Fixed DOFs keep their positions.
+    /// (see the module documentation). Fixed DOFs keep their positions. The inputs are
+    /// checked before anything changes.
     pub fn step_coupled(&mut self, h: f64, ext: &External) -> Result<(), FemError> {
-        if !(h.is_finite() && h > 0.0) {
-            return Err(FemError::InvalidParameter {
-                name: "time step",
-                value: h,
-                expected: "a duration > 0 s",
-            });
-        }
-        for (n, f) in &ext.forces {
-            if *n >= self.x.len() || !f.iter().all(|c| c.is_finite()) {
-                return Err(FemError::InvalidParameter {
-                    name: "external force",
-                    value: f.norm(),
-                    expected: "a finite force on an existing node",
-                });
-            }
-        }
-        let n_nodes = self.x.len();
-        if ext
-            .stiffness
-            .iter()
-            .chain(&ext.damping)
-            .any(|(a, b, _)| *a >= n_nodes || *b >= n_nodes)
-        {
-            return Err(FemError::InvalidParameter {
-                name: "external block node",
-                value: n_nodes as f64,
-                expected: "node indices below the node count",
-            });
-        }
-        let t0 = std::time::Instant::now();
+        positive("time step", h)?;
+        ext.validate(self.x.len())?;
+        let t0 = Instant::now();
         self.ensure_pattern(ext)?;
         let (alpha, beta) = (self.material.mass_damping, self.material.stiffness_damping);
         let (a_m, a_k) = (1.0 + h * alpha, h * beta + h * h);
-        // One pass over the elements: rotation, forces, K v and the matrix blocks.
+        let mut pass = self.element_pass(a_m, a_k);
+        self.last_min_volume_ratio = pass.min_volume_ratio;
+        let t1 = Instant::now();
+        ext.add_forces(&mut pass.forces);
+        // External stiffness: h² K_e in the matrix, −h K_e v on the right-hand side.
+        let ke_v = ext.stiffness_times(&self.v);
+        ext.add_matrix_blocks(h, &self.solver, &mut pass.values);
+        let mut rhs = self.step_rhs(h, &pass, &ke_v);
+        let t2 = Instant::now();
+        self.solver.solve(&pass.values, &mut rhs)?;
+        let t3 = Instant::now();
+        self.timings.steps += 1;
+        self.timings.elements_s += (t1 - t0).as_secs_f64();
+        self.timings.matrix_s += (t2 - t1).as_secs_f64();
+        self.timings.solve_s += (t3 - t2).as_secs_f64();
+        self.rotations = pass.rotations;
+        self.advance(h, &rhs);
+        Ok(())
+    }
+
+    /// One pass over the elements at the current state: rotation (warm-started at the
+    /// last step's), forces, `K v` and the values of `a_m M + a_k K`.
+    fn element_pass(&self, a_m: f64, a_k: f64) -> ElementPass {
+        let n_nodes = self.x.len();
         let mut f = vec![Vector3::zeros(); n_nodes];
         let mut kv = vec![Vector3::zeros(); n_nodes];
         let mut rotations = Vec::with_capacity(self.tets.len());
-        let mut vals = vec![0.0; self.solver.pattern.row_idx().len()];
-        let mut slot = self.solver.slots.iter();
+        let mut vals = self.solver.zero_values();
+        let mut slot = self.solver.tissue_slots().iter();
         let mut min_ratio = f64::INFINITY;
         for (t, guess) in self.tets.iter().zip(&self.rotations) {
             let xs = t.nodes.map(|n| self.x[n]);
@@ -543,35 +423,20 @@ impl Tissue {
             rotations.push(r);
         }
         self.scatter_mass(a_m, &mut vals, &mut slot);
-        self.last_min_volume_ratio = min_ratio;
-        let t1 = std::time::Instant::now();
-        for (n, fe) in &ext.forces {
-            f[*n] += fe;
+        ElementPass {
+            forces: f,
+            kv,
+            rotations,
+            values: vals,
+            min_volume_ratio: min_ratio,
         }
-        // External stiffness: h² K_e in the matrix, −h K_e v on the right-hand side.
-        let mut ke_v = vec![Vector3::zeros(); n_nodes];
-        for &(a, b, ref k) in &ext.stiffness {
-            if a < b {
-                continue;
-            }
-            ke_v[a] += k * self.v[b];
-            if a != b {
-                ke_v[b] += k.transpose() * self.v[a];
-            }
-        }
-        for (blocks, scale) in [(&ext.stiffness, h * h), (&ext.damping, h)] {
-            for &(a, b, ref k) in blocks {
-                if a < b {
-                    continue;
-                }
-                let slots = self.solver.extra_slots[&(a, b)];
-                for (e, s) in slots.iter().enumerate() {
-                    if *s != usize::MAX {
-                        vals[*s] += scale * k[(e / 3, e % 3)];
-                    }
-                }
-            }
-        }
+    }
+
+    /// The right-hand side `h (f − α M v) − (h β + h²) K v − h² K_e v` over the free
+    /// DOFs (`f` the elastic and external forces of `pass`).
+    fn step_rhs(&self, h: f64, pass: &ElementPass, ke_v: &[Vector3<f64>]) -> Vec<f64> {
+        let (alpha, beta) = (self.material.mass_damping, self.material.stiffness_damping);
+        let (f, kv) = (&pass.forces, &pass.kv);
         let mut rhs = vec![0.0; self.free];
         for (g, d) in self.dof.iter().enumerate() {
             if let Some(d) = d {
@@ -581,25 +446,22 @@ impl Tissue {
                     - h * h * ke_v[n][i];
             }
         }
-        let t2 = std::time::Instant::now();
-        self.solver.solve(&vals, &mut rhs)?;
-        let t3 = std::time::Instant::now();
-        self.timings.steps += 1;
-        self.timings.elements_s += (t1 - t0).as_secs_f64();
-        self.timings.matrix_s += (t2 - t1).as_secs_f64();
-        self.timings.solve_s += (t3 - t2).as_secs_f64();
-        self.rotations = rotations;
+        rhs
+    }
+
+    /// `v += Δv` on the free DOFs (`dv` over the free DOFs, m/s), `v = 0` on the fixed
+    /// ones, then `x += h v`.
+    fn advance(&mut self, h: f64, dv: &[f64]) {
         for (g, d) in self.dof.iter().enumerate() {
             let (n, i) = (g / 3, g % 3);
             match d {
-                Some(d) => self.v[n][i] += rhs[*d],
+                Some(d) => self.v[n][i] += dv[*d],
                 None => self.v[n][i] = 0.0,
             }
         }
         for (x, v) in self.x.iter_mut().zip(&self.v) {
             *x += v * h;
         }
-        Ok(())
     }
 
     /// The linear static response `K u = f_ext` about the rest state (small
@@ -648,39 +510,27 @@ impl Tissue {
     }
 }
 
-/// Calls `f(row, col)` for every lower-triangle stiffness entry between free DOFs, in
-/// the fixed order that [`Tissue::matrix_values`] fills.
-fn visit_entries(tets: &[Tet], dof: &[Option<usize>], mut f: impl FnMut(usize, usize)) {
-    for t in tets {
-        for a in t.nodes {
-            for b in t.nodes {
-                if a >= b {
-                    for_block_entries(dof, a, b, |_, r, c| f(r, c));
-                }
-            }
-        }
-    }
-}
-
 #[cfg(test)]
 mod tests {
     use super::*;
+    use crate::solver::visit_entries;
 
     /// Consistent nodal loads of a uniform pressure `p` (Pa, pushing down) on the top
     /// face `y = L` of a structured cube: each boundary triangle gives a third of
     /// `p · area` to each vertex.
     fn top_pressure(t: &Tissue, p: f64) -> Vec<Vector3<f64>> {
-        let l = t.mesh.size;
-        let mut f = vec![Vector3::zeros(); t.x.len()];
-        let top = |n: usize| (t.mesh.nodes[n].y - l).abs() < 1e-12;
-        for tet in &t.mesh.tets {
+        let mesh = t.mesh();
+        let l = mesh.size;
+        let mut f = vec![Vector3::zeros(); t.positions().len()];
+        let top = |n: usize| (mesh.nodes[n].y - l).abs() < 1e-12;
+        for tet in &mesh.tets {
             for skip in 0..4 {
                 let face: Vec<usize> = (0..4).filter(|i| *i != skip).map(|i| tet[i]).collect();
                 if face.iter().all(|n| top(*n)) {
                     let (a, b, c) = (
-                        t.mesh.nodes[face[0]],
-                        t.mesh.nodes[face[1]],
-                        t.mesh.nodes[face[2]],
+                        mesh.nodes[face[0]],
+                        mesh.nodes[face[1]],
+                        mesh.nodes[face[2]],
                     );
                     let area = 0.5 * (b - a).cross(&(c - a)).norm();
                     for n in face {
@@ -707,8 +557,8 @@ mod tests {
         let l = 0.1;
         let want_y = -p * l / m.youngs_modulus;
         let want_x = m.poisson_ratio * p * l / m.youngs_modulus;
-        for (n, x) in t.mesh.nodes.iter().enumerate() {
-            let u = t.x[n] - x;
+        for (n, x) in t.mesh().nodes.iter().enumerate() {
+            let u = t.positions()[n] - x;
             let exp_y = want_y * x.y / l;
             let exp_x = want_x * x.x / l;
             assert!(
@@ -724,12 +574,12 @@ mod tests {
         }
         // The measured modulus, from the top displacement.
         let top = t
-            .mesh
+            .mesh()
             .nodes
             .iter()
             .position(|p| (p.y - l).abs() < 1e-12)
             .unwrap();
-        let strain = -(t.x[top].y - t.mesh.nodes[top].y) / l;
+        let strain = -(t.positions()[top].y - t.mesh().nodes[top].y) / l;
         assert!((p / strain / m.youngs_modulus - 1.0).abs() < 1e-6);
     }
 
@@ -738,12 +588,14 @@ mod tests {
     #[test]
     fn system_matrix_is_spd() {
         let mut t = Tissue::paper_cube(3, Material::default()).unwrap();
-        for (i, x) in t.x.iter_mut().enumerate() {
+        let mut x = t.positions().to_vec();
+        for (i, x) in x.iter_mut().enumerate() {
             if x.y > 1e-12 {
                 x.x += 0.002 * (i as f64 * 0.37).sin();
                 x.z += 0.001 * (i as f64 * 0.91).cos();
             }
         }
+        t.set_positions(&x).unwrap();
         let h = 0.01;
         let a = t.system_matrix(1.0 + h, h * h + 0.01 * h).unwrap();
         // Lower triangle stored: z^T A z = sum over entries with off-diagonals twice.
@@ -780,10 +632,14 @@ mod tests {
     fn energy_decays_under_damping() {
         let mut t = Tissue::paper_cube(4, Material::default()).unwrap();
         // An initial shear velocity field (zero on the fixed bottom).
-        for (x, v) in t.mesh.nodes.iter().zip(t.v.iter_mut()) {
-            *v = Vector3::new(0.05 * x.y / 0.1, 0.0, 0.02 * (x.y / 0.1).powi(2));
-        }
-        let none = vec![Vector3::zeros(); t.x.len()];
+        let v: Vec<Vector3<f64>> = t
+            .mesh()
+            .nodes
+            .iter()
+            .map(|x| Vector3::new(0.05 * x.y / 0.1, 0.0, 0.02 * (x.y / 0.1).powi(2)))
+            .collect();
+        t.set_velocities(&v).unwrap();
+        let none = vec![Vector3::zeros(); t.positions().len()];
         let mut last = {
             let (k, e) = t.energy();
             k + e
@@ -797,5 +653,107 @@ mod tests {
         }
         assert!(last < 0.5 * e0, "energy {last} of {e0}");
         assert!(t.min_volume_ratio() > 0.5);
+    }
+
+    /// Every tissue slot points at the entry it stands for: the element entries in the
+    /// order of `visit_entries`, then the diagonal.
+    #[test]
+    fn tissue_slots_point_at_their_own_entries() {
+        let t = Tissue::paper_cube(2, Material::default()).unwrap();
+        let mut want = Vec::new();
+        visit_entries(&t.tets, &t.dof, |r, c| want.push((r, c)));
+        want.extend((0..t.free_dofs()).map(|d| (d, d)));
+        let slots = t.solver.tissue_slots();
+        assert_eq!(slots.len(), want.len());
+        let p = t.solver.pattern();
+        for (&k, &(r, c)) in slots.iter().zip(&want) {
+            assert!(p.col_range(c).contains(&k), "slot {k} outside column {c}");
+            assert_eq!(p.row_idx()[k], r);
+        }
+    }
+
+    /// An external term on a node past the last one is reported with that node's index
+    /// (and the node count as the limit), not with the node count alone; nothing moves.
+    #[test]
+    fn out_of_range_external_node_reports_the_bad_index() {
+        let mut t = Tissue::paper_cube(2, Material::default()).unwrap();
+        let nodes = t.positions().len();
+        assert_eq!(nodes, 27);
+        let block = |a, b| External {
+            stiffness: vec![(a, b, Matrix3::identity())],
+            ..Default::default()
+        };
+        for (a, b, bad) in [(30, 0, 30), (26, 27, 27)] {
+            assert_eq!(
+                t.step_coupled(0.01, &block(a, b)).unwrap_err(),
+                FemError::NodeOutOfRange {
+                    what: "external stiffness block",
+                    index: bad,
+                    nodes,
+                }
+            );
+        }
+        let damping = External {
+            damping: vec![(5, 41, Matrix3::identity())],
+            ..Default::default()
+        };
+        assert_eq!(
+            t.step_coupled(0.01, &damping).unwrap_err(),
+            FemError::NodeOutOfRange {
+                what: "external damping block",
+                index: 41,
+                nodes,
+            }
+        );
+        let force = External {
+            forces: vec![(3, Vector3::x()), (99, Vector3::x())],
+            ..Default::default()
+        };
+        let e = t.step_coupled(0.01, &force).unwrap_err();
+        assert_eq!(
+            e,
+            FemError::NodeOutOfRange {
+                what: "external force",
+                index: 99,
+                nodes,
+            }
+        );
+        assert!(e.to_string().contains("node 99") && e.to_string().contains("27 nodes"));
+        let nan = External {
+            forces: vec![(3, Vector3::new(0.0, f64::NAN, 0.0))],
+            ..Default::default()
+        };
+        assert!(matches!(
+            t.step_coupled(0.01, &nan),
+            Err(FemError::InvalidParameter { .. })
+        ));
+        assert_eq!(t.timings().steps, 0);
+        assert_eq!(t.positions(), t.mesh().nodes.as_slice());
+    }
+
+    /// State setters keep the Dirichlet conditions and the node count.
+    #[test]
+    fn setters_keep_fixed_dofs_at_rest() {
+        let mut t = Tissue::paper_cube(2, Material::default()).unwrap();
+        let mut x = t.positions().to_vec();
+        x[0].y += 1e-3; // node 0 is on the fixed bottom face
+        assert!(t.set_positions(&x).is_err());
+        assert!(matches!(
+            t.set_positions(&x[1..]),
+            Err(FemError::NodeCount {
+                given: 26,
+                nodes: 27,
+                ..
+            })
+        ));
+        let mut v = vec![Vector3::zeros(); 27];
+        v[0].x = 1.0;
+        assert!(t.set_velocities(&v).is_err());
+        assert_eq!(t.positions(), t.mesh().nodes.as_slice());
+        let top = t.mesh().nodes.iter().position(|p| p.y > 0.09).unwrap();
+        x[0].y -= 1e-3;
+        x[top].x += 1e-3;
+        t.set_positions(&x).unwrap();
+        assert_eq!(t.positions()[top].x, t.mesh().nodes[top].x + 1e-3);
     }
 }

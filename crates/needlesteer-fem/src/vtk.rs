@@ -11,18 +11,19 @@ use std::path::Path;
 /// tetrahedra (cell type 10) with the point data `displacement` (m).
 pub fn tissue_vtk(t: &Tissue) -> String {
     let mut s = String::new();
-    let n = t.x.len();
+    let (mesh, x) = (t.mesh(), t.positions());
+    let n = x.len();
     let _ = writeln!(
         s,
         "# vtk DataFile Version 3.0\nneedlesteer tissue\nASCII\nDATASET UNSTRUCTURED_GRID"
     );
     let _ = writeln!(s, "POINTS {n} double");
-    for p in &t.x {
+    for p in x {
         let _ = writeln!(s, "{} {} {}", p.x, p.y, p.z);
     }
-    let m = t.mesh.tets.len();
+    let m = mesh.tets.len();
     let _ = writeln!(s, "CELLS {m} {}", 5 * m);
-    for c in &t.mesh.tets {
+    for c in &mesh.tets {
         let _ = writeln!(s, "4 {} {} {} {}", c[0], c[1], c[2], c[3]);
     }
     let _ = writeln!(s, "CELL_TYPES {m}");
@@ -30,7 +31,7 @@ pub fn tissue_vtk(t: &Tissue) -> String {
         let _ = writeln!(s, "10");
     }
     let _ = writeln!(s, "POINT_DATA {n}\nVECTORS displacement double");
-    for (p, x) in t.mesh.nodes.iter().zip(&t.x) {
+    for (p, x) in mesh.nodes.iter().zip(x) {
         let d = x - p;
         let _ = writeln!(s, "{} {} {}", d.x, d.y, d.z);
     }

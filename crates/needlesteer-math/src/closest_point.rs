@@ -48,6 +48,8 @@ pub struct SearchStats {
     pub pruned: u64,
     /// Interval bounding boxes examined by workspace truncation (Section V-D).
     pub boxes: u64,
+    /// Local minimisations of the continuous twist refinement (not branch and bound).
+    pub refinements: u64,
 }
 
 impl SearchStats {
@@ -57,6 +59,7 @@ impl SearchStats {
         self.searched += other.searched;
         self.pruned += other.pruned;
         self.boxes += other.boxes;
+        self.refinements += other.refinements;
     }
 }
 

@@ -5,6 +5,8 @@
 //! * [`tissue`]: the rigid-tissue simulator. It executes each command with the exact
 //!   kinematic model of Section III-B (the screw exponential), with its own true curvature
 //!   radius, and images the exact tip pose and target.
+//! * [`builder`]: [`Trial`], a rigid-tissue trial in one expression; [`prelude`] is the
+//!   one `use` a study needs.
 //! * [`plant`]: the [`Plant`] trait every simulator implements: observe, execute, truth.
 //! * [`policy`]: the [`Policy`] trait that closes the loop: the controller, or an
 //!   open-loop [`Replay`] of planned commands.
@@ -20,13 +22,16 @@
 //! from its own seeded generator. The exact model draws nothing.
 #![warn(missing_docs)]
 
+pub mod builder;
 pub mod error;
 pub mod perturbation;
 pub mod plant;
 pub mod policy;
+pub mod prelude;
 pub mod tissue;
 pub mod trial;
 
+pub use builder::Trial;
 pub use error::SimError;
 pub use perturbation::{
     Deflection, DeflectionScaling, Perturbations, PoseNoise, TargetNoise, TwistLag,

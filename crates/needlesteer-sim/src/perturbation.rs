@@ -15,8 +15,14 @@ use rand::Rng;
 use rand_distr::{Distribution, StandardNormal};
 
 /// Noise on the target position estimate, drawn afresh at each refresh
-/// (Section VI-B 1): isotropic Gaussian with standard deviation `sigma`.
+/// (Section VI-B 1): isotropic Gaussian with standard deviation `sigma`. Serde form: the
+/// scalar σ (`≥ 0`).
 #[derive(Debug, Clone, Copy, PartialEq)]
+#[cfg_attr(
+    feature = "serde",
+    derive(serde::Serialize, serde::Deserialize),
+    serde(try_from = "f64", into = "f64")
+)]
 pub struct TargetNoise {
     /// σ, length units (Table II: 2 % r and 4 % r).
     pub sigma: f64,
@@ -24,12 +30,26 @@ pub struct TargetNoise {
 
 /// Noise on the imaged needle pose (Section VI-B 2): position isotropic Gaussian with
 /// standard deviation `position`, orientation a rotation about a uniformly random axis by
-/// an angle with standard deviation `orientation`.
+/// an angle with standard deviation `orientation`. Serde form:
+/// `{ position, orientation_deg }`, both `≥ 0`.
 #[derive(Debug, Clone, Copy, PartialEq)]
+#[cfg_attr(
+    feature = "serde",
+    derive(serde::Serialize, serde::Deserialize),
+    serde(deny_unknown_fields)
+)]
 pub struct PoseNoise {
     /// σp, length units.
+    #[cfg_attr(
+        feature = "serde",
+        serde(deserialize_with = "serde_form::non_negative")
+    )]
     pub position: f64,
     /// σo, radians.
+    #[cfg_attr(
+        feature = "serde",
+        serde(rename = "orientation_deg", with = "serde_form::degrees")
+    )]
     pub orientation: f64,
 }
 
@@ -50,8 +70,14 @@ impl PoseNoise {
     }
 }
 
-/// How deflection deviations scale with the inserted length.
+/// How deflection deviations scale with the inserted length. Serde form: `"wiener"` or
+/// `"linear"`.
 #[derive(Debug, Clone, Copy, PartialEq, Eq, Default)]
+#[cfg_attr(
+    feature = "serde",
+    derive(serde::Serialize, serde::Deserialize),
+    serde(rename_all = "lowercase")
+)]
 pub enum DeflectionScaling {
     /// A Wiener process (the default): over an insertion `ds` the deviations are
     /// `σ · sqrt(ds / unit)`, drawn at every simulator sub-step.
@@ -60,6 +86,7 @@ pub enum DeflectionScaling {
     /// Once per executed command of length `Δ`, deviations `σ · Δ / unit`: σ read as a
     /// rate per `unit` inserted. An alternative reading of the paper, offered for
     /// comparison; it is far milder at a 2 % r refresh.
+    #[cfg_attr(feature = "serde", serde(rename = "linear"))]
     PerRefreshLinear,
 }
 
@@ -68,15 +95,34 @@ pub enum DeflectionScaling {
 /// the position moves by an isotropic Gaussian with standard deviation
 /// `position · sqrt(ds / unit)` and the orientation turns about a uniformly random axis
 /// by a Gaussian angle with standard deviation `orientation · sqrt(ds / unit)`.
+///
+/// Serde form: `{ position, orientation_deg, scaling = "wiener" | "linear" }` (scaling
+/// optional, Wiener by default); `unit` is not written: it is `r`, set by
+/// [`Perturbations::per_radius`].
 #[derive(Debug, Clone, Copy, PartialEq)]
+#[cfg_attr(
+    feature = "serde",
+    derive(serde::Serialize, serde::Deserialize),
+    serde(deny_unknown_fields)
+)]
 pub struct Deflection {
     /// σp: position standard deviation per `unit` inserted, length units.
+    #[cfg_attr(
+        feature = "serde",
+        serde(deserialize_with = "serde_form::non_negative")
+    )]
     pub position: f64,
     /// σo: orientation standard deviation per `unit` inserted, radians.
+    #[cfg_attr(
+        feature = "serde",
+        serde(rename = "orientation_deg", with = "serde_form::degrees")
+    )]
     pub orientation: f64,
     /// The insertion length the deviations refer to (the curvature radius `r`).
+    #[cfg_attr(feature = "serde", serde(skip, default = "serde_form::one"))]
     pub unit: f64,
     /// How the deviations scale with the inserted length.
+    #[cfg_attr(feature = "serde", serde(default))]
     pub scaling: DeflectionScaling,
 }
 
@@ -104,7 +150,15 @@ impl Deflection {
 /// Twist lag (Section VI-B 5): base angle `θ_b` and tip angle `θ_t` evolve as
 /// `θ̇_b = φ`, and `θ̇_t = 0` while `|θ_b − θ_t| < η L`, else `θ̇_t = φ`, where `L` is the
 /// inserted length. The tip turns at the commanded rate only once the lag is taken up.
+///
+/// Serde form: the scalar η in degrees per `r` (`≥ 0`), converted to radians per length
+/// unit by [`Perturbations::per_radius`].
 #[derive(Debug, Clone, Copy, PartialEq)]
+#[cfg_attr(
+    feature = "serde",
+    derive(serde::Serialize, serde::Deserialize),
+    serde(try_from = "f64", into = "f64")
+)]
 pub struct TwistLag {
     /// η, radians per length unit (Table II: 6° per r).
     pub eta: f64,
@@ -112,7 +166,16 @@ pub struct TwistLag {
 
 /// All perturbations applied in one trial. The curvature error of Section VI-B 4 is the
 /// simulator's true radius ([`crate::RigidTissue::radius`]), not a field here.
+///
+/// Serde form (a scenario file's `[perturbations]` table): `target_noise`,
+/// `pose_noise`, `deflection` and `twist_lag_deg_per_r`, each optional. Rates per `r`
+/// in that form become rates per length unit with [`Perturbations::per_radius`].
 #[derive(Debug, Clone, Copy, PartialEq, Default)]
+#[cfg_attr(
+    feature = "serde",
+    derive(serde::Serialize, serde::Deserialize),
+    serde(default, deny_unknown_fields)
+)]
 pub struct Perturbations {
     /// Target estimate noise.
     pub target_noise: Option<TargetNoise>,
@@ -121,7 +184,88 @@ pub struct Perturbations {
     /// Wiener-process deflections of the true tip.
     pub deflection: Option<Deflection>,
     /// Twist lag.
+    #[cfg_attr(feature = "serde", serde(rename = "twist_lag_deg_per_r"))]
     pub twist_lag: Option<TwistLag>,
+}
+
+impl Perturbations {
+    /// The same perturbations with their per-`r` quantities, as a file states them,
+    /// expressed for a needle of curvature radius `radius` in its length unit: the
+    /// twist-lag rate `η` is divided by `radius` and the deflections refer to an
+    /// insertion of `radius`. The identity for `radius = 1`.
+    pub fn per_radius(mut self, radius: f64) -> Self {
+        if let Some(lag) = &mut self.twist_lag {
+            lag.eta /= radius;
+        }
+        if let Some(d) = &mut self.deflection {
+            d.unit = radius;
+        }
+        self
+    }
+}
+
+#[cfg(feature = "serde")]
+mod serde_form {
+    //! Field forms of the perturbation models' serde representation.
+
+    use super::{TargetNoise, TwistLag};
+    use needlesteer_math::InvalidValue;
+    use serde::{Deserialize, Deserializer};
+
+    /// A number `≥ 0`, checked as it is read.
+    pub fn non_negative<'de, D: Deserializer<'de>>(d: D) -> Result<f64, D::Error> {
+        let v = f64::deserialize(d)?;
+        needlesteer_math::non_negative("standard deviation", v).map_err(serde::de::Error::custom)
+    }
+
+    /// An angle written in degrees (`≥ 0`), stored in radians.
+    pub mod degrees {
+        use serde::{Deserializer, Serializer};
+
+        pub fn deserialize<'de, D: Deserializer<'de>>(d: D) -> Result<f64, D::Error> {
+            Ok(super::non_negative(d)?.to_radians())
+        }
+
+        pub fn serialize<S: Serializer>(v: &f64, s: S) -> Result<S::Ok, S::Error> {
+            s.serialize_f64(v.to_degrees())
+        }
+    }
+
+    pub fn one() -> f64 {
+        1.0
+    }
+
+    impl TryFrom<f64> for TargetNoise {
+        type Error = InvalidValue;
+        fn try_from(sigma: f64) -> Result<Self, InvalidValue> {
+            Ok(TargetNoise {
+                sigma: needlesteer_math::non_negative("target_noise", sigma)?,
+            })
+        }
+    }
+
+    impl From<TargetNoise> for f64 {
+        fn from(n: TargetNoise) -> f64 {
+            n.sigma
+        }
+    }
+
+    /// From degrees per `r` to radians per `r`.
+    impl TryFrom<f64> for TwistLag {
+        type Error = InvalidValue;
+        fn try_from(deg_per_r: f64) -> Result<Self, InvalidValue> {
+            let v = needlesteer_math::non_negative("twist_lag_deg_per_r", deg_per_r)?;
+            Ok(TwistLag {
+                eta: v.to_radians(),
+            })
+        }
+    }
+
+    impl From<TwistLag> for f64 {
+        fn from(lag: TwistLag) -> f64 {
+            lag.eta.to_degrees()
+        }
+    }
 }
 
 /// An isotropic Gaussian vector, each coordinate `N(0, σ²)`.

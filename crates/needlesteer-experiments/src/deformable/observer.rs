@@ -49,15 +49,16 @@ fn helix_points(pose: &Pose, radius: f64, twist: f64, length: f64) -> Vec<Point3
 
 /// The boundary grid lines of a structured cube mesh in its current configuration.
 pub fn boundary_grid(t: &Tissue) -> Vec<Vec<Point3<f64>>> {
-    let n = t.mesh.cells + 1;
+    let n = t.mesh().cells + 1;
     let id = |i: usize, j: usize, k: usize| (i * n + j) * n + k;
     let mut lines = Vec::new();
     let ends = [0, n - 1];
     for a in 0..n {
         for &e in &ends {
             // Lines along each axis on the two faces normal to each other axis.
-            let mut push =
-                |f: &dyn Fn(usize) -> usize| lines.push((0..n).map(|s| t.x[f(s)]).collect());
+            let mut push = |f: &dyn Fn(usize) -> usize| {
+                lines.push((0..n).map(|s| t.positions()[f(s)]).collect())
+            };
             push(&|s| id(s, a, e));
             push(&|s| id(s, e, a));
             push(&|s| id(a, s, e));
@@ -112,7 +113,7 @@ impl Observer for VtkFrames {
     fn frame(&mut self, f: &Frame<'_>) -> Result<(), ExperimentError> {
         use needlesteer_fem::vtk;
         let files = [
-            ("tissue", vtk::tissue_vtk(&f.insertion.tissue)),
+            ("tissue", vtk::tissue_vtk(f.insertion.tissue())),
             (
                 "needle",
                 vtk::polydata_vtk(&[f.insertion.path_points()], &[f.insertion.tip().position]),

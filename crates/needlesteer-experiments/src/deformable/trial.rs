@@ -90,7 +90,7 @@ pub fn run_trial_fem(
 ) -> Result<TrialOutcome, ExperimentError> {
     let wall = Instant::now();
     let tissue = Tissue::paper_cube(scene.cells, scene.material)?;
-    let (nodes, tets) = (tissue.x.len(), tissue.mesh.tets.len());
+    let (nodes, tets) = (tissue.positions().len(), tissue.mesh().tets.len());
     let target = locate_rest(&tissue, &scene.target).ok_or_else(|| ExperimentError::Scenario {
         origin: scene.name.clone(),
         line: None,
@@ -154,23 +154,23 @@ pub fn run_trial_fem(
         nodes,
         tets,
         steps: plant.steps(),
-        sim_time_s: ins.time,
+        sim_time_s: ins.time(),
         wall_time_s: wall.elapsed().as_secs_f64(),
         inserted_length_mm: r.inserted_length * 1e3,
         termination: r.termination,
         controller_iterations: if plan.is_none() { r.iterations } else { 0 },
         plan_error_mm: plan.as_ref().map(|p| p.error * 1e3),
         target_displacement_mm: (goal - scene.target).norm() * 1e3,
-        min_volume_ratio: ins.min_volume_ratio.min(ins.tissue.min_volume_ratio()),
+        min_volume_ratio: ins.min_volume_ratio().min(ins.tissue().min_volume_ratio()),
         max_tip_force_n: plant.max_tip_force(),
         max_friction_n: plant.max_friction(),
         needle: ins.path_points(),
         target: goal,
         predicted: recorder.initial_predicted,
-        grid: boundary_grid(&ins.tissue),
+        grid: boundary_grid(ins.tissue()),
         trace: recorder.trace,
         step_times_s: plant.step_times_s().to_vec(),
-        timings: ins.tissue.timings,
-        analyses: ins.tissue.symbolic_analyses(),
+        timings: ins.tissue().timings(),
+        analyses: ins.tissue().symbolic_analyses(),
     })
 }

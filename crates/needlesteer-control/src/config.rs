@@ -1,0 +1,246 @@
+//! The controller's parameters (Section VI-A's reference values by default) and how far
+//! it inserts per iteration. Lengths are in the unit of `radius` (default `r = 1`);
+//! twist rates in rad per that unit.
+
+use crate::ControlError;
+use needlesteer_math::{non_negative, positive, InvalidValue};
+
+/// How far to insert each iteration (see the module documentation of
+/// [`crate::controller`]). Serde form: `"clamp"` or `"full"`.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Default)]
+#[cfg_attr(feature = "serde", derive(serde::Serialize, serde::Deserialize))]
+pub enum StepPolicy {
+    /// Insert `min(refresh, d*)`: never past the predicted closest point (default).
+    #[default]
+    #[cfg_attr(feature = "serde", serde(rename = "clamp"))]
+    ClampToClosest,
+    /// Always insert the full refresh distance (one reading of the paper).
+    #[cfg_attr(feature = "serde", serde(rename = "full"))]
+    FullRefresh,
+}
+
+/// Controller parameters. Lengths are in the unit of `radius` (default `r = 1`).
+///
+/// Serde form (a scenario file's `[controller]` table): the field names, with
+/// `step_policy` written `step`. Every key is optional; a missing one takes its value
+/// from [`ControllerConfig::for_radius`] of the given (or default, 1) `radius`, so the
+/// defaults scale with the needle. Each value is range-checked as it is read, so an
+/// error points at the offending key.
+#[derive(Debug, Clone, PartialEq)]
+#[cfg_attr(feature = "serde", derive(serde::Serialize))]
+pub struct ControllerConfig {
+    /// Curvature radius `r` of the needle model (> 0).
+    pub radius: f64,
+    /// Maximum twist rate `φ_max`, rad per unit length (paper: `10π rad / r`).
+    pub max_twist: f64,
+    /// Number of constant-twist helices `n` (paper: 100).
+    pub helices: usize,
+    /// Refresh distance: insertion per iteration (paper: `2 % r`).
+    pub refresh: f64,
+    /// Termination threshold `ε` (paper: `0.2 % r`).
+    pub epsilon: f64,
+    /// Include the alternating-twist maneuver at `φ_max` (Section IV-D).
+    pub maneuver: bool,
+    /// Branch-and-bound tolerance on the closest distance (default `1e-6 r`).
+    pub tolerance: f64,
+    /// How far to insert each iteration.
+    #[cfg_attr(feature = "serde", serde(rename = "step"))]
+    pub step_policy: StepPolicy,
+    /// Longest insertion any proposal may predict, or `None` for unbounded.
+    pub horizon: Option<f64>,
+    /// Refine the selected helix's twist continuously between its neighbours (an
+    /// extension of the paper; `false` gives the paper's discrete selection).
+    pub refine: bool,
+    /// Clearance every admitted proposal keeps from the obstacles (default 0).
+    pub margin: f64,
+}
+
+impl Default for ControllerConfig {
+    fn default() -> Self {
+        Self::for_radius(1.0)
+    }
+}
+
+impl ControllerConfig {
+    /// The paper's reference controller (Section VI-A) for a needle of radius `radius`:
+    /// `φ_max = 10π / r`, 100 helices, refresh `0.02 r`, `ε = 0.002 r`, maneuver on.
+    pub fn for_radius(radius: f64) -> Self {
+        Self {
+            radius,
+            max_twist: 10.0 * std::f64::consts::PI / radius,
+            helices: 100,
+            refresh: 0.02 * radius,
+            epsilon: 0.002 * radius,
+            maneuver: true,
+            tolerance: 1e-6 * radius,
+            step_policy: StepPolicy::ClampToClosest,
+            horizon: None,
+            refine: true,
+            margin: 0.0,
+        }
+    }
+
+    /// Checks every value, naming the first bad one.
+    pub fn validate(&self) -> Result<(), ControlError> {
+        positive("radius", self.radius)?;
+        positive("refresh", self.refresh)?;
+        positive("epsilon", self.epsilon)?;
+        positive("tolerance", self.tolerance)?;
+        non_negative("max_twist", self.max_twist)?;
+        at_least_one("helices", self.helices)?;
+        if let Some(h) = self.horizon {
+            positive("horizon", h)?;
+        }
+        non_negative("margin", self.margin)?;
+        Ok(())
+    }
+}
+
+/// `n` if it is at least 1.
+fn at_least_one(name: &'static str, n: usize) -> Result<usize, InvalidValue> {
+    if n >= 1 {
+        Ok(n)
+    } else {
+        Err(InvalidValue {
+            name,
+            value: n as f64,
+            expected: "at least 1",
+        })
+    }
+}
+
+#[cfg(feature = "serde")]
+mod serde_form {
+    //! `Deserialize` for [`ControllerConfig`], by hand because the defaults of the
+    //! missing keys depend on the `radius` key.
+
+    use super::{at_least_one, ControllerConfig, StepPolicy};
+    use needlesteer_math::{non_negative, positive, InvalidValue};
+    use serde::de::{self, DeserializeSeed, Deserializer, MapAccess, Visitor};
+    use serde::Deserialize;
+
+    const FIELDS: &[&str] = &[
+        "radius",
+        "max_twist",
+        "helices",
+        "refresh",
+        "epsilon",
+        "maneuver",
+        "tolerance",
+        "step",
+        "horizon",
+        "refine",
+        "margin",
+    ];
+
+    /// A number read and range-checked in one go, so the error is the value's.
+    struct Checked<T>(&'static str, fn(&'static str, T) -> Result<T, InvalidValue>);
+
+    impl<'de, T: Deserialize<'de>> DeserializeSeed<'de> for Checked<T> {
+        type Value = T;
+        fn deserialize<D: Deserializer<'de>>(self, d: D) -> Result<T, D::Error> {
+            let v = T::deserialize(d)?;
+            (self.1)(self.0, v).map_err(de::Error::custom)
+        }
+    }
+
+    /// A key, checked against [`FIELDS`] as it is read.
+    struct Key(usize);
+
+    impl<'de> Deserialize<'de> for Key {
+        fn deserialize<D: Deserializer<'de>>(d: D) -> Result<Self, D::Error> {
+            struct KeyVisitor;
+            impl Visitor<'_> for KeyVisitor {
+                type Value = Key;
+                fn expecting(&self, f: &mut std::fmt::Formatter) -> std::fmt::Result {
+                    f.write_str("a controller key")
+                }
+                fn visit_str<E: de::Error>(self, v: &str) -> Result<Key, E> {
+                    FIELDS
+                        .iter()
+                        .position(|f| *f == v)
+                        .map(Key)
+                        .ok_or_else(|| E::unknown_field(v, FIELDS))
+                }
+            }
+            d.deserialize_identifier(KeyVisitor)
+        }
+    }
+
+    /// One key's value, applied once the defaults are known.
+    type Setter = Box<dyn FnOnce(&mut ControllerConfig)>;
+
+    struct ConfigVisitor;
+
+    impl<'de> Visitor<'de> for ConfigVisitor {
+        type Value = ControllerConfig;
+
+        fn expecting(&self, f: &mut std::fmt::Formatter) -> std::fmt::Result {
+            f.write_str("a table of controller parameters")
+        }
+
+        fn visit_map<A: MapAccess<'de>>(self, mut map: A) -> Result<ControllerConfig, A::Error> {
+            // Read everything first: the defaults depend on `radius`, wherever it is.
+            let mut radius = None;
+            let mut set: Vec<Setter> = Vec::new();
+            while let Some(Key(k)) = map.next_key()? {
+                let f64_of =
+                    |map: &mut A, check| map.next_value_seed(Checked::<f64>(FIELDS[k], check));
+                match FIELDS[k] {
+                    "radius" => radius = Some(f64_of(&mut map, positive)?),
+                    "max_twist" => {
+                        let v = f64_of(&mut map, non_negative)?;
+                        set.push(Box::new(move |c| c.max_twist = v));
+                    }
+                    "helices" => {
+                        let v = map.next_value_seed(Checked::<usize>("helices", at_least_one))?;
+                        set.push(Box::new(move |c| c.helices = v));
+                    }
+                    "refresh" => {
+                        let v = f64_of(&mut map, positive)?;
+                        set.push(Box::new(move |c| c.refresh = v));
+                    }
+                    "epsilon" => {
+                        let v = f64_of(&mut map, positive)?;
+                        set.push(Box::new(move |c| c.epsilon = v));
+                    }
+                    "tolerance" => {
+                        let v = f64_of(&mut map, positive)?;
+                        set.push(Box::new(move |c| c.tolerance = v));
+                    }
+                    "horizon" => {
+                        let v = f64_of(&mut map, positive)?;
+                        set.push(Box::new(move |c| c.horizon = Some(v)));
+                    }
+                    "margin" => {
+                        let v = f64_of(&mut map, non_negative)?;
+                        set.push(Box::new(move |c| c.margin = v));
+                    }
+                    "maneuver" => {
+                        let v: bool = map.next_value()?;
+                        set.push(Box::new(move |c| c.maneuver = v));
+                    }
+                    "refine" => {
+                        let v: bool = map.next_value()?;
+                        set.push(Box::new(move |c| c.refine = v));
+                    }
+                    _ => {
+                        let v: StepPolicy = map.next_value()?;
+                        set.push(Box::new(move |c| c.step_policy = v));
+                    }
+                }
+            }
+            let mut config = ControllerConfig::for_radius(radius.unwrap_or(1.0));
+            for f in set {
+                f(&mut config);
+            }
+            Ok(config)
+        }
+    }
+
+    impl<'de> Deserialize<'de> for ControllerConfig {
+        fn deserialize<D: Deserializer<'de>>(d: D) -> Result<Self, D::Error> {
+            d.deserialize_struct("ControllerConfig", FIELDS, ConfigVisitor)
+        }
+    }
+}

@@ -1,0 +1,18 @@
+//! The paper's experiments (Section VI): Tables I and II, Figures 4, 5 and 7.
+//!
+//! The tables and Figure 7 are the scenario files under `scenarios/`, compiled in and
+//! parsed by the same code as `needlesteer run`. Each run produces a [`Partial`] (all
+//! trials, or one shard of them); [`merge`] joins shards and [`finish`] turns a complete
+//! set into rows, CSV files and figures.
+
+mod finish;
+mod merge;
+mod registry;
+mod run;
+mod writers;
+
+pub use finish::{finish, finish_scenario, rows, Finished, Row};
+pub use merge::merge;
+pub use registry::{run_experiment, scenarios, Experiment};
+pub use run::{run, trial_count, Partial, RunHeader};
+pub use writers::{write_json, write_records_csv, write_text};

@@ -1,0 +1,73 @@
+//! Running a set of scenarios (or one shard of them) into a [`Partial`] result.
+
+use crate::sweep::{run_scenario, Shard, TrialRecord};
+use crate::{ExperimentError, Scenario};
+use serde::{Deserialize, Serialize};
+
+/// What a run (or one shard of it) produced: every trial record, per scenario.
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+pub struct Partial {
+    /// The experiment name (`table1`, …) or `scenario` for a user's file.
+    pub experiment: String,
+    /// The grid override, if any.
+    pub grid: Option<usize>,
+    /// The seed override, if any.
+    pub seed: Option<u64>,
+    /// The shard, or `None` for a whole run.
+    pub shard: Option<Shard>,
+    /// The text of each scenario (so a merge can rebuild them exactly).
+    pub scenarios: Vec<String>,
+    /// Where each scenario came from.
+    pub sources: Vec<String>,
+    /// Records per scenario, in index order.
+    pub records: Vec<Vec<TrialRecord>>,
+}
+
+/// What identifies a run: the experiment (or `scenario`), the overrides and the shard.
+#[derive(Debug, Clone, PartialEq)]
+pub struct RunHeader {
+    /// The experiment name (`table1`, …) or `scenario` for a user's file.
+    pub experiment: String,
+    /// The grid override, if any.
+    pub grid: Option<usize>,
+    /// The seed override, if any.
+    pub seed: Option<u64>,
+    /// The shard, or `None` for a whole run.
+    pub shard: Option<Shard>,
+}
+
+/// Runs `scenarios` (parsed from `texts`, which came from `sources`), or one shard of
+/// them, calling `progress` after each trial.
+pub fn run(
+    header: RunHeader,
+    scenarios: &[Scenario],
+    texts: Vec<String>,
+    sources: Vec<String>,
+    progress: &(dyn Fn() + Sync),
+) -> Result<Partial, ExperimentError> {
+    let records = scenarios
+        .iter()
+        .map(|s| run_scenario(s, header.shard, progress))
+        .collect::<Result<Vec<_>, _>>()?;
+    Ok(Partial {
+        experiment: header.experiment,
+        grid: header.grid,
+        seed: header.seed,
+        shard: header.shard,
+        scenarios: texts,
+        sources,
+        records,
+    })
+}
+
+/// Number of trials a run of `scenarios` (or a shard) will execute.
+pub fn trial_count(scenarios: &[Scenario], shard: Option<Shard>) -> usize {
+    scenarios
+        .iter()
+        .map(|s| {
+            (0..s.targets.len())
+                .filter(|i| shard.is_none_or(|sh| sh.contains(*i)))
+                .count()
+        })
+        .sum()
+}

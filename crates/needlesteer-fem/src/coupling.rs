@@ -1,0 +1,182 @@
+//! Coupling terms of what is embedded in the tissue (the needle), SI units.
+//!
+//! Whatever is coupled to the body acts on it through forces `f_e` on its nodes and
+//! their derivatives `K_e = −∂f_e/∂x` (stiffness) and `C_e = −∂f_e/∂v` (damping), the
+//! [`External`] terms of one step. In the tissue's linearized backward-Euler step of
+//! length `h` they add `h² K_e + h C_e` to the system matrix and `h (f_e − h K_e v)` to
+//! the right-hand side (see [`crate::tissue`]).
+//!
+//! Terms given on embedded material points ([`Embedded`], `p = Σ_k w_k x_{n_k}`) act on
+//! the nodes through the barycentric weights: a force `f` on `p` gives `w_k f` to node
+//! `n_k`, and a 3×3 block `B` between points `p` and `q` gives `w_a w_b B` to the node
+//! block `(n_a, n_b)`.
+
+use crate::embedding::Embedded;
+use crate::solver::Solver;
+use crate::FemError;
+use nalgebra::{Matrix3, Vector3};
+use needlesteer_math::finite;
+use std::collections::HashMap;
+
+/// Forces and their derivatives from something coupled to the tissue, for one step.
+///
+/// Blocks are 3×3 and indexed by node pairs `(a, b)`; only pairs with `a ≥ b` are
+/// read (the lower triangle of a symmetric matrix: for `a > b` give the block
+/// `(a, b)` once, for `a = b` the whole diagonal block). Entries on fixed DOFs are
+/// ignored.
+#[derive(Debug, Clone, Default)]
+pub struct External {
+    /// Forces on nodes, N (a node may appear more than once; they add).
+    pub forces: Vec<(usize, Vector3<f64>)>,
+    /// Stiffness blocks `K_e = −∂f_e/∂x`, N/m.
+    pub stiffness: Vec<(usize, usize, Matrix3<f64>)>,
+    /// Damping blocks `C_e = −∂f_e/∂v`, N·s/m.
+    pub damping: Vec<(usize, usize, Matrix3<f64>)>,
+}
+
+impl External {
+    /// Checks that every term names a node below `nodes` and is finite.
+    pub fn validate(&self, nodes: usize) -> Result<(), FemError> {
+        for (n, f) in &self.forces {
+            check_node("external force", *n, nodes)?;
+            for c in f.iter() {
+                finite("external force component", *c)?;
+            }
+        }
+        for (what, blocks) in [
+            ("external stiffness block", &self.stiffness),
+            ("external damping block", &self.damping),
+        ] {
+            for (a, b, m) in blocks {
+                check_node(what, *a, nodes)?;
+                check_node(what, *b, nodes)?;
+                for c in m.iter() {
+                    finite(what, *c)?;
+                }
+            }
+        }
+        Ok(())
+    }
+
+    /// The node pairs `(a, b)`, `a ≥ b`, of the stiffness and damping blocks that are
+    /// read.
+    pub(crate) fn lower_blocks(&self) -> impl Iterator<Item = (usize, usize)> + Clone + '_ {
+        self.stiffness
+            .iter()
+            .chain(&self.damping)
+            .filter(|(a, b, _)| a >= b)
+            .map(|(a, b, _)| (*a, *b))
+    }
+
+    /// Adds the forces to the node forces `f`, N.
+    pub(crate) fn add_forces(&self, f: &mut [Vector3<f64>]) {
+        for (n, fe) in &self.forces {
+            f[*n] += fe;
+        }
+    }
+
+    /// `K_e v` for node velocities `v` (m/s), the symmetric `K_e` given by its lower
+    /// blocks, N/s.
+    pub(crate) fn stiffness_times(&self, v: &[Vector3<f64>]) -> Vec<Vector3<f64>> {
+        let mut ke_v = vec![Vector3::zeros(); v.len()];
+        for &(a, b, ref k) in &self.stiffness {
+            if a < b {
+                continue;
+            }
+            ke_v[a] += k * v[b];
+            if a != b {
+                ke_v[b] += k.transpose() * v[a];
+            }
+        }
+        ke_v
+    }
+
+    /// Adds `h² K_e + h C_e` to the CSC values `vals` through the solver's slots of the
+    /// external blocks (which [`Solver::ensure_blocks`] must have made for them).
+    pub(crate) fn add_matrix_blocks(&self, h: f64, solver: &Solver, vals: &mut [f64]) {
+        for (blocks, scale) in [(&self.stiffness, h * h), (&self.damping, h)] {
+            for &(a, b, ref k) in blocks {
+                if a < b {
+                    continue;
+                }
+                let slots = solver.extra_slots(a, b);
+                for (e, s) in slots.iter().enumerate() {
+                    if *s != usize::MAX {
+                        vals[*s] += scale * k[(e / 3, e % 3)];
+                    }
+                }
+            }
+        }
+    }
+}
+
+/// `index` if it is below the node count `nodes`.
+fn check_node(what: &'static str, index: usize, nodes: usize) -> Result<usize, FemError> {
+    if index < nodes {
+        Ok(index)
+    } else {
+        Err(FemError::NodeOutOfRange { what, index, nodes })
+    }
+}
+
+/// Sums forces on embedded points and blocks between them into [`External`] node terms
+/// (see the module documentation).
+#[derive(Default)]
+pub(crate) struct Accumulator {
+    forces: HashMap<usize, Vector3<f64>>,
+    stiffness: HashMap<(usize, usize), Matrix3<f64>>,
+    damping: HashMap<(usize, usize), Matrix3<f64>>,
+}
+
+impl Accumulator {
+    /// Adds the force `f` (N) on point `e`.
+    pub(crate) fn force(&mut self, e: &Embedded, f: Vector3<f64>) {
+        for (n, w) in e.nodes.iter().zip(&e.weights) {
+            *self.forces.entry(*n).or_insert_with(Vector3::zeros) += f * *w;
+        }
+    }
+
+    /// Adds the block `m` of the point pair `(p, q)` (of a symmetric matrix given in
+    /// full over ordered point pairs) to the lower node blocks.
+    fn add(
+        map: &mut HashMap<(usize, usize), Matrix3<f64>>,
+        p: &Embedded,
+        q: &Embedded,
+        m: Matrix3<f64>,
+    ) {
+        for (a, wa) in p.nodes.iter().zip(&p.weights) {
+            for (b, wb) in q.nodes.iter().zip(&q.weights) {
+                if a >= b {
+                    *map.entry((*a, *b)).or_insert_with(Matrix3::zeros) += m * (wa * wb);
+                }
+            }
+        }
+    }
+
+    /// Adds the stiffness block `m` (N/m) of the point pair `(p, q)`.
+    pub(crate) fn stiffness(&mut self, p: &Embedded, q: &Embedded, m: Matrix3<f64>) {
+        Self::add(&mut self.stiffness, p, q, m);
+    }
+
+    /// Adds a point's own damping block `m` (N·s/m; `p = q`: the full matrix over its
+    /// node pairs).
+    pub(crate) fn damping(&mut self, p: &Embedded, q: &Embedded, m: Matrix3<f64>) {
+        Self::add(&mut self.damping, p, q, m);
+    }
+
+    /// The node terms, sorted by node (forces) and node pair (blocks).
+    pub(crate) fn finish(self) -> External {
+        let blocks = |m: HashMap<(usize, usize), Matrix3<f64>>| {
+            let mut v: Vec<_> = m.into_iter().map(|((a, b), k)| (a, b, k)).collect();
+            v.sort_by_key(|(a, b, _)| (*a, *b));
+            v
+        };
+        let mut forces: Vec<_> = self.forces.into_iter().collect();
+        forces.sort_by_key(|(n, _)| *n);
+        External {
+            forces,
+            stiffness: blocks(self.stiffness),
+            damping: blocks(self.damping),
+        }
+    }
+}
