@@ -18,6 +18,7 @@
 //! true_radius = 1.0     # the simulated tissue's (curvature-error studies)
 //!
 //! [controller]          # every key optional; defaults are the paper's reference
+//!                       # for the needle's radius (radius = needle.radius unless given)
 //! max_twist = 31.4159   # rad per length unit (default 10 pi / r)
 //! helices = 100
 //! refresh = 0.02
@@ -47,16 +48,19 @@
 //! heatmap = true        # a PNG heat map for grid targets
 //! ```
 
+use crate::toml_file::Document;
 use crate::ExperimentError;
 use nalgebra::Point3;
-use needlesteer_control::{ControllerConfig, StepPolicy, Workspace};
-use needlesteer_sim::{
-    Deflection, DeflectionScaling, Perturbations, PoseNoise, TargetNoise, TwistLag,
-};
-use serde::{Deserialize, Serialize};
+use needlesteer_control::{ControllerConfig, Workspace};
+use needlesteer_sim::Perturbations;
+use serde::Deserialize;
+use std::ops::Range;
+use toml::Spanned;
 
-/// The parsed file, exactly as written.
-#[derive(Debug, Clone, PartialEq, Deserialize, Serialize)]
+/// The parsed file, in the library's own types where it has them: the controller's
+/// [`ControllerConfig`] (its `radius` is the needle's) and the [`Perturbations`] (rates
+/// per `r` as written; [`Scenario`] holds them per length unit).
+#[derive(Debug, Clone, Deserialize)]
 #[serde(deny_unknown_fields)]
 pub struct ScenarioFile {
     /// Name of the study (a table row's name).
@@ -78,22 +82,22 @@ pub struct ScenarioFile {
     pub needle: NeedleSection,
     /// The controller.
     #[serde(default)]
-    pub controller: ControllerSection,
+    pub controller: ControllerConfig,
     /// The workspace.
     #[serde(default)]
-    pub workspace: Option<WorkspaceSection>,
+    pub workspace: Option<Spanned<WorkspaceSection>>,
     /// The targets.
-    pub targets: TargetsSection,
-    /// The perturbations.
+    pub targets: Spanned<TargetsSection>,
+    /// The perturbations, rates per `r`.
     #[serde(default)]
-    pub perturbations: PerturbationsSection,
+    pub perturbations: Perturbations,
     /// The outputs.
     #[serde(default)]
     pub output: OutputSection,
 }
 
 /// A paper value: mean and standard deviation of the final error, % r.
-#[derive(Debug, Clone, Copy, PartialEq, Deserialize, Serialize)]
+#[derive(Debug, Clone, Copy, PartialEq, Deserialize)]
 #[serde(deny_unknown_fields)]
 pub struct PaperValue {
     /// Mean, % r.
@@ -103,14 +107,14 @@ pub struct PaperValue {
 }
 
 /// `[needle]`.
-#[derive(Debug, Clone, PartialEq, Deserialize, Serialize)]
+#[derive(Debug, Clone, PartialEq, Deserialize)]
 #[serde(deny_unknown_fields)]
 pub struct NeedleSection {
     /// Model curvature radius `r` (> 0).
-    #[serde(default = "one")]
+    #[serde(default = "one", deserialize_with = "needlesteer_math::de::positive")]
     pub radius: f64,
     /// True curvature radius of the simulated tissue (default: `radius`).
-    #[serde(default)]
+    #[serde(default, deserialize_with = "needlesteer_math::de::positive_option")]
     pub true_radius: Option<f64>,
 }
 
@@ -127,42 +131,20 @@ impl Default for NeedleSection {
     }
 }
 
-/// `[controller]`; every key defaults to the paper's reference controller.
-#[derive(Debug, Clone, PartialEq, Default, Deserialize, Serialize)]
-#[serde(deny_unknown_fields)]
-pub struct ControllerSection {
-    /// `φ_max`, rad per length unit.
-    pub max_twist: Option<f64>,
-    /// Number of helices.
-    pub helices: Option<usize>,
-    /// Refresh distance.
-    pub refresh: Option<f64>,
-    /// Termination threshold ε.
-    pub epsilon: Option<f64>,
-    /// Alternating-twist maneuver on/off.
-    pub maneuver: Option<bool>,
-    /// Continuous twist refinement on/off.
-    pub refine: Option<bool>,
-    /// `"clamp"` (default) or `"full"`.
-    pub step: Option<String>,
-    /// Clearance kept from obstacles.
-    pub margin: Option<f64>,
-}
-
 /// `[workspace]`.
-#[derive(Debug, Clone, PartialEq, Default, Deserialize, Serialize)]
+#[derive(Debug, Clone, PartialEq, Default, Deserialize)]
 #[serde(deny_unknown_fields)]
 pub struct WorkspaceSection {
     /// `[xmin, xmax, ymin, ymax, zmin, zmax]`.
     #[serde(rename = "box")]
-    pub bounds: Option<[f64; 6]>,
+    pub bounds: Option<Spanned<[f64; 6]>>,
     /// Obstacles.
     #[serde(default)]
-    pub obstacles: Vec<ObstacleSpec>,
+    pub obstacles: Vec<Spanned<ObstacleSpec>>,
 }
 
 /// One obstacle.
-#[derive(Debug, Clone, PartialEq, Deserialize, Serialize)]
+#[derive(Debug, Clone, PartialEq, Deserialize)]
 #[serde(deny_unknown_fields, rename_all = "lowercase")]
 pub enum ObstacleSpec {
     /// `[x, y, z, radius]`.
@@ -174,17 +156,17 @@ pub enum ObstacleSpec {
 }
 
 /// `[targets]`: exactly one of `grid` and `points`.
-#[derive(Debug, Clone, PartialEq, Default, Deserialize, Serialize)]
+#[derive(Debug, Clone, PartialEq, Default, Deserialize)]
 #[serde(deny_unknown_fields)]
 pub struct TargetsSection {
     /// A grid of cell centres on an axis-aligned plane.
-    pub grid: Option<GridSpec>,
+    pub grid: Option<Spanned<GridSpec>>,
     /// Explicit targets.
-    pub points: Option<Vec<[f64; 3]>>,
+    pub points: Option<Spanned<Vec<[f64; 3]>>>,
 }
 
 /// One coordinate of a grid: a fixed value (the plane) or a range.
-#[derive(Debug, Clone, Copy, PartialEq, Deserialize, Serialize)]
+#[derive(Debug, Clone, Copy, PartialEq, Deserialize)]
 #[serde(untagged)]
 pub enum Axis {
     /// The plane's coordinate.
@@ -195,7 +177,7 @@ pub enum Axis {
 
 /// A grid of cell centres: one of `x`, `y`, `z` fixed, the other two ranges, with
 /// `n = [cells along the first range, cells along the second]`.
-#[derive(Debug, Clone, Copy, PartialEq, Deserialize, Serialize)]
+#[derive(Debug, Clone, Copy, PartialEq, Deserialize)]
 #[serde(deny_unknown_fields)]
 pub struct GridSpec {
     /// x: fixed or range.
@@ -208,36 +190,8 @@ pub struct GridSpec {
     pub n: [usize; 2],
 }
 
-/// `[perturbations]`.
-#[derive(Debug, Clone, PartialEq, Default, Deserialize, Serialize)]
-#[serde(deny_unknown_fields)]
-pub struct PerturbationsSection {
-    /// Target noise σ, length units.
-    pub target_noise: Option<f64>,
-    /// Needle pose noise.
-    pub pose_noise: Option<NoiseSpec>,
-    /// Wiener-process deflections, per `r` inserted.
-    pub deflection: Option<NoiseSpec>,
-    /// Twist lag η, degrees per `r`.
-    pub twist_lag_deg_per_r: Option<f64>,
-}
-
-/// Position (length units) and orientation (degrees) standard deviations.
-#[derive(Debug, Clone, PartialEq, Deserialize, Serialize)]
-#[serde(deny_unknown_fields)]
-pub struct NoiseSpec {
-    /// σp.
-    pub position: f64,
-    /// σo, degrees.
-    pub orientation_deg: f64,
-    /// Deflections only: `"wiener"` (default, σ·sqrt(ds/r)) or `"linear"` (σ·Δ/r once
-    /// per refresh of length Δ).
-    #[serde(default)]
-    pub scaling: Option<String>,
-}
-
 /// `[output]`.
-#[derive(Debug, Clone, PartialEq, Default, Deserialize, Serialize)]
+#[derive(Debug, Clone, PartialEq, Default, Deserialize)]
 #[serde(deny_unknown_fields)]
 pub struct OutputSection {
     /// Draw a heat map of a grid's final errors.
@@ -254,7 +208,7 @@ pub struct Scenario {
     pub controller: ControllerConfig,
     /// Workspace (shared by controller and simulator).
     pub workspace: Workspace,
-    /// Perturbations.
+    /// Perturbations, rates per length unit.
     pub perturbations: Perturbations,
     /// True curvature radius of the tissue.
     pub true_radius: f64,
@@ -262,56 +216,6 @@ pub struct Scenario {
     pub targets: Vec<Point3<f64>>,
     /// Grid shape `(n_first, n_second)` if the targets are a grid.
     pub grid: Option<(usize, usize)>,
-}
-
-/// One-line error for a TOML problem, with the line number from the span.
-pub(crate) fn toml_error(source: &str, text: &str, e: toml::de::Error) -> ExperimentError {
-    let line = e
-        .span()
-        .map(|s| text[..s.start.min(text.len())].matches('\n').count() + 1);
-    ExperimentError::Scenario {
-        origin: source.to_string(),
-        line,
-        message: e.message().replace('\n', " "),
-    }
-}
-
-/// The line (1-based) where dotted `key` is written in `text`: the line of its first
-/// component under the section header (or at the top level), falling back to the
-/// section header itself. `None` if the key is not written (a default was used).
-pub fn key_line(text: &str, key: &str) -> Option<usize> {
-    let key = key.split('[').next().unwrap_or(key);
-    let parts: Vec<&str> = key.split('.').collect();
-    let mut section = "";
-    let mut header_line = None;
-    for (i, raw) in text.lines().enumerate() {
-        let line = raw.trim();
-        if let Some(h) = line.strip_prefix('[').and_then(|l| l.strip_suffix(']')) {
-            section = h.trim_matches(|c| c == '[' || c == ']').trim();
-            if section == parts[0] && header_line.is_none() {
-                header_line = Some(i + 1);
-            }
-            continue;
-        }
-        let name = line.split('=').next().unwrap_or("").trim();
-        let (want_section, want_key) = if parts.len() == 1 {
-            ("", parts[0])
-        } else {
-            (parts[0], parts[1])
-        };
-        if section == want_section && name == want_key {
-            return Some(i + 1);
-        }
-    }
-    header_line
-}
-
-fn invalid(source: &str, text: &str, key: &str, message: String) -> ExperimentError {
-    ExperimentError::Scenario {
-        origin: source.to_string(),
-        line: key_line(text, key),
-        message: format!("{key}: {message}"),
-    }
 }
 
 impl Scenario {
@@ -322,211 +226,117 @@ impl Scenario {
         source: &str,
         grid_override: Option<usize>,
     ) -> Result<Self, ExperimentError> {
-        let file: ScenarioFile = toml::from_str(text).map_err(|e| toml_error(source, text, e))?;
-        Self::validate(file, source, text, grid_override)
+        let mut doc = Document::parse(text, source)?;
+        doc.inherit(("needle", "radius"), ("controller", "radius"));
+        let file: ScenarioFile = doc.deserialize()?;
+        Self::validate(file, &doc, grid_override)
     }
 
-    /// Validates a parsed file; `text` is its source, for line numbers in errors.
+    /// What the types cannot check alone: the workspace as a whole (and the start in
+    /// it) and the targets.
     fn validate(
         file: ScenarioFile,
-        source: &str,
-        text: &str,
+        doc: &Document<'_>,
         grid_override: Option<usize>,
     ) -> Result<Self, ExperimentError> {
-        let bad = |key: &str, m: String| invalid(source, text, key, m);
         let r = file.needle.radius;
-        if !(r.is_finite() && r > 0.0) {
-            return Err(bad(
-                "needle.radius",
-                format!("expected a number > 0, got {r}"),
-            ));
-        }
-        let true_radius = file.needle.true_radius.unwrap_or(r);
-        if !(true_radius.is_finite() && true_radius > 0.0) {
-            return Err(bad(
-                "needle.true_radius",
-                format!("expected a number > 0, got {true_radius}"),
-            ));
-        }
-        let c = &file.controller;
-        let mut cfg = ControllerConfig::for_radius(r);
-        if let Some(v) = c.max_twist {
-            cfg.max_twist = v;
-        }
-        if let Some(v) = c.helices {
-            cfg.helices = v;
-        }
-        if let Some(v) = c.refresh {
-            cfg.refresh = v;
-        }
-        if let Some(v) = c.epsilon {
-            cfg.epsilon = v;
-        }
-        if let Some(v) = c.maneuver {
-            cfg.maneuver = v;
-        }
-        if let Some(v) = c.refine {
-            cfg.refine = v;
-        }
-        if let Some(v) = c.margin {
-            cfg.margin = v;
-        }
-        cfg.step_policy = match c.step.as_deref() {
-            None | Some("clamp") => StepPolicy::ClampToClosest,
-            Some("full") => StepPolicy::FullRefresh,
-            Some(other) => {
-                return Err(bad(
-                    "controller.step",
-                    format!("expected \"clamp\" or \"full\", got \"{other}\""),
-                ))
-            }
+        let workspace = match &file.workspace {
+            Some(w) => workspace(w, doc)?,
+            None => Workspace::unbounded(),
         };
-        cfg.validate()
-            .map_err(|e| bad("controller", e.to_string()))?;
-
-        let mut ws = Workspace::unbounded();
-        if let Some(w) = &file.workspace {
-            if let Some(b) = w.bounds {
-                ws = Workspace::boxed(Point3::new(b[0], b[2], b[4]), Point3::new(b[1], b[3], b[5]))
-                    .map_err(|e| bad("workspace.box", e.to_string()))?;
-            }
-            for (i, o) in w.obstacles.iter().enumerate() {
-                let key = format!("workspace.obstacles[{i}]");
-                ws = match o {
-                    ObstacleSpec::Sphere(v) => ws.with_sphere(Point3::new(v[0], v[1], v[2]), v[3]),
-                    ObstacleSpec::Box(v) => {
-                        ws.with_box(Point3::new(v[0], v[2], v[4]), Point3::new(v[1], v[3], v[5]))
-                    }
-                    ObstacleSpec::Capsule(v) => ws.with_capsule(
-                        Point3::new(v[0], v[1], v[2]),
-                        Point3::new(v[3], v[4], v[5]),
-                        v[6],
-                    ),
-                }
-                .map_err(|e| bad(&key, e.to_string()))?;
-            }
-            if !ws.admits(&Point3::origin()) {
-                return Err(bad(
-                    "workspace",
-                    "the start pose (the origin) is outside the workspace or inside an obstacle"
-                        .into(),
-                ));
-            }
-        }
-
-        let p = &file.perturbations;
-        let nonneg = |key: &str, v: f64| {
-            if v.is_finite() && v >= 0.0 {
-                Ok(v)
-            } else {
-                Err(bad(key, format!("expected a number >= 0, got {v}")))
-            }
-        };
-        let perturbations = Perturbations {
-            target_noise: p
-                .target_noise
-                .map(|s| nonneg("perturbations.target_noise", s).map(|sigma| TargetNoise { sigma }))
-                .transpose()?,
-            pose_noise: p
-                .pose_noise
-                .as_ref()
-                .map(|n| {
-                    if n.scaling.is_some() {
-                        return Err(bad(
-                            "perturbations.pose_noise.scaling",
-                            "only deflections have a scaling".into(),
-                        ));
-                    }
-                    Ok::<_, ExperimentError>(PoseNoise {
-                        position: nonneg("perturbations.pose_noise.position", n.position)?,
-                        orientation: nonneg(
-                            "perturbations.pose_noise.orientation_deg",
-                            n.orientation_deg,
-                        )?
-                        .to_radians(),
-                    })
-                })
-                .transpose()?,
-            deflection: p
-                .deflection
-                .as_ref()
-                .map(|n| {
-                    let scaling = match n.scaling.as_deref() {
-                        None | Some("wiener") => DeflectionScaling::Wiener,
-                        Some("linear") => DeflectionScaling::PerRefreshLinear,
-                        Some(o) => {
-                            return Err(bad(
-                                "perturbations.deflection.scaling",
-                                format!("expected \"wiener\" or \"linear\", got \"{o}\""),
-                            ))
-                        }
-                    };
-                    Ok::<_, ExperimentError>(Deflection {
-                        scaling,
-                        position: nonneg("perturbations.deflection.position", n.position)?,
-                        orientation: nonneg(
-                            "perturbations.deflection.orientation_deg",
-                            n.orientation_deg,
-                        )?
-                        .to_radians(),
-                        unit: r,
-                    })
-                })
-                .transpose()?,
-            twist_lag: p
-                .twist_lag_deg_per_r
-                .map(|e| {
-                    nonneg("perturbations.twist_lag_deg_per_r", e).map(|e| TwistLag {
-                        eta: e.to_radians() / r,
-                    })
-                })
-                .transpose()?,
-        };
-
-        let t = &file.targets;
-        let (targets, grid) = match (&t.grid, &t.points) {
-            (Some(g), None) => {
-                let (pts, shape) =
-                    grid_targets(g, grid_override).map_err(|m| bad("targets.grid", m))?;
-                (pts, Some(shape))
-            }
-            (None, Some(points)) => {
-                if points.is_empty() {
-                    return Err(bad("targets.points", "expected at least one point".into()));
-                }
-                let pts: Vec<Point3<f64>> = points
-                    .iter()
-                    .map(|p| Point3::new(p[0], p[1], p[2]))
-                    .collect();
-                if let Some(p) = pts.iter().find(|p| p.iter().any(|v| !v.is_finite())) {
-                    return Err(bad("targets.points", format!("non-finite point {p}")));
-                }
-                (pts, None)
-            }
-            _ => {
-                return Err(bad(
-                    "targets",
-                    "expected exactly one of `grid` and `points`".into(),
-                ))
-            }
-        };
+        let (targets, grid) = targets(&file.targets, grid_override, doc)?;
         Ok(Self {
-            file,
-            controller: cfg,
-            workspace: ws,
-            perturbations,
-            true_radius,
+            controller: file.controller.clone(),
+            workspace,
+            perturbations: file.perturbations.per_radius(r),
+            true_radius: file.needle.true_radius.unwrap_or(r),
             targets,
             grid,
+            file,
         })
     }
 }
 
+fn corners(b: &[f64; 6]) -> (Point3<f64>, Point3<f64>) {
+    (Point3::new(b[0], b[2], b[4]), Point3::new(b[1], b[3], b[5]))
+}
+
+/// The workspace of a `[workspace]` table; the start (the origin) must be admissible.
+fn workspace(
+    w: &Spanned<WorkspaceSection>,
+    doc: &Document<'_>,
+) -> Result<Workspace, ExperimentError> {
+    let bad = |span: Range<usize>, e: &dyn std::fmt::Display| doc.invalid(span, e.to_string());
+    let mut ws = Workspace::unbounded();
+    if let Some(b) = &w.get_ref().bounds {
+        let (lo, hi) = corners(b.get_ref());
+        ws = Workspace::boxed(lo, hi).map_err(|e| bad(b.span(), &e))?;
+    }
+    for o in &w.get_ref().obstacles {
+        ws = match *o.get_ref() {
+            ObstacleSpec::Sphere(v) => ws.with_sphere(Point3::new(v[0], v[1], v[2]), v[3]),
+            ObstacleSpec::Box(v) => {
+                let (lo, hi) = corners(&v);
+                ws.with_box(lo, hi)
+            }
+            ObstacleSpec::Capsule(v) => ws.with_capsule(
+                Point3::new(v[0], v[1], v[2]),
+                Point3::new(v[3], v[4], v[5]),
+                v[6],
+            ),
+        }
+        .map_err(|e| bad(o.span(), &e))?;
+    }
+    if !ws.admits(&Point3::origin()) {
+        return Err(bad(
+            w.span(),
+            &"the start pose (the origin) is outside the workspace or inside an obstacle",
+        ));
+    }
+    Ok(ws)
+}
+
+/// Targets and, for a grid, its shape.
+type GridTargets = (Vec<Point3<f64>>, Option<(usize, usize)>);
+
+/// The targets of a `[targets]` table and, for a grid, its shape.
+fn targets(
+    t: &Spanned<TargetsSection>,
+    grid_override: Option<usize>,
+    doc: &Document<'_>,
+) -> Result<GridTargets, ExperimentError> {
+    match (&t.get_ref().grid, &t.get_ref().points) {
+        (Some(g), None) => {
+            let (pts, shape) =
+                grid_targets(g.get_ref(), grid_override).map_err(|m| doc.invalid(g.span(), m))?;
+            Ok((pts, Some(shape)))
+        }
+        (None, Some(points)) => {
+            let pts: Vec<Point3<f64>> = points
+                .get_ref()
+                .iter()
+                .map(|p| Point3::new(p[0], p[1], p[2]))
+                .collect();
+            if pts.is_empty() {
+                return Err(doc.invalid(points.span(), "expected at least one point".into()));
+            }
+            if let Some(p) = pts.iter().find(|p| p.iter().any(|v| !v.is_finite())) {
+                return Err(doc.invalid(points.span(), format!("non-finite point {p}")));
+            }
+            Ok((pts, None))
+        }
+        _ => Err(doc.invalid(
+            t.span(),
+            "targets: expected exactly one of `grid` and `points`".into(),
+        )),
+    }
+}
+
 /// Grid targets and their shape.
-type GridTargets = (Vec<Point3<f64>>, (usize, usize));
+type GridCells = (Vec<Point3<f64>>, (usize, usize));
 
 /// Cell centres of a grid, ordered by the first ranged axis, then the second.
-fn grid_targets(g: &GridSpec, grid_override: Option<usize>) -> Result<GridTargets, String> {
+fn grid_targets(g: &GridSpec, grid_override: Option<usize>) -> Result<GridCells, String> {
     let axes = [g.x, g.y, g.z];
     let ranged: Vec<(usize, [f64; 2])> = axes
         .iter()
@@ -619,6 +429,66 @@ mod tests {
             assert!(e.contains(needle), "{needle}: {e}");
             assert!(e.contains(" line "), "no line number: {e}");
             assert_eq!(e.lines().count(), 1, "{e}");
+        }
+    }
+
+    /// The controller's defaults scale with the needle's radius (the radius is the
+    /// needle's, read into the controller's own type), while explicit values are kept as
+    /// written, in the file's length unit.
+    #[test]
+    fn controller_defaults_follow_the_needle_radius() {
+        let text = "name=\"t\"\n[needle]\nradius = 5.0\n[targets]\npoints=[[0.0,0.0,1.0]]\n";
+        let s = Scenario::parse(text, "s", None).unwrap();
+        assert_eq!(s.controller, ControllerConfig::for_radius(5.0));
+        let text = "name=\"t\"\n[needle]\nradius = 5.0\n[controller]\nrefresh = 0.02\nstep = \"full\"\n[perturbations]\ntwist_lag_deg_per_r = 6.0\ndeflection = { position = 0.4, orientation_deg = 25.0, scaling = \"linear\" }\n[targets]\npoints=[[0.0,0.0,1.0]]\n";
+        let s = Scenario::parse(text, "s", None).unwrap();
+        let want = ControllerConfig {
+            refresh: 0.02,
+            step_policy: needlesteer_control::StepPolicy::FullRefresh,
+            ..ControllerConfig::for_radius(5.0)
+        };
+        assert_eq!(s.controller, want);
+        // Rates per r as written, per length unit once validated.
+        let lag = s.perturbations.twist_lag.unwrap();
+        assert!((lag.eta - 6f64.to_radians() / 5.0).abs() < 1e-15);
+        let d = s.perturbations.deflection.unwrap();
+        assert_eq!(d.unit, 5.0);
+        assert_eq!(
+            d.scaling,
+            needlesteer_sim::DeflectionScaling::PerRefreshLinear
+        );
+        assert!((d.orientation - 25f64.to_radians()).abs() < 1e-15);
+    }
+
+    /// Every shipped scenario parses, with the perturbation each one's name promises.
+    #[test]
+    fn shipped_scenarios_parse() {
+        for exp in [
+            crate::paper::Experiment::Table1,
+            crate::paper::Experiment::Table2,
+            crate::paper::Experiment::Fig7,
+        ] {
+            for (file, text) in exp.files() {
+                let s = Scenario::parse(text, file, Some(2)).unwrap();
+                let p = &s.perturbations;
+                assert_eq!(file.contains("twist-lag"), p.twist_lag.is_some(), "{file}");
+                assert_eq!(
+                    file.contains("deflections"),
+                    p.deflection.is_some(),
+                    "{file}"
+                );
+                assert_eq!(
+                    file.contains("pose-noise"),
+                    p.pose_noise.is_some(),
+                    "{file}"
+                );
+                assert_eq!(
+                    file.contains("target-noise"),
+                    p.target_noise.is_some(),
+                    "{file}"
+                );
+                assert_eq!(s.targets.len(), 4, "{file}");
+            }
         }
     }
 

@@ -47,25 +47,55 @@ use nalgebra::{Matrix3, Point3, Rotation3, Unit, UnitQuaternion, Vector3};
 use needlesteer_math::{non_negative, positive, Pose};
 
 /// Needle and needle–tissue interaction parameters (SI units).
+///
+/// Serde form (a scene file's `[needle]` table): `cutting_force_n`,
+/// `friction_coefficient` and `viscous_friction` (N·s/m²), each optional and `≥ 0`; the
+/// other parameters keep their defaults and are not written.
 #[derive(Debug, Clone, Copy, PartialEq)]
+#[cfg_attr(
+    feature = "serde",
+    derive(serde::Serialize, serde::Deserialize),
+    serde(default, deny_unknown_fields)
+)]
 pub struct NeedleParams {
     /// Bending stiffness `EI`, N m².
+    #[cfg_attr(feature = "serde", serde(skip))]
     pub bending_stiffness: f64,
     /// Needle segment length `l`, m: the spacing of the embedded path points.
+    #[cfg_attr(feature = "serde", serde(skip))]
     pub segment: f64,
     /// Bevel cutting radius `r_b`, m: the radius the bevel would cut in a rigid medium.
+    #[cfg_attr(feature = "serde", serde(skip))]
     pub bevel_radius: f64,
     /// Minimum cutting force `F_c`, N.
+    #[cfg_attr(
+        feature = "serde",
+        serde(
+            rename = "cutting_force_n",
+            deserialize_with = "needlesteer_math::de::non_negative"
+        )
+    )]
     pub cutting_force: f64,
     /// Stick/slip (Coulomb) friction coefficient `μ`.
+    #[cfg_attr(
+        feature = "serde",
+        serde(deserialize_with = "needlesteer_math::de::non_negative")
+    )]
     pub friction_coefficient: f64,
     /// Clamping normal load of the tissue on the shaft `q₀`, N/m.
+    #[cfg_attr(feature = "serde", serde(skip))]
     pub clamping_load: f64,
     /// Viscous friction `c_v`, N·s/m² (force per unit length per unit slip speed).
+    #[cfg_attr(
+        feature = "serde",
+        serde(deserialize_with = "needlesteer_math::de::non_negative")
+    )]
     pub viscous_friction: f64,
     /// Slip speed `u₀` below which the shaft sticks, m/s.
+    #[cfg_attr(feature = "serde", serde(skip))]
     pub stick_speed: f64,
     /// Tip contact stiffness `k_c`, N/m.
+    #[cfg_attr(feature = "serde", serde(skip))]
     pub contact_stiffness: f64,
 }
 

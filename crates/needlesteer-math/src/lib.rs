@@ -34,6 +34,8 @@ pub use error::MathError;
 pub use helix::Helix;
 pub use interval::Aabb;
 pub use kinematics::{screw_exp, Pose};
+#[cfg(feature = "serde")]
+pub use validate::de;
 pub use validate::{finite, non_negative, positive, InvalidValue};
 
 /// Returns `Ok(value)` if `value` is finite, else a [`MathError::NonFiniteInput`] naming it.

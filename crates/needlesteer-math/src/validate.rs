@@ -56,6 +56,43 @@ pub fn finite(name: &'static str, value: f64) -> Result<f64, InvalidValue> {
     check(name, value, value.is_finite(), "a finite number")
 }
 
+/// The range checks as serde field deserializers (`#[serde(deserialize_with = ...)]`):
+/// the number is checked as it is read, so a file format that knows where the value is
+/// (TOML) reports the error at its line. The error names no key; the caller's format
+/// adds it.
+#[cfg(feature = "serde")]
+pub mod de {
+    use serde::{de::Error, Deserialize, Deserializer};
+
+    fn read<'de, D: Deserializer<'de>>(
+        d: D,
+        check: fn(&'static str, f64) -> Result<f64, super::InvalidValue>,
+    ) -> Result<f64, D::Error> {
+        let v = f64::deserialize(d)?;
+        check("value", v).map_err(D::Error::custom)
+    }
+
+    /// A finite number `> 0`.
+    pub fn positive<'de, D: Deserializer<'de>>(d: D) -> Result<f64, D::Error> {
+        read(d, super::positive)
+    }
+
+    /// A finite number `≥ 0`.
+    pub fn non_negative<'de, D: Deserializer<'de>>(d: D) -> Result<f64, D::Error> {
+        read(d, super::non_negative)
+    }
+
+    /// A finite number.
+    pub fn finite<'de, D: Deserializer<'de>>(d: D) -> Result<f64, D::Error> {
+        read(d, super::finite)
+    }
+
+    /// An optional finite number `> 0`.
+    pub fn positive_option<'de, D: Deserializer<'de>>(d: D) -> Result<Option<f64>, D::Error> {
+        Ok(Some(positive(d)?))
+    }
+}
+
 #[cfg(test)]
 mod tests {
     use super::*;

@@ -42,7 +42,7 @@ pub struct PoseNoise {
     /// σp, length units.
     #[cfg_attr(
         feature = "serde",
-        serde(deserialize_with = "serde_form::non_negative")
+        serde(deserialize_with = "needlesteer_math::de::non_negative")
     )]
     pub position: f64,
     /// σo, radians.
@@ -109,7 +109,7 @@ pub struct Deflection {
     /// σp: position standard deviation per `unit` inserted, length units.
     #[cfg_attr(
         feature = "serde",
-        serde(deserialize_with = "serde_form::non_negative")
+        serde(deserialize_with = "needlesteer_math::de::non_negative")
     )]
     pub position: f64,
     /// σo: orientation standard deviation per `unit` inserted, radians.
@@ -210,20 +210,13 @@ mod serde_form {
 
     use super::{TargetNoise, TwistLag};
     use needlesteer_math::InvalidValue;
-    use serde::{Deserialize, Deserializer};
-
-    /// A number `≥ 0`, checked as it is read.
-    pub fn non_negative<'de, D: Deserializer<'de>>(d: D) -> Result<f64, D::Error> {
-        let v = f64::deserialize(d)?;
-        needlesteer_math::non_negative("standard deviation", v).map_err(serde::de::Error::custom)
-    }
 
     /// An angle written in degrees (`≥ 0`), stored in radians.
     pub mod degrees {
         use serde::{Deserializer, Serializer};
 
         pub fn deserialize<'de, D: Deserializer<'de>>(d: D) -> Result<f64, D::Error> {
-            Ok(super::non_negative(d)?.to_radians())
+            Ok(needlesteer_math::de::non_negative(d)?.to_radians())
         }
 
         pub fn serialize<S: Serializer>(v: &f64, s: S) -> Result<S::Ok, S::Error> {

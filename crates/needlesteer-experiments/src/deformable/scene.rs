@@ -1,13 +1,14 @@
 //! Deformable scene files (TOML): the tissue, the needle and the insertion of one
 //! trial. Files give lengths in cm, forces in N and times in s; a [`Scene`] is in SI.
 
-use crate::scenario::{key_line, toml_error};
+use crate::toml_file::Document;
 use crate::ExperimentError;
 use nalgebra::{Point3, Vector3};
 use needlesteer_control::Workspace;
-use needlesteer_fem::{FemError, Material, NeedleParams, TipPose};
+use needlesteer_fem::{Material, NeedleParams, TipPose};
 use needlesteer_math::Pose;
-use serde::{Deserialize, Serialize};
+use serde::de::Error as _;
+use serde::{Deserialize, Deserializer, Serialize};
 
 /// Closed-loop control or open-loop execution.
 #[derive(Debug, Clone, Copy, PartialEq, Eq, Serialize, Deserialize)]
@@ -29,7 +30,10 @@ impl Mode {
     }
 }
 
-/// A deformable scene file (TOML), as written. Lengths in cm.
+/// A deformable scene file (TOML), as written: lengths in cm, the material and the
+/// needle in the library's own types (SI, as their keys say). `[tissue] cells` and
+/// `[needle] radius_cm` are hoisted out of those tables before the rest is read as a
+/// [`Material`] and [`NeedleParams`].
 #[derive(Debug, Clone, Deserialize)]
 #[serde(deny_unknown_fields)]
 struct SceneFile {
@@ -38,10 +42,22 @@ struct SceneFile {
     description: String,
     #[serde(default)]
     paper: Option<PaperFile>,
+    #[serde(
+        rename = "tissue.cells",
+        default = "default_cells",
+        deserialize_with = "cells"
+    )]
+    cells: usize,
     #[serde(default)]
-    tissue: TissueFile,
+    tissue: Material,
+    #[serde(
+        rename = "needle.radius_cm",
+        default = "default_radius_cm",
+        deserialize_with = "needlesteer_math::de::positive"
+    )]
+    radius_cm: f64,
     #[serde(default)]
-    needle: NeedleFile,
+    needle: NeedleParams,
     insertion: InsertionFile,
 }
 
@@ -52,66 +68,90 @@ struct PaperFile {
     open_mm: f64,
 }
 
-#[derive(Debug, Clone, Deserialize)]
-#[serde(deny_unknown_fields, default)]
-struct TissueFile {
-    cells: usize,
-    youngs_modulus_pa: f64,
-    poisson_ratio: f64,
-    density_kg_m3: f64,
-    rayleigh_alpha: f64,
-    rayleigh_beta: f64,
+/// Most hexes per side of a scene's cube (memory and time grow with its cube).
+pub const MAX_CELLS: usize = 32;
+
+fn default_cells() -> usize {
+    8
 }
 
-impl Default for TissueFile {
-    fn default() -> Self {
-        let m = Material::default();
-        Self {
-            cells: 8,
-            youngs_modulus_pa: m.youngs_modulus,
-            poisson_ratio: m.poisson_ratio,
-            density_kg_m3: m.density,
-            rayleigh_alpha: m.mass_damping,
-            rayleigh_beta: m.stiffness_damping,
-        }
+fn default_radius_cm() -> f64 {
+    5.0
+}
+
+fn cells<'de, D: Deserializer<'de>>(d: D) -> Result<usize, D::Error> {
+    let n = usize::deserialize(d)?;
+    if (1..=MAX_CELLS).contains(&n) {
+        Ok(n)
+    } else {
+        Err(D::Error::custom(format!(
+            "{n}: expected 1 to {MAX_CELLS} hexes per side"
+        )))
     }
 }
 
-#[derive(Debug, Clone, Deserialize)]
-#[serde(deny_unknown_fields, default)]
-struct NeedleFile {
-    cutting_force_n: f64,
-    friction_coefficient: f64,
-    viscous_friction: f64,
-    radius_cm: f64,
+/// A point of the cube `[0, 10]³` cm.
+fn cube_point<'de, D: Deserializer<'de>>(d: D) -> Result<[f64; 3], D::Error> {
+    let p = <[f64; 3]>::deserialize(d)?;
+    match p
+        .iter()
+        .find(|v| !(v.is_finite() && (0.0..=10.0).contains(*v)))
+    {
+        Some(v) => Err(D::Error::custom(format!(
+            "coordinate {v}: expected coordinates in [0, 10] cm (inside the cube)"
+        ))),
+        None => Ok(p),
+    }
 }
 
-impl Default for NeedleFile {
-    fn default() -> Self {
-        let n = NeedleParams::default();
-        Self {
-            cutting_force_n: n.cutting_force,
-            friction_coefficient: n.friction_coefficient,
-            viscous_friction: n.viscous_friction,
-            radius_cm: 5.0,
-        }
+/// A point of the entry face `x = 0` of the cube, cm.
+fn entry_point<'de, D: Deserializer<'de>>(d: D) -> Result<[f64; 3], D::Error> {
+    let p = cube_point(d)?;
+    if p[0] != 0.0 {
+        return Err(D::Error::custom(format!(
+            "x = {}: expected x = 0 (the entry face)",
+            p[0]
+        )));
+    }
+    Ok(p)
+}
+
+fn pitch<'de, D: Deserializer<'de>>(d: D) -> Result<f64, D::Error> {
+    let v = f64::deserialize(d)?;
+    if v.is_finite() && v.abs() < 80.0 {
+        Ok(v)
+    } else {
+        Err(D::Error::custom(format!(
+            "{v}: expected an angle in (-80, 80) degrees"
+        )))
     }
 }
 
 #[derive(Debug, Clone, Deserialize)]
 #[serde(deny_unknown_fields)]
 struct InsertionFile {
+    #[serde(deserialize_with = "entry_point")]
     entry_cm: [f64; 3],
-    #[serde(default)]
+    #[serde(default, deserialize_with = "pitch")]
     pitch_down_deg: f64,
-    #[serde(default)]
+    #[serde(default, deserialize_with = "needlesteer_math::de::finite")]
     bevel_roll_deg: f64,
+    #[serde(deserialize_with = "cube_point")]
     target_cm: [f64; 3],
-    #[serde(default = "default_speed")]
+    #[serde(
+        default = "default_speed",
+        deserialize_with = "needlesteer_math::de::positive"
+    )]
     speed_cm_s: f64,
-    #[serde(default = "default_step")]
+    #[serde(
+        default = "default_step",
+        deserialize_with = "needlesteer_math::de::positive"
+    )]
     time_step_s: f64,
-    #[serde(default = "default_max_insertion")]
+    #[serde(
+        default = "default_max_insertion",
+        deserialize_with = "needlesteer_math::de::positive"
+    )]
     max_insertion_cm: f64,
 }
 
@@ -181,126 +221,33 @@ impl Scene {
 
     /// Parses and validates scene `text`; `source` names it in errors.
     pub fn parse(text: &str, source: &str) -> Result<Self, ExperimentError> {
-        let file: SceneFile = toml::from_str(text).map_err(|e| toml_error(source, text, e))?;
-        let bad = |key: &str, value: f64, expected: &str| ExperimentError::Scenario {
-            origin: source.to_string(),
-            line: key_line(text, key),
-            message: format!("{key} = {value}: expected {expected}"),
-        };
-        let t = &file.tissue;
-        if !(1..=32).contains(&t.cells) {
-            return Err(bad(
-                "tissue.cells",
-                t.cells as f64,
-                "1 to 32 hexes per side",
-            ));
-        }
-        let material = Material {
-            youngs_modulus: t.youngs_modulus_pa,
-            poisson_ratio: t.poisson_ratio,
-            density: t.density_kg_m3,
-            mass_damping: t.rayleigh_alpha,
-            stiffness_damping: t.rayleigh_beta,
-        };
-        if let Err(FemError::InvalidParameter {
-            name,
-            value,
-            expected,
-        }) = material.validate()
-        {
-            let key = match name {
-                "youngs_modulus" => "tissue.youngs_modulus_pa",
-                "poisson_ratio" => "tissue.poisson_ratio",
-                "density" => "tissue.density_kg_m3",
-                "mass_damping" => "tissue.rayleigh_alpha",
-                _ => "tissue.rayleigh_beta",
-            };
-            return Err(bad(key, value, expected));
-        }
-        let n = &file.needle;
-        let needle = NeedleParams {
-            cutting_force: n.cutting_force_n,
-            friction_coefficient: n.friction_coefficient,
-            viscous_friction: n.viscous_friction,
-            ..NeedleParams::default()
-        };
-        if let Err(FemError::InvalidParameter {
-            name,
-            value,
-            expected,
-        }) = needle.validate()
-        {
-            let key = match name {
-                "cutting force" => "needle.cutting_force_n",
-                "friction coefficient" => "needle.friction_coefficient",
-                _ => "needle.viscous_friction",
-            };
-            return Err(bad(key, value, expected));
-        }
-        let positive = |key: &str, v: f64| {
-            if v.is_finite() && v > 0.0 {
-                Ok(v)
-            } else {
-                Err(bad(key, v, "a finite value > 0"))
-            }
-        };
-        let radius = positive("needle.radius_cm", n.radius_cm)? / 100.0;
+        let mut doc = Document::parse(text, source)?;
+        doc.hoist("tissue", "cells", "tissue.cells");
+        doc.hoist("needle", "radius_cm", "needle.radius_cm");
+        let file: SceneFile = doc.deserialize()?;
         let i = &file.insertion;
-        let inside = |key: &str, p: [f64; 3]| -> Result<Point3<f64>, ExperimentError> {
-            for v in p {
-                if !(v.is_finite() && (0.0..=10.0).contains(&v)) {
-                    return Err(bad(key, v, "coordinates in [0, 10] cm (inside the cube)"));
-                }
-            }
-            Ok(Point3::new(p[0], p[1], p[2]) / 100.0)
-        };
-        let entry = inside("insertion.entry_cm", i.entry_cm)?;
-        if entry.x != 0.0 {
-            return Err(bad(
-                "insertion.entry_cm",
-                entry.x * 100.0,
-                "x = 0 (the entry face)",
-            ));
-        }
-        let target = inside("insertion.target_cm", i.target_cm)?;
-        if !(i.pitch_down_deg.is_finite() && i.pitch_down_deg.abs() < 80.0) {
-            return Err(bad(
-                "insertion.pitch_down_deg",
-                i.pitch_down_deg,
-                "an angle in (-80, 80) degrees",
-            ));
-        }
+        let cm = |p: [f64; 3]| Point3::new(p[0], p[1], p[2]) / 100.0;
         let pitch = i.pitch_down_deg.to_radians();
         let heading = Vector3::new(pitch.cos(), -pitch.sin(), 0.0);
-        if !i.bevel_roll_deg.is_finite() {
-            return Err(bad(
-                "insertion.bevel_roll_deg",
-                i.bevel_roll_deg,
-                "a finite angle in degrees",
-            ));
-        }
         // "Up" tilted with the heading, then rolled about the heading.
         let up = Vector3::new(pitch.sin(), pitch.cos(), 0.0);
         let roll = i.bevel_roll_deg.to_radians();
         let bevel = up * roll.cos() + heading.cross(&up) * roll.sin();
-        let speed = positive("insertion.speed_cm_s", i.speed_cm_s)? / 100.0;
-        let time_step = positive("insertion.time_step_s", i.time_step_s)?;
-        let max_insertion = positive("insertion.max_insertion_cm", i.max_insertion_cm)? / 100.0;
         Ok(Self {
             name: file.name,
             description: file.description,
             paper_mm: file.paper.map(|p| (p.closed_mm, p.open_mm)),
-            cells: t.cells,
-            material,
-            needle,
-            radius,
-            entry,
+            cells: file.cells,
+            material: file.tissue,
+            needle: file.needle,
+            radius: file.radius_cm / 100.0,
+            entry: cm(i.entry_cm),
             heading,
             bevel,
-            target,
-            speed,
-            time_step,
-            max_insertion,
+            target: cm(i.target_cm),
+            speed: i.speed_cm_s / 100.0,
+            time_step: i.time_step_s,
+            max_insertion: i.max_insertion_cm / 100.0,
         })
     }
 
