@@ -4,9 +4,11 @@ use crate::args::{BenchArgs, Suite};
 use crate::outln;
 use anyhow::Result;
 use nalgebra::Point3;
-use needlesteer_control::{workspace, Controller, ControllerConfig, Step, Workspace};
+use needlesteer_control::{
+    workspace, ControlError, Controller, ControllerConfig, Estimate, Step, Workspace,
+};
 use needlesteer_math::Pose;
-use needlesteer_sim::{region_r_grid, trial_rng, RigidTissue};
+use needlesteer_sim::{region_r_grid, run_trial, trial_rng, Policy, RigidTissue, TrialConfig};
 use serde::Serialize;
 use std::time::Instant;
 
@@ -44,10 +46,38 @@ pub fn latency(times: &mut [f64]) -> Latency {
     }
 }
 
+/// The controller, each iteration timed `samples` times from the same state (clones
+/// for all but the last) and the fastest kept in `times`, s.
+struct Fastest {
+    controller: Controller,
+    samples: usize,
+    times: Vec<f64>,
+}
+
+impl Policy for Fastest {
+    fn reset(&mut self) {
+        self.controller.reset();
+    }
+
+    fn step(&mut self, estimate: &Estimate) -> Result<Step, ControlError> {
+        let mut best = f64::INFINITY;
+        for _ in 1..self.samples {
+            let mut probe = self.controller.clone();
+            let t0 = Instant::now();
+            let _ = std::hint::black_box(probe.step(estimate)?);
+            best = best.min(t0.elapsed().as_secs_f64());
+        }
+        let t0 = Instant::now();
+        let step = self.controller.step(estimate)?;
+        self.times.push(best.min(t0.elapsed().as_secs_f64()));
+        Ok(step)
+    }
+}
+
 /// `needlesteer bench`.
 ///
-/// Every iteration of every trial is timed `--samples` times from the same controller
-/// state (a clone) and the fastest is kept: this measures the controller's own cost
+/// Every trial runs through the trial runner, as any other; every iteration is timed
+/// `--samples` times from the same controller state (a clone) and the fastest is kept: this measures the controller's own cost
 /// and filters out preemption by the OS, which on a shared VM can stall any thread for
 /// tens of milliseconds. `--samples 1` gives single-shot timings.
 pub fn bench(a: &BenchArgs) -> Result<()> {
@@ -74,44 +104,38 @@ pub fn bench(a: &BenchArgs) -> Result<()> {
         .into_iter()
         .filter(|t| ws.admits(t))
         .collect();
-    let mut controller = Controller::new(cfg)?.with_workspace(ws.clone());
-    let mut times = Vec::new();
+    let mut policy = Fastest {
+        controller: Controller::new(cfg)?.with_workspace(ws.clone()),
+        samples: a.samples.max(1) as usize,
+        times: Vec::new(),
+    };
+    let limits = TrialConfig {
+        max_iterations: 100_000,
+        max_insertion: f64::INFINITY,
+        trace_spacing: 1.0,
+        record_trace: false,
+    };
     // One untimed warm-up trial (page faults, caches), then the timed suite.
     for pass in 0..=a.repeat {
         for (i, t) in targets.iter().enumerate() {
             if pass == 0 && i > 0 {
                 break;
             }
-            {
-                let mut tissue =
-                    RigidTissue::new(Pose::identity(), *t, 1.0)?.with_workspace(ws.clone());
-                controller.reset();
-                let mut rng = trial_rng(0, i as u64);
-                for _ in 0..100_000 {
-                    let estimate = tissue.image(&mut rng);
-                    let mut best = f64::INFINITY;
-                    for _ in 1..a.samples {
-                        let mut probe = controller.clone();
-                        let t0 = Instant::now();
-                        let _ = std::hint::black_box(probe.step(&estimate)?);
-                        best = best.min(t0.elapsed().as_secs_f64());
-                    }
-                    let t0 = Instant::now();
-                    let step = controller.step(&estimate)?;
-                    best = best.min(t0.elapsed().as_secs_f64());
-                    if pass > 0 {
-                        times.push(best);
-                    }
-                    match step {
-                        Step::Insert { command, .. } => {
-                            tissue.execute(&command, 1.0, &mut rng, |_| {});
-                        }
-                        Step::Done { .. } => break,
-                    }
-                }
+            let mut tissue =
+                RigidTissue::new(Pose::identity(), *t, 1.0)?.with_workspace(ws.clone());
+            let before = policy.times.len();
+            run_trial(
+                &mut policy,
+                &mut tissue,
+                &limits,
+                &mut trial_rng(0, i as u64),
+            )?;
+            if pass == 0 {
+                policy.times.truncate(before);
             }
         }
     }
+    let mut times = policy.times;
     let l = latency(&mut times);
     if a.json {
         outln!("{}", serde_json::to_string(&l)?);

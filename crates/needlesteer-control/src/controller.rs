@@ -104,65 +104,17 @@ impl Controller {
         stats: &mut SearchStats,
     ) -> (Selected, ClosestPoint) {
         let cfg = &self.config;
-        let horizon = cfg.horizon.unwrap_or(f64::INFINITY);
-        let tol = cfg.tolerance;
-        let ws = &self.workspace;
-        let bounded = !ws.is_unbounded();
-        let how = self.truncation();
         let mut best = ClosestPoint {
             distance: p.coords.norm(),
             insertion: 0.0,
         };
         let mut selected = Selected::None;
         let phase = self.phase.unwrap_or(0.0);
-        let search_helix = |h: &Helix, best: &mut ClosestPoint, st: &mut SearchStats| -> bool {
-            let Some(q) = HelixQuery::within(h, p, best.distance - tol) else {
-                st.pruned += 1;
-                return false;
-            };
-            let hi = if bounded {
-                // Truncate only helices that could still win, over [0, d̄].
-                let Some((_, d_bar)) = q.candidate_interval(0.0, horizon, best.distance, tol)
-                else {
-                    st.pruned += 1;
-                    return false;
-                };
-                ws.truncate(tip, h, 0.0..d_bar, &how, &mut st.boxes)
-            } else {
-                horizon
-            };
-            match q.closest(0.0, hi, best.distance, tol, st) {
-                Some(c) => {
-                    *best = c;
-                    true
-                }
-                None => false,
-            }
+        let search_helix = |h: &Helix, best: &mut ClosestPoint, st: &mut SearchStats| {
+            self.search_helix(tip, p, h, best, st)
         };
-        let search_maneuver = |best: &mut ClosestPoint, st: &mut SearchStats| -> bool {
-            let Some(m) = &self.maneuver else {
-                return false;
-            };
-            let mut boxes = 0;
-            let mut limit = |start: &Pose, h: &Helix, len: f64| {
-                ws.truncate(&(tip * start), h, 0.0..len, &how, &mut boxes)
-            };
-            let search = ManeuverSearch {
-                phase,
-                horizon,
-                upper: best.distance,
-                tolerance: tol,
-            };
-            let found = m.closest(p, &search, st, &mut limit);
-            st.boxes += boxes;
-            match found {
-                Some(c) => {
-                    *best = c;
-                    true
-                }
-                None => false,
-            }
-        };
+        let search_maneuver =
+            |best: &mut ClosestPoint, st: &mut SearchStats| self.search_maneuver(tip, p, best, st);
         // Temporal coherence: the previous selection first, as the initial upper bound.
         match self.previous {
             Selected::Maneuver { .. } => {
@@ -218,6 +170,81 @@ impl Controller {
             }
         }
         (selected, best)
+    }
+
+    /// The closest point of helix `h` (from the tip at `tip`, target `p` in the tip
+    /// frame), truncated to the workspace if it could still win; replaces `best` and
+    /// returns `true` only if it beats `best` by more than the tolerance.
+    fn search_helix(
+        &self,
+        tip: &Pose,
+        p: &Point3<f64>,
+        h: &Helix,
+        best: &mut ClosestPoint,
+        st: &mut SearchStats,
+    ) -> bool {
+        let (tol, horizon) = (self.config.tolerance, self.horizon());
+        let Some(q) = HelixQuery::within(h, p, best.distance - tol) else {
+            st.pruned += 1;
+            return false;
+        };
+        let hi = if self.workspace.is_unbounded() {
+            horizon
+        } else {
+            // Truncate only helices that could still win, over [0, d̄].
+            let Some((_, d_bar)) = q.candidate_interval(0.0, horizon, best.distance, tol) else {
+                st.pruned += 1;
+                return false;
+            };
+            self.workspace
+                .truncate(tip, h, 0.0..d_bar, &self.truncation(), &mut st.boxes)
+        };
+        match q.closest(0.0, hi, best.distance, tol, st) {
+            Some(c) => {
+                *best = c;
+                true
+            }
+            None => false,
+        }
+    }
+
+    /// The same for the alternating-twist maneuver from its current phase, each
+    /// segment truncated to the workspace.
+    fn search_maneuver(
+        &self,
+        tip: &Pose,
+        p: &Point3<f64>,
+        best: &mut ClosestPoint,
+        st: &mut SearchStats,
+    ) -> bool {
+        let Some(m) = &self.maneuver else {
+            return false;
+        };
+        let (ws, how) = (&self.workspace, self.truncation());
+        let mut boxes = 0;
+        let mut limit = |start: &Pose, h: &Helix, len: f64| {
+            ws.truncate(&(tip * start), h, 0.0..len, &how, &mut boxes)
+        };
+        let search = ManeuverSearch {
+            phase: self.phase.unwrap_or(0.0),
+            horizon: self.horizon(),
+            upper: best.distance,
+            tolerance: self.config.tolerance,
+        };
+        let found = m.closest(p, &search, st, &mut limit);
+        st.boxes += boxes;
+        match found {
+            Some(c) => {
+                *best = c;
+                true
+            }
+            None => false,
+        }
+    }
+
+    /// The longest insertion a proposal may predict.
+    fn horizon(&self) -> f64 {
+        self.config.horizon.unwrap_or(f64::INFINITY)
     }
 
     /// Continuous refinement of the twist rate between the neighbours of helix `index`

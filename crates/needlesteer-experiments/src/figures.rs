@@ -329,6 +329,84 @@ pub fn maneuvers(path: &Path, twists: &[f64]) -> Result<(), ExperimentError> {
     Ok(())
 }
 
+/// One projection of a deformable trial: the boundary grid, the predicted path, the
+/// needle and the target, in cm.
+fn trial_view(
+    panel: &DrawingArea<BitMapBackend<'_>, plotters::coord::Shift>,
+    (name, xl, yl, f): &View,
+    r: &crate::deformable::TrialOutcome,
+    path: &Path,
+) -> Result<(), ExperimentError> {
+    let cm = |p: &nalgebra::Point3<f64>| p.coords * 100.0;
+    let all: Vec<(f64, f64)> = r
+        .grid
+        .iter()
+        .flatten()
+        .chain(&r.needle)
+        .map(|p| f(&cm(p)))
+        .collect();
+    let (xr, yr) = padded_ranges(&all, 0.0);
+    let mut chart = ChartBuilder::on(panel)
+        .caption(*name, ("sans-serif", 18))
+        .margin(10)
+        .x_label_area_size(36)
+        .y_label_area_size(44)
+        .build_cartesian_2d(xr, yr)
+        .map_err(|e| fig_err(path, e))?;
+    let mut mesh = chart.configure_mesh();
+    mesh.x_desc(*xl)
+        .y_desc(*yl)
+        .label_style(("sans-serif", 13))
+        .disable_mesh();
+    if xl.is_empty() {
+        mesh.disable_axes();
+    }
+    mesh.draw().map_err(|e| fig_err(path, e))?;
+    for line in &r.grid {
+        let bottom = line.iter().all(|p| p.y.abs() < 1e-9);
+        let color = if bottom {
+            RGBColor(90, 90, 90)
+        } else {
+            RGBColor(190, 190, 190)
+        };
+        chart
+            .draw_series(LineSeries::new(
+                line.iter().map(|p| f(&cm(p))),
+                color.stroke_width(1),
+            ))
+            .map_err(|e| fig_err(path, e))?;
+    }
+    chart
+        .draw_series(LineSeries::new(
+            r.predicted.iter().map(|p| f(&cm(p))),
+            BLUE.stroke_width(2),
+        ))
+        .map_err(|e| fig_err(path, e))?
+        .label("predicted path")
+        .legend(|(x, y)| PathElement::new(vec![(x, y), (x + 20, y)], BLUE.stroke_width(2)));
+    chart
+        .draw_series(LineSeries::new(
+            r.needle.iter().map(|p| f(&cm(p))),
+            BLACK.stroke_width(3),
+        ))
+        .map_err(|e| fig_err(path, e))?
+        .label("needle")
+        .legend(|(x, y)| PathElement::new(vec![(x, y), (x + 20, y)], BLACK.stroke_width(3)));
+    chart
+        .draw_series(std::iter::once(Circle::new(
+            f(&cm(&r.target)),
+            6,
+            RED.filled(),
+        )))
+        .map_err(|e| fig_err(path, e))?
+        .label("target")
+        .legend(|(x, y)| Circle::new((x + 10, y), 5, RED.filled()));
+    if xl.is_empty() {
+        draw_legend(&mut chart, path, 14)?;
+    }
+    Ok(())
+}
+
 /// A deformable-tissue trial in the style of Figure 8, in cm: an oblique view of the
 /// cube (its deformed boundary grid, the fixed bottom face darker), the needle (black),
 /// the target (red) and the last predicted path (blue), beside side (`x, y`) and top
@@ -345,7 +423,6 @@ pub fn deformable_trial(
         .titled(title, ("sans-serif", 22))
         .map_err(|e| fig_err(path, e))?;
     let panels = root.split_evenly((1, 3));
-    let cm = |p: &nalgebra::Point3<f64>| p.coords * 100.0;
     let (ca, sa) = (0.6f64.cos() * 0.55, 0.6f64.sin() * 0.55);
     let views: [View; 3] = [
         (
@@ -357,73 +434,8 @@ pub fn deformable_trial(
         ("side view", "x (cm)", "y (cm)", Box::new(|p| (p.x, p.y))),
         ("top view", "x (cm)", "z (cm)", Box::new(|p| (p.x, p.z))),
     ];
-    for (panel, (name, xl, yl, f)) in panels.iter().zip(views.iter()) {
-        let all: Vec<(f64, f64)> = r
-            .grid
-            .iter()
-            .flatten()
-            .chain(&r.needle)
-            .map(|p| f(&cm(p)))
-            .collect();
-        let (xr, yr) = padded_ranges(&all, 0.0);
-        let mut chart = ChartBuilder::on(panel)
-            .caption(*name, ("sans-serif", 18))
-            .margin(10)
-            .x_label_area_size(36)
-            .y_label_area_size(44)
-            .build_cartesian_2d(xr, yr)
-            .map_err(|e| fig_err(path, e))?;
-        let mut mesh = chart.configure_mesh();
-        mesh.x_desc(*xl)
-            .y_desc(*yl)
-            .label_style(("sans-serif", 13))
-            .disable_mesh();
-        if xl.is_empty() {
-            mesh.disable_axes();
-        }
-        mesh.draw().map_err(|e| fig_err(path, e))?;
-        for line in &r.grid {
-            let bottom = line.iter().all(|p| p.y.abs() < 1e-9);
-            let color = if bottom {
-                RGBColor(90, 90, 90)
-            } else {
-                RGBColor(190, 190, 190)
-            };
-            chart
-                .draw_series(LineSeries::new(
-                    line.iter().map(|p| f(&cm(p))),
-                    color.stroke_width(1),
-                ))
-                .map_err(|e| fig_err(path, e))?;
-        }
-        chart
-            .draw_series(LineSeries::new(
-                r.predicted.iter().map(|p| f(&cm(p))),
-                BLUE.stroke_width(2),
-            ))
-            .map_err(|e| fig_err(path, e))?
-            .label("predicted path")
-            .legend(|(x, y)| PathElement::new(vec![(x, y), (x + 20, y)], BLUE.stroke_width(2)));
-        chart
-            .draw_series(LineSeries::new(
-                r.needle.iter().map(|p| f(&cm(p))),
-                BLACK.stroke_width(3),
-            ))
-            .map_err(|e| fig_err(path, e))?
-            .label("needle")
-            .legend(|(x, y)| PathElement::new(vec![(x, y), (x + 20, y)], BLACK.stroke_width(3)));
-        chart
-            .draw_series(std::iter::once(Circle::new(
-                f(&cm(&r.target)),
-                6,
-                RED.filled(),
-            )))
-            .map_err(|e| fig_err(path, e))?
-            .label("target")
-            .legend(|(x, y)| Circle::new((x + 10, y), 5, RED.filled()));
-        if xl.is_empty() {
-            draw_legend(&mut chart, path, 14)?;
-        }
+    for (panel, view) in panels.iter().zip(views.iter()) {
+        trial_view(panel, view, r, path)?;
     }
     root.present().map_err(|e| fig_err(path, e))?;
     Ok(())

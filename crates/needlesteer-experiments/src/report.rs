@@ -116,6 +116,29 @@ fn improvement(closed: &TrialOutcome, open: &TrialOutcome) -> f64 {
     100.0 * (1.0 - closed.final_error_mm / open.final_error_mm)
 }
 
+/// One row of the deformable-tissue table: a scene's closed- and open-loop trials and
+/// the paper's (closed, open) errors, mm.
+fn trial_row(c: &TrialOutcome, o: &TrialOutcome, paper: Option<(f64, f64)>) -> String {
+    let rate = (c.steps + o.steps) as f64 / (c.wall_time_s + o.wall_time_s).max(1e-9);
+    format!(
+        "| {} | {} nodes | {:.2} | {:.2} | {:.1} % | {} | {} | {:.2} | {:.3} | {:.0} | {:.1} / {:.1}, {:.1} / {:.1} |\n",
+        c.scenario,
+        c.nodes,
+        c.final_error_mm,
+        o.final_error_mm,
+        improvement(c, o),
+        paper.map_or("-".into(), |(a, b)| format!("{a} / {b}")),
+        paper.map_or("-".into(), |(a, b)| format!("{:.0} %", 100.0 * (1.0 - a / b))),
+        c.target_displacement_mm,
+        c.min_volume_ratio.min(o.min_volume_ratio),
+        rate,
+        c.wall_time_s,
+        c.sim_time_s,
+        o.wall_time_s,
+        o.sim_time_s,
+    )
+}
+
 /// The deformable-tissue section of `REPORT.md` (Section VII of the paper).
 pub fn deformable_markdown(d: &DeformableReport) -> String {
     let mut s = String::from(
@@ -133,31 +156,11 @@ pub fn deformable_markdown(d: &DeformableReport) -> String {
         d.material.poisson_ratio
     ));
     s.push_str(&format!("| scene | mesh | closed (mm) | open (mm) | improvement | paper closed / open (mm) | paper improvement | target moved (mm) | min volume ratio | steps/s (trials run {} at a time) | wall / simulated (s), closed, open |\n|---|---|---|---|---|---|---|---|---|---|---|\n", d.threads));
-    let row = |s: &mut String, c: &TrialOutcome, o: &TrialOutcome, paper: Option<(f64, f64)>| {
-        let rate = (c.steps + o.steps) as f64 / (c.wall_time_s + o.wall_time_s).max(1e-9);
-        s.push_str(&format!(
-            "| {} | {} nodes | {:.2} | {:.2} | {:.1} % | {} | {} | {:.2} | {:.3} | {:.0} | {:.1} / {:.1}, {:.1} / {:.1} |\n",
-            c.scenario,
-            c.nodes,
-            c.final_error_mm,
-            o.final_error_mm,
-            improvement(c, o),
-            paper.map_or("-".into(), |(a, b)| format!("{a} / {b}")),
-            paper.map_or("-".into(), |(a, b)| format!("{:.0} %", 100.0 * (1.0 - a / b))),
-            c.target_displacement_mm,
-            c.min_volume_ratio.min(o.min_volume_ratio),
-            rate,
-            c.wall_time_s,
-            c.sim_time_s,
-            o.wall_time_s,
-            o.sim_time_s,
-        ));
-    };
     for (c, o, p) in &d.trials {
-        row(&mut s, c, o, *p);
+        s.push_str(&trial_row(c, o, *p));
     }
     for (c, o) in &d.refined {
-        row(&mut s, c, o, None);
+        s.push_str(&trial_row(c, o, None));
     }
     s.push('\n');
     if d.refined.is_empty() {

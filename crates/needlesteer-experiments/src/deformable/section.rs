@@ -47,50 +47,19 @@ pub fn reproduce_section(
     quick: bool,
     progress: &dyn Progress,
 ) -> Result<String, ExperimentError> {
-    use rayon::prelude::*;
     let dir = out.join("tissue");
     let scenes = [Scene::builtin("fig8")?, Scene::builtin("fig1")?];
-    let jobs: Vec<(usize, Mode, usize)> = [8usize]
-        .into_iter()
-        .chain((!quick).then_some(16))
-        .flat_map(|cells| {
-            (0..scenes.len()).flat_map(move |k| [(k, Mode::Closed, cells), (k, Mode::Open, cells)])
-        })
-        .collect();
-    let results: Vec<TrialOutcome> = jobs
-        .par_iter()
-        .map(|(k, mode, cells)| {
-            let scene = Scene {
-                cells: *cells,
-                ..scenes[*k].clone()
-            };
-            let sub = dir.join(format!("{}-{}-{}cells", scene.name, mode.as_str(), cells));
-            write_trial(&scene, *mode, &sub, &mut Quiet)
-        })
-        .collect::<Result<_, ExperimentError>>()?;
-    let pick = |cells: usize| -> Vec<(TrialOutcome, TrialOutcome)> {
-        jobs.iter()
-            .zip(&results)
-            .filter(|((_, m, c), _)| *c == cells && *m == Mode::Closed)
-            .map(|((k, _, _), closed)| {
-                let open = jobs
-                    .iter()
-                    .zip(&results)
-                    .find(|((k2, m2, c2), _)| k2 == k && *m2 == Mode::Open && *c2 == cells)
-                    .map(|(_, r)| r.clone())
-                    .expect("both modes run");
-                (closed.clone(), open)
-            })
-            .collect()
-    };
-    let trials = pick(8)
-        .into_iter()
+    let meshes: Vec<usize> = [8usize].into_iter().chain((!quick).then_some(16)).collect();
+    let mut pairs = trial_pairs(&scenes, &meshes, &dir)?.into_iter();
+    let trials = pairs
+        .by_ref()
+        .take(scenes.len())
         .zip(&scenes)
         .map(|((c, o), sc)| (c, o, sc.paper_mm))
         .collect();
-    let refined = if quick { Vec::new() } else { pick(16) };
+    let refined = pairs.collect();
     let mut calibration = Vec::new();
-    for cells in [8usize].into_iter().chain((!quick).then_some(16)) {
+    for &cells in &meshes {
         let setup = CalibrationSetup {
             cells,
             ..CalibrationSetup::default()
@@ -98,24 +67,7 @@ pub fn reproduce_section(
         let c = calibration::free_insertion(&setup)?;
         calibration.push((cells, c.fit.radius * 100.0, c.bevel_radius * 100.0));
     }
-    let mut figures = Vec::new();
-    for sc in &scenes {
-        for mode in [Mode::Closed, Mode::Open] {
-            figures.push((
-                format!(
-                    "{} ({}), {} loop, 729 nodes",
-                    match sc.name.as_str() {
-                        "fig8" => "Figure 8",
-                        "fig1" => "Figure 1",
-                        other => other,
-                    },
-                    sc.description,
-                    mode.as_str()
-                ),
-                format!("tissue/{}-{}-8cells/trial.png", sc.name, mode.as_str()),
-            ));
-        }
-    }
+    let mut figures = trial_figures(&scenes);
     let fig9 = if quick {
         None
     } else {
@@ -135,6 +87,64 @@ pub fn reproduce_section(
         fig9,
         figures,
     }))
+}
+
+/// Closed- and open-loop trials of every scene on every mesh (hexes per side), run in
+/// parallel and written under `dir`: the (closed, open) pairs, mesh-major.
+fn trial_pairs(
+    scenes: &[Scene],
+    meshes: &[usize],
+    dir: &Path,
+) -> Result<Vec<(TrialOutcome, TrialOutcome)>, ExperimentError> {
+    use rayon::prelude::*;
+    let jobs: Vec<(&Scene, Mode, usize)> = meshes
+        .iter()
+        .flat_map(|&cells| {
+            scenes
+                .iter()
+                .flat_map(move |sc| [(sc, Mode::Closed, cells), (sc, Mode::Open, cells)])
+        })
+        .collect();
+    let results: Vec<TrialOutcome> = jobs
+        .par_iter()
+        .map(|&(sc, mode, cells)| {
+            let scene = Scene {
+                cells,
+                ..sc.clone()
+            };
+            let sub = dir.join(format!("{}-{}-{}cells", scene.name, mode.as_str(), cells));
+            write_trial(&scene, mode, &sub, &mut Quiet)
+        })
+        .collect::<Result<_, ExperimentError>>()?;
+    let mut it = results.into_iter();
+    let mut pairs = Vec::new();
+    while let (Some(closed), Some(open)) = (it.next(), it.next()) {
+        pairs.push((closed, open));
+    }
+    Ok(pairs)
+}
+
+/// The report's figures of the trials on the default mesh: caption, file.
+fn trial_figures(scenes: &[Scene]) -> Vec<(String, String)> {
+    let mut figures = Vec::new();
+    for sc in scenes {
+        let title = match sc.name.as_str() {
+            "fig8" => "Figure 8",
+            "fig1" => "Figure 1",
+            other => other,
+        };
+        for mode in [Mode::Closed, Mode::Open] {
+            figures.push((
+                format!(
+                    "{title} ({}), {} loop, 729 nodes",
+                    sc.description,
+                    mode.as_str()
+                ),
+                format!("tissue/{}-{}-8cells/trial.png", sc.name, mode.as_str()),
+            ));
+        }
+    }
+    figures
 }
 
 /// Summary of a Figure 9 run (errors in mm).

@@ -2,7 +2,7 @@
 //! plan, through the same runner as every rigid trial.
 
 use super::observer::{boundary_grid, Observer, Recorder, TissueTraceRow};
-use super::plan::plan_rigid;
+use super::plan::{plan_rigid, Plan};
 use super::scene::{cube_workspace, Mode, Scene};
 use crate::ExperimentError;
 use nalgebra::Point3;
@@ -75,22 +75,9 @@ pub struct TrialOutcome {
     pub analyses: usize,
 }
 
-/// Runs one trial of `scene` in `mode`; `frame_spacing` (m) spaces the snapshots handed
-/// to `observer`.
-///
-/// Closed loop: the controller (Section IV, `r` = the scene's radius, workspace = the
-/// tissue cube) is imaged at every refresh. Open loop: the rigid plan's commands are
-/// replayed with no feedback. Either way the trial is [`needlesteer_sim::run_trial`]
-/// on a [`FemPlant`], with the scene's insertion limit.
-pub fn run_trial_fem(
-    scene: &Scene,
-    mode: Mode,
-    frame_spacing: f64,
-    observer: &mut dyn Observer,
-) -> Result<TrialOutcome, ExperimentError> {
-    let wall = Instant::now();
+/// The needle at the scene's entry, in its tissue, toward its embedded target.
+fn fem_plant(scene: &Scene) -> Result<FemPlant, ExperimentError> {
     let tissue = Tissue::paper_cube(scene.cells, scene.material)?;
-    let (nodes, tets) = (tissue.positions().len(), tissue.mesh().tets.len());
     let target = locate_rest(&tissue, &scene.target).ok_or_else(|| ExperimentError::Scenario {
         origin: scene.name.clone(),
         line: None,
@@ -107,8 +94,16 @@ pub fn run_trial_fem(
         speed: scene.speed,
         time_step: scene.time_step,
     };
-    let mut plant = FemPlant::new(insertion, target, drive)?;
-    let (mut policy, plan, expected): (Box<dyn Policy>, _, _) = match mode {
+    Ok(FemPlant::new(insertion, target, drive)?)
+}
+
+/// A trial's policy, its open-loop plan if any, and the insertion it is expected to
+/// take (m, for progress).
+type PolicyOf = (Box<dyn Policy>, Option<Plan>, f64);
+
+/// The controller (closed loop) or the replay of the rigid plan (open loop).
+fn policy(scene: &Scene, mode: Mode) -> Result<PolicyOf, ExperimentError> {
+    Ok(match mode {
         Mode::Closed => {
             let controller = Controller::new(ControllerConfig::for_radius(scene.radius))?
                 .with_workspace(cube_workspace());
@@ -120,7 +115,29 @@ pub fn run_trial_fem(
             let expected = plan.replay.length();
             (Box::new(plan.replay.clone()), Some(plan), expected)
         }
+    })
+}
+
+/// Runs one trial of `scene` in `mode`; `frame_spacing` (m) spaces the snapshots handed
+/// to `observer`.
+///
+/// Closed loop: the controller (Section IV, `r` = the scene's radius, workspace = the
+/// tissue cube) is imaged at every refresh. Open loop: the rigid plan's commands are
+/// replayed with no feedback. Either way the trial is [`needlesteer_sim::run_trial`]
+/// on a [`FemPlant`], with the scene's insertion limit.
+pub fn run_trial_fem(
+    scene: &Scene,
+    mode: Mode,
+    frame_spacing: f64,
+    observer: &mut dyn Observer,
+) -> Result<TrialOutcome, ExperimentError> {
+    let wall = Instant::now();
+    let mut plant = fem_plant(scene)?;
+    let (nodes, tets) = {
+        let t = plant.insertion().tissue();
+        (t.positions().len(), t.mesh().tets.len())
     };
+    let (mut policy, plan, expected) = policy(scene, mode)?;
     let predicted = plan.as_ref().map(|p| p.path.clone()).unwrap_or_default();
     let mut recorder = Recorder::new(
         observer,
