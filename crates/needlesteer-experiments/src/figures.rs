@@ -188,6 +188,28 @@ fn padded_ranges(all: &[(f64, f64)], min_extent: f64) -> (Range<f64>, Range<f64>
 }
 
 /// Draws the series legend (white box, black border) of `chart`.
+/// The 2D chart of one panel: caption `(text, size)`, `(y label width, margin)` in
+/// pixels (the x label area is 36 px, 42 with a 12 px margin), data ranges `(x, y)`.
+fn panel_chart<'a, 'b>(
+    panel: &'a DrawingArea<BitMapBackend<'b>, plotters::coord::Shift>,
+    (caption, size): (&str, u32),
+    (y_label, margin): (u32, u32),
+    (xr, yr): (Range<f64>, Range<f64>),
+    path: &Path,
+) -> Result<Chart<'a, 'b>, ExperimentError> {
+    ChartBuilder::on(panel)
+        .caption(caption, ("sans-serif", size))
+        .margin(margin)
+        .x_label_area_size(if margin > 10 { 42 } else { 36 })
+        .y_label_area_size(y_label)
+        .build_cartesian_2d(xr, yr)
+        .map_err(|e| fig_err(path, e))
+}
+
+/// A chart with `f64` axes on a bitmap.
+type Chart<'a, 'b> =
+    ChartContext<'a, BitMapBackend<'b>, Cartesian2d<RangedCoordf64, RangedCoordf64>>;
+
 fn draw_legend<'a, 'b: 'a>(
     chart: &mut ChartContext<'a, BitMapBackend<'b>, Cartesian2d<RangedCoordf64, RangedCoordf64>>,
     path: &Path,
@@ -251,13 +273,7 @@ pub fn reachable_set(path: &Path) -> Result<(), ExperimentError> {
     for (panel, (title, xl, yl, f)) in panels.iter().zip(views.iter()) {
         let all: Vec<(f64, f64)> = curves.iter().flat_map(|(_, c)| c.iter().map(f)).collect();
         let (xr, yr) = padded_ranges(&all, 0.0);
-        let mut chart = ChartBuilder::on(panel)
-            .caption(*title, ("sans-serif", 20))
-            .margin(10)
-            .x_label_area_size(36)
-            .y_label_area_size(44)
-            .build_cartesian_2d(xr, yr)
-            .map_err(|e| fig_err(path, e))?;
+        let mut chart = panel_chart(panel, (title, 20), (44, 10), (xr, yr), path)?;
         let mut mesh = chart.configure_mesh();
         mesh.x_desc(*xl).y_desc(*yl).label_style(("sans-serif", 13));
         if xl.is_empty() {
@@ -301,13 +317,7 @@ pub fn maneuvers(path: &Path, twists: &[f64]) -> Result<(), ExperimentError> {
         let get = |p: &Vector3<f64>| (p.z, if sel == 0 { p.x } else { -p.y });
         let all: Vec<(f64, f64)> = paths.iter().flat_map(|(_, c)| c.iter().map(get)).collect();
         let (xr, yr) = padded_ranges(&all, 1e-3);
-        let mut chart = ChartBuilder::on(panel)
-            .caption(title, ("sans-serif", 20))
-            .margin(10)
-            .x_label_area_size(36)
-            .y_label_area_size(50)
-            .build_cartesian_2d(xr, yr)
-            .map_err(|e| fig_err(path, e))?;
+        let mut chart = panel_chart(panel, (title, 20), (50, 10), (xr, yr), path)?;
         chart
             .configure_mesh()
             .x_desc("z (r)")
@@ -346,13 +356,7 @@ fn trial_view(
         .map(|p| f(&cm(p)))
         .collect();
     let (xr, yr) = padded_ranges(&all, 0.0);
-    let mut chart = ChartBuilder::on(panel)
-        .caption(*name, ("sans-serif", 18))
-        .margin(10)
-        .x_label_area_size(36)
-        .y_label_area_size(44)
-        .build_cartesian_2d(xr, yr)
-        .map_err(|e| fig_err(path, e))?;
+    let mut chart = panel_chart(panel, (name, 18), (44, 10), (xr, yr), path)?;
     let mut mesh = chart.configure_mesh();
     mesh.x_desc(*xl)
         .y_desc(*yl)
@@ -463,13 +467,7 @@ pub fn accuracy_images(
         if errors.len() != x_cm.len() || x_cm.len() != z_cm.len() {
             return Err(fig_err(path, "errors do not fill the grid"));
         }
-        let mut chart = ChartBuilder::on(area)
-            .caption(*title, ("sans-serif", 20))
-            .margin(12)
-            .x_label_area_size(42)
-            .y_label_area_size(52)
-            .build_cartesian_2d(0.0..10.0, 0.0..10.0)
-            .map_err(|e| fig_err(path, e))?;
+        let mut chart = panel_chart(area, (title, 20), (52, 12), (0.0..10.0, 0.0..10.0), path)?;
         chart
             .configure_mesh()
             .disable_mesh()
