@@ -186,7 +186,8 @@ mod tests {
         #[test]
         fn closed_form_matches_screw_exponential(phi in -60.0f64..60.0, d in 0.0f64..12.0) {
             let h = Helix::new(1.0, phi).unwrap();
-            // Independent truth: the 4x4 matrix exponential of d·V̂ as printed.
+            // Independent truth: the 4x4 matrix exponential of d·V̂ (as printed, with the
+            // corner misprint corrected).
             let truth = (screw_matrix(1.0, phi) * d).exp();
             prop_assert!(max_pose_diff(&h.frame(d), &truth) < 1e-9);
             // And the SE(3) closed-form exponential used by the simulator.

@@ -20,9 +20,10 @@ pub fn angular_velocity(radius: f64, twist: f64) -> Vector3<f64> {
     Vector3::new(1.0 / radius, 0.0, twist)
 }
 
-/// The 4×4 screw matrix `V̂` of Section III-B at unit insertion speed (`v = 1`), exactly
-/// as printed in the paper. Used by tests as independent truth through the matrix
-/// exponential.
+/// The 4×4 screw matrix `V̂` of Section III-B at unit insertion speed (`v = 1`), as
+/// printed in the paper but for its bottom-right corner, which is 0 here (a twist has a
+/// zero bottom row; see `docs/paper-errata.md`). Used by tests as independent truth
+/// through the matrix exponential.
 pub fn screw_matrix(radius: f64, twist: f64) -> Matrix4<f64> {
     let k = 1.0 / radius;
     Matrix4::new(

@@ -26,7 +26,7 @@ fn mean(v: &[(f64, Termination)]) -> f64 {
 
 /// Mean final error over region R with default parameters ≤ 0.3 % r.
 #[test]
-fn issue_2_default_controller_is_accurate_over_region_r() {
+fn default_controller_is_accurate_over_region_r() {
     let grid = region_r_grid(8, 1.0);
     let res = sweep(ControllerConfig::default(), &grid);
     assert!(res.iter().all(|r| r.1 == Termination::Converged));
@@ -37,7 +37,7 @@ fn issue_2_default_controller_is_accurate_over_region_r() {
 /// Stepping exactly to d* (the default) beats overshooting with full
 /// refreshes, the failure mode of a plain implementation.
 #[test]
-fn issue_2_clamped_steps_beat_full_refreshes() {
+fn clamped_steps_beat_full_refreshes() {
     let grid = region_r_grid(6, 1.0);
     let discrete = ControllerConfig {
         refine: false,

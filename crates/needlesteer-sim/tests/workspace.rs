@@ -26,7 +26,7 @@ fn trial(
 /// With the exact model, the executed tip path never leaves the box or enters an
 /// obstacle, over many random scenes of boxes, spheres, box obstacles and capsules.
 #[test]
-fn issue_3_executed_paths_never_collide() {
+fn executed_paths_never_collide() {
     let mut rng = trial_rng(2026, 0);
     let mut trials = 0;
     for scene in 0..24u64 {
@@ -83,7 +83,7 @@ fn issue_3_executed_paths_never_collide() {
 
 /// Mean ≤ 1.0 % r over region R in the Table I box (paper: 1.0).
 #[test]
-fn issue_3_accuracy_in_the_paper_box() {
+fn accuracy_in_the_paper_box() {
     let ws = workspace::paper_box(1.0);
     let grid = region_r_grid(7, 1.0);
     let errors: Vec<f64> = grid
@@ -102,7 +102,7 @@ fn issue_3_accuracy_in_the_paper_box() {
 /// When every proposal is blocked the controller stops with `blocked` instead
 /// of colliding. Here the workspace is a slab 0.001 r thick around the insertion point.
 #[test]
-fn issue_3_blocked_when_every_proposal_is_cut() {
+fn blocked_when_every_proposal_is_cut() {
     let ws = Workspace::boxed(Point3::new(-1.0, -1.0, 0.0), Point3::new(1.0, 1.0, 0.001)).unwrap();
     let r = trial(
         ControllerConfig::default(),
