@@ -150,7 +150,7 @@ pub fn run(a: &RunArgs) -> Result<()> {
     let p = with_threads(a.threads, || {
         paper::run(
             paper::RunHeader {
-                experiment: "scenario".into(),
+                experiment: paper::Study::SCENARIO,
                 grid,
                 seed: None,
                 shard,
@@ -201,11 +201,13 @@ pub fn merge(a: &MergeArgs) -> Result<()> {
         })
         .collect::<Result<Vec<_>>>()?;
     let whole = paper::merge(parts)?;
-    if whole.experiment == "scenario" {
-        let row = paper::finish_scenario(&whole, &a.out)?;
-        return report_scenario(&row, &a.out, a.json);
-    }
-    let exp: Experiment = whole.experiment.parse()?;
+    let exp = match whole.experiment {
+        paper::Study::Experiment(exp) => exp,
+        paper::Study::Scenario(_) => {
+            let row = paper::finish_scenario(&whole, &a.out)?;
+            return report_scenario(&row, &a.out, a.json);
+        }
+    };
     let done = paper::finish(exp, Some(&whole), &a.out)?;
     print_rows(&done.rows, a.json)
 }

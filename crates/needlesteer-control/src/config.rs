@@ -97,7 +97,7 @@ impl ControllerConfig {
 }
 
 /// `n` if it is at least 1.
-fn at_least_one(name: &'static str, n: usize) -> Result<usize, InvalidValue> {
+pub(crate) fn at_least_one(name: &'static str, n: usize) -> Result<usize, InvalidValue> {
     if n >= 1 {
         Ok(n)
     } else {

@@ -44,13 +44,7 @@ pub struct Maneuver {
 impl Maneuver {
     /// The maneuver for radius `r` and twist rate `twist > 0` (rad per unit length).
     pub fn new(radius: f64, twist: f64) -> Result<Self, ControlError> {
-        if !(twist.is_finite() && twist > 0.0) {
-            return Err(ControlError::InvalidConfig {
-                name: "maneuver twist",
-                value: twist,
-                expected: "a finite twist rate > 0",
-            });
-        }
+        needlesteer_math::positive("maneuver twist", twist)?;
         let plus = Helix::new(radius, twist)?;
         let minus = Helix::new(radius, -twist)?;
         Ok(Self {

@@ -18,20 +18,8 @@ impl ProposalSet {
     /// (rad per unit length, ≥ 0), evenly spaced in `θ`. With `n = 1` the only helix is
     /// `φ = 0`.
     pub fn new(radius: f64, max_twist: f64, n: usize) -> Result<Self, ControlError> {
-        if n == 0 {
-            return Err(ControlError::InvalidConfig {
-                name: "helices",
-                value: 0.0,
-                expected: "at least 1",
-            });
-        }
-        if !(max_twist.is_finite() && max_twist >= 0.0) {
-            return Err(ControlError::InvalidConfig {
-                name: "max_twist",
-                value: max_twist,
-                expected: "a finite twist rate >= 0",
-            });
-        }
+        crate::config::at_least_one("helices", n)?;
+        needlesteer_math::non_negative("max_twist", max_twist)?;
         let theta_max = (radius * max_twist).atan();
         let helices = (0..n)
             .map(|i| {

@@ -291,6 +291,28 @@ mod tests {
         }
     }
 
+    /// The deformable section states what ran: it once said "E = 60 kPa" and "2 at a
+    /// time" whatever the material and the thread count.
+    #[test]
+    fn deformable_section_states_the_material_and_threads_that_ran() {
+        let d = DeformableReport {
+            trials: Vec::new(),
+            refined: Vec::new(),
+            calibration: Vec::new(),
+            material: needlesteer_fem::Material {
+                youngs_modulus: 30e3,
+                poisson_ratio: 0.4,
+                ..Default::default()
+            },
+            threads: 3,
+            fig9: None,
+            figures: Vec::new(),
+        };
+        let md = deformable_markdown(&d);
+        assert!(md.contains("E = 30 kPa, Poisson ratio 0.4"), "{md}");
+        assert!(md.contains("trials run 3 at a time"), "{md}");
+    }
+
     #[test]
     fn bar_is_paper_mean_plus_half() {
         assert_eq!(within_bar(&row(0.29, Some(0.2))), Some(true));

@@ -5,9 +5,8 @@
 //! or on how the trials are split into shards. Rayon runs the trials in parallel.
 
 use crate::{ExperimentError, Scenario};
-use needlesteer_control::{Controller, Termination};
-use needlesteer_math::Pose;
-use needlesteer_sim::{run_trial, trial_rng, RigidTissue, TrialConfig};
+use needlesteer_control::Termination;
+use needlesteer_sim::Trial;
 use rayon::prelude::*;
 use serde::{Deserialize, Serialize};
 
@@ -70,14 +69,13 @@ impl Shard {
 /// Runs one trial of `scenario` (trial `index`).
 pub fn run_one(scenario: &Scenario, index: usize) -> Result<TrialRecord, ExperimentError> {
     let target = scenario.targets[index];
-    let mut controller =
-        Controller::new(scenario.controller.clone())?.with_workspace(scenario.workspace.clone());
-    let mut tissue = RigidTissue::new(Pose::identity(), target, scenario.true_radius)?
-        .with_workspace(scenario.workspace.clone())
-        .with_perturbations(scenario.perturbations);
-    let cfg = TrialConfig::for_radius(scenario.controller.radius);
-    let mut rng = trial_rng(scenario.file.seed, index as u64);
-    let r = run_trial(&mut controller, &mut tissue, &cfg, &mut rng)?;
+    let r = Trial::new(scenario.controller.radius)
+        .controller(scenario.controller.clone())
+        .workspace(scenario.workspace.clone())
+        .perturbations(scenario.perturbations)
+        .true_radius(scenario.true_radius)
+        .seed(scenario.file.seed, index as u64)
+        .run(target)?;
     Ok(TrialRecord {
         index,
         x: target.x,

@@ -21,7 +21,7 @@ fn run_golden(threads: usize, shard: Option<Shard>) -> Partial {
     pool.install(|| {
         paper::run(
             paper::RunHeader {
-                experiment: "scenario".into(),
+                experiment: paper::Study::SCENARIO,
                 grid: None,
                 seed: None,
                 shard,

@@ -613,6 +613,32 @@ mod tests {
         .unwrap()
     }
 
+    /// A rejected step leaves the insertion as it was: the step once fed the needle
+    /// (and could cut) before the time step was checked, so an error left it half
+    /// changed.
+    #[test]
+    fn rejected_step_leaves_the_insertion_unchanged() {
+        let mut ins = needle(4, NeedleParams::default());
+        for _ in 0..50 {
+            ins.step(0.01, 0.01).unwrap();
+        }
+        let (fed, cut, time) = (ins.inserted_length(), ins.cut_length(), ins.time());
+        let tip = ins.tip();
+        for (h, speed) in [
+            (0.0, 0.01),
+            (-0.01, 0.01),
+            (f64::NAN, 0.01),
+            (0.01, -1.0),
+            (0.01, f64::INFINITY),
+        ] {
+            assert!(ins.step(h, speed).is_err(), "h = {h}, speed = {speed}");
+            assert_eq!(ins.inserted_length(), fed);
+            assert_eq!(ins.cut_length(), cut);
+            assert_eq!(ins.time(), time);
+            assert_eq!(ins.tip(), tip);
+        }
+    }
+
     /// The cutting-force threshold holds. The tip only advances into new tissue
     /// once its axial force exceeds the cutting force; before that the tissue is
     /// indented (it moves) but the cut path does not grow.

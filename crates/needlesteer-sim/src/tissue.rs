@@ -18,21 +18,21 @@ use rand::{Rng, RngCore};
 #[derive(Debug, Clone)]
 pub struct RigidTissue {
     /// True tip pose (tip frame → world).
-    pub tip: Pose,
+    tip: Pose,
     /// True target position.
-    pub target: Point3<f64>,
+    target: Point3<f64>,
     /// True curvature radius `r̃` of the needle in this tissue.
-    pub radius: f64,
+    radius: f64,
     /// Total length inserted so far.
-    pub inserted: f64,
+    inserted: f64,
     /// The true workspace (bounds and obstacles), for measuring clearance.
-    pub workspace: Workspace,
+    workspace: Workspace,
     /// Perturbation models (none by default).
-    pub perturbations: Perturbations,
+    perturbations: Perturbations,
     /// Base twist angle `θ_b` (twist lag model), radians.
-    pub base_angle: f64,
+    base_angle: f64,
     /// Tip twist angle `θ_t` (twist lag model), radians.
-    pub tip_angle: f64,
+    tip_angle: f64,
 }
 
 impl RigidTissue {
@@ -52,6 +52,41 @@ impl RigidTissue {
             base_angle: 0.0,
             tip_angle: 0.0,
         })
+    }
+
+    /// True tip pose (tip frame → world).
+    pub fn tip(&self) -> &Pose {
+        &self.tip
+    }
+
+    /// True target position.
+    pub fn target(&self) -> Point3<f64> {
+        self.target
+    }
+
+    /// True curvature radius `r̃` of the needle in this tissue.
+    pub fn radius(&self) -> f64 {
+        self.radius
+    }
+
+    /// Total length inserted so far.
+    pub fn inserted(&self) -> f64 {
+        self.inserted
+    }
+
+    /// The true workspace.
+    pub fn workspace(&self) -> &Workspace {
+        &self.workspace
+    }
+
+    /// The perturbation models.
+    pub fn perturbations(&self) -> &Perturbations {
+        &self.perturbations
+    }
+
+    /// Base and tip twist angles `(θ_b, θ_t)` of the twist-lag model, radians.
+    pub fn twist_angles(&self) -> (f64, f64) {
+        (self.base_angle, self.tip_angle)
     }
 
     /// The same tissue with `perturbations`.

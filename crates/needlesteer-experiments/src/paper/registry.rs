@@ -1,7 +1,7 @@
 //! The registry of the paper's experiments: which scenario files make each table and
 //! figure, compiled in from `scenarios/`.
 
-use super::run::{run, Partial, RunHeader};
+use super::run::{run, Partial, RunHeader, Study};
 use crate::{ExperimentError, Scenario, Shard};
 use serde::{Deserialize, Serialize};
 
@@ -124,7 +124,7 @@ pub fn run_experiment(
     let files = experiment.files();
     run(
         RunHeader {
-            experiment: experiment.name().to_string(),
+            experiment: Study::Experiment(experiment),
             grid,
             seed,
             shard,

@@ -1,14 +1,54 @@
 //! Running a set of scenarios (or one shard of them) into a [`Partial`] result.
 
+use super::registry::Experiment;
 use crate::sweep::{run_scenario, Shard, TrialRecord};
 use crate::{ExperimentError, Scenario};
 use serde::{Deserialize, Serialize};
 
+/// What a run is of: a built-in experiment or a user's scenario file. Serde form (the
+/// `experiment` field of a partial result): the experiment's name (`table1`, …) or
+/// `scenario`.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Serialize, Deserialize)]
+#[serde(untagged)]
+pub enum Study {
+    /// A built-in experiment.
+    Experiment(Experiment),
+    /// A user's scenario file.
+    Scenario(ScenarioFileTag),
+}
+
+/// The serde form `"scenario"` of [`Study::Scenario`].
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Serialize, Deserialize)]
+pub enum ScenarioFileTag {
+    /// `"scenario"`.
+    #[serde(rename = "scenario")]
+    Scenario,
+}
+
+impl Study {
+    /// A user's scenario file.
+    pub const SCENARIO: Study = Study::Scenario(ScenarioFileTag::Scenario);
+
+    /// The name in file names and partial results.
+    pub fn name(&self) -> &'static str {
+        match self {
+            Study::Experiment(e) => e.name(),
+            Study::Scenario(_) => "scenario",
+        }
+    }
+}
+
+impl std::fmt::Display for Study {
+    fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
+        f.write_str(self.name())
+    }
+}
+
 /// What a run (or one shard of it) produced: every trial record, per scenario.
 #[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
 pub struct Partial {
-    /// The experiment name (`table1`, …) or `scenario` for a user's file.
-    pub experiment: String,
+    /// The built-in experiment, or a user's scenario file.
+    pub experiment: Study,
     /// The grid override, if any.
     pub grid: Option<usize>,
     /// The seed override, if any.
@@ -26,8 +66,8 @@ pub struct Partial {
 /// What identifies a run: the experiment (or `scenario`), the overrides and the shard.
 #[derive(Debug, Clone, PartialEq)]
 pub struct RunHeader {
-    /// The experiment name (`table1`, …) or `scenario` for a user's file.
-    pub experiment: String,
+    /// The built-in experiment, or a user's scenario file.
+    pub experiment: Study,
     /// The grid override, if any.
     pub grid: Option<usize>,
     /// The seed override, if any.
