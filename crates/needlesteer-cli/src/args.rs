@@ -72,7 +72,7 @@ pub struct TissueArgs {
     #[arg(long, value_parser = clap::value_parser!(u32).range(1..=32))]
     pub cells: Option<u32>,
     /// Override the scene's time step, s.
-    #[arg(long, value_name = "S", allow_negative_numbers = true, value_parser = finite)]
+    #[arg(long, value_name = "S", allow_hyphen_values = true, value_parser = finite)]
     pub time_step: Option<f64>,
 }
 
@@ -186,13 +186,13 @@ pub struct DemoArgs {
 #[derive(Debug, Args)]
 pub struct HelixArgs {
     /// Twist rate phi, rad per length unit.
-    #[arg(long, value_name = "PHI", allow_negative_numbers = true, value_parser = finite)]
+    #[arg(long, value_name = "PHI", allow_hyphen_values = true, value_parser = finite)]
     pub twist: f64,
     /// Insertion distance d >= 0, length units.
-    #[arg(long, value_name = "D", allow_negative_numbers = true, value_parser = finite)]
+    #[arg(long, value_name = "D", allow_hyphen_values = true, value_parser = finite)]
     pub distance: f64,
     /// Curvature radius r > 0, length units.
-    #[arg(long, value_name = "R", default_value_t = 1.0, allow_negative_numbers = true, value_parser = finite)]
+    #[arg(long, value_name = "R", default_value_t = 1.0, allow_hyphen_values = true, value_parser = finite)]
     pub radius: f64,
     /// Print one JSON line: {"position":[x,y,z],"rotation":[[..],[..],[..]]}.
     #[arg(long)]
@@ -203,19 +203,19 @@ pub struct HelixArgs {
 #[derive(Debug, Args, Clone)]
 pub struct ControllerArgs {
     /// Curvature radius r > 0, length units.
-    #[arg(long, value_name = "R", default_value_t = 1.0, allow_negative_numbers = true, value_parser = finite)]
+    #[arg(long, value_name = "R", default_value_t = 1.0, allow_hyphen_values = true, value_parser = finite)]
     pub radius: f64,
     /// Maximum twist rate phi_max >= 0, rad per length unit [default: 10*pi/R].
-    #[arg(long, value_name = "PHI", allow_negative_numbers = true, value_parser = finite)]
+    #[arg(long, value_name = "PHI", allow_hyphen_values = true, value_parser = finite)]
     pub max_twist: Option<f64>,
     /// Number of constant-twist helices (>= 1).
     #[arg(long, value_name = "N", default_value_t = 100)]
     pub helices: usize,
     /// Refresh distance > 0: insertion per controller iteration [default: 0.02*R].
-    #[arg(long, value_name = "S", allow_negative_numbers = true, value_parser = finite)]
+    #[arg(long, value_name = "S", allow_hyphen_values = true, value_parser = finite)]
     pub refresh: Option<f64>,
     /// Termination threshold epsilon > 0 [default: 0.002*R].
-    #[arg(long, value_name = "E", allow_negative_numbers = true, value_parser = finite)]
+    #[arg(long, value_name = "E", allow_hyphen_values = true, value_parser = finite)]
     pub epsilon: Option<f64>,
     /// Disable the alternating-twist maneuver (Section IV-D).
     #[arg(long)]
@@ -239,7 +239,7 @@ pub struct ControllerArgs {
     #[arg(long, value_name = "SHAPE:VALUES", allow_hyphen_values = true)]
     pub obstacle: Vec<String>,
     /// Clearance to keep from obstacles, length units [default: 0].
-    #[arg(long, value_name = "M", allow_negative_numbers = true, value_parser = finite)]
+    #[arg(long, value_name = "M", allow_hyphen_values = true, value_parser = finite)]
     pub margin: Option<f64>,
 }
 

@@ -44,6 +44,15 @@ macro_rules! outln {
     }};
 }
 
+/// Whether a controller error is about its input (a parameter out of range).
+fn control_input(e: &needlesteer_control::ControlError) -> bool {
+    use needlesteer_control::ControlError;
+    matches!(
+        e,
+        ControlError::InvalidConfig { .. } | ControlError::OutOfRange { .. }
+    )
+}
+
 /// The one place errors become exit codes: 2 for the user's input (an [`InputError`], or
 /// a library error about a scenario, scene, shard or parameter), 1 for anything else.
 fn exit_code(e: &anyhow::Error) -> u8 {
@@ -51,10 +60,13 @@ fn exit_code(e: &anyhow::Error) -> u8 {
     let input = e.downcast_ref::<InputError>().is_some()
         || e.downcast_ref::<ExperimentError>()
             .is_some_and(ExperimentError::is_input)
-        || matches!(
-            e.downcast_ref::<needlesteer_control::ControlError>(),
-            Some(needlesteer_control::ControlError::InvalidConfig { .. })
-        );
+        || e.downcast_ref::<needlesteer_control::ControlError>()
+            .is_some_and(control_input)
+        || match e.downcast_ref::<needlesteer_sim::SimError>() {
+            Some(needlesteer_sim::SimError::InvalidParameter { .. }) => true,
+            Some(needlesteer_sim::SimError::Control(c)) => control_input(c),
+            _ => false,
+        };
     if input {
         2
     } else {

@@ -6,6 +6,7 @@ use crate::outln;
 use anyhow::{Context, Result};
 use nalgebra::Point3;
 use needlesteer_control::{Controller, ControllerConfig, StepPolicy, Workspace};
+use needlesteer_experiments::scenario::MAX_TARGETS;
 use needlesteer_math::{Helix, Pose};
 use needlesteer_sim::{region_r_grid, run_trial, trial_rng, RigidTissue, TrialConfig, TrialResult};
 use serde::Serialize;
@@ -162,6 +163,12 @@ pub fn read_targets(path: &Path) -> Result<Vec<Point3<f64>>> {
             continue;
         }
         let p = parse_point(t, &format!("{} line {}", path.display(), i + 1))?;
+        if out.len() == MAX_TARGETS {
+            return Err(input_error!(
+                "--targets '{}' holds more than the limit MAX_TARGETS = {MAX_TARGETS} targets",
+                path.display()
+            ));
+        }
         out.push(p);
     }
     if out.is_empty() {

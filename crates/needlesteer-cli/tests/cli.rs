@@ -648,3 +648,66 @@ fn closed_stdout_is_not_a_panic_nor_a_write_into_the_crate() {
     let crate_out = std::path::Path::new(env!("CARGO_MANIFEST_DIR")).join("out");
     assert!(!crate_out.exists(), "{} was written", crate_out.display());
 }
+
+/// Inputs just beyond the everyday, each once a crash or a hang: a huge finite target
+/// coordinate panicked in the closest-point search, a huge twist bound failed inside
+/// the controller, `--helices 100000000` ran without end, a 100000 x 100000 grid aborted
+/// on allocation, and `-1e-15` was read as a flag. Each now gets a one-line error with
+/// exit 2 naming the value and the limit, or its result.
+#[test]
+fn extreme_inputs_get_a_result_or_a_named_limit() {
+    let big_grid = tmp("big-grid.toml");
+    std::fs::write(
+        &big_grid,
+        "name = \"big\"\n[targets]\ngrid = { x = 0.0, y = [-3.0, 3.0], z = [1.5, 6.0], n = [100000, 100000] }\n",
+    )
+    .unwrap();
+    let big = big_grid.display().to_string();
+    let cases: Vec<(Vec<&str>, &str)> = vec![
+        (
+            vec!["steer", "--target", "0,0,1e200", "--json"],
+            "MAX_COORDINATE",
+        ),
+        (
+            vec![
+                "steer",
+                "--target",
+                "0,0.5,3",
+                "--max-twist",
+                "1e300",
+                "--json",
+            ],
+            "MAX_TWIST",
+        ),
+        (
+            vec![
+                "steer",
+                "--target",
+                "0,0,3",
+                "--helices",
+                "100000000",
+                "--json",
+            ],
+            "MAX_HELICES",
+        ),
+        (vec!["run", big.as_str()], "MAX_TARGETS"),
+    ];
+    for (args, limit) in cases {
+        let t0 = std::time::Instant::now();
+        let o = run(&args);
+        let err = String::from_utf8_lossy(&o.stderr);
+        assert_eq!(o.status.code(), Some(2), "{args:?}: {err}");
+        assert_eq!(err.trim().lines().count(), 1, "{args:?}: {err}");
+        assert!(err.contains(limit) && err.len() < 300, "{args:?}: {err}");
+        assert!(
+            t0.elapsed().as_secs() < 20,
+            "{args:?} took {:?}",
+            t0.elapsed()
+        );
+    }
+    // Every float syntax is a number, negative exponents included.
+    let o = run(&["helix", "--twist", "-1e-15", "--distance", "1", "--json"]);
+    assert!(o.status.success(), "{}", String::from_utf8_lossy(&o.stderr));
+    let o = run(&["helix", "--twist", "-31.4", "--distance", "1e-3", "--json"]);
+    assert!(o.status.success(), "{}", String::from_utf8_lossy(&o.stderr));
+}

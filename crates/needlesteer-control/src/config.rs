@@ -3,6 +3,18 @@
 //! twist rates in rad per that unit.
 
 use crate::ControlError;
+
+/// Most constant-twist helices a controller may propose: each iteration's time and the
+/// proposal set's memory grow with the count (the paper uses 100).
+pub const MAX_HELICES: usize = 10_000;
+
+/// Largest coordinate, in units of `r`, of any tip position or target the controller
+/// accepts (beyond it squared distances lose all precision); the controller works up to
+/// it.
+pub const MAX_COORDINATE: f64 = 1e12;
+
+/// Largest twist rate `φ_max`, in rad per `r` (`|φ| r`), the controller accepts.
+pub const MAX_TWIST: f64 = 1e9;
 use needlesteer_math::{non_negative, positive, InvalidValue};
 
 /// How far to insert each iteration (see the module documentation of
@@ -87,7 +99,14 @@ impl ControllerConfig {
         positive("epsilon", self.epsilon)?;
         positive("tolerance", self.tolerance)?;
         non_negative("max_twist", self.max_twist)?;
-        at_least_one("helices", self.helices)?;
+        if self.max_twist * self.radius > MAX_TWIST {
+            return Err(ControlError::OutOfRange {
+                name: "max_twist",
+                value: self.max_twist,
+                limit: "MAX_TWIST = 1e9 rad / r",
+            });
+        }
+        helix_count("helices", self.helices)?;
         if let Some(h) = self.horizon {
             positive("horizon", h)?;
         }
@@ -96,15 +115,15 @@ impl ControllerConfig {
     }
 }
 
-/// `n` if it is at least 1.
-pub(crate) fn at_least_one(name: &'static str, n: usize) -> Result<usize, InvalidValue> {
-    if n >= 1 {
+/// `n` if it is a valid helix count: 1 to [`MAX_HELICES`].
+pub(crate) fn helix_count(name: &'static str, n: usize) -> Result<usize, InvalidValue> {
+    if (1..=MAX_HELICES).contains(&n) {
         Ok(n)
     } else {
         Err(InvalidValue {
             name,
             value: n as f64,
-            expected: "at least 1",
+            expected: "1 to MAX_HELICES = 10000",
         })
     }
 }
@@ -114,7 +133,7 @@ mod serde_form {
     //! `Deserialize` for [`ControllerConfig`], by hand because the defaults of the
     //! missing keys depend on the `radius` key.
 
-    use super::{at_least_one, ControllerConfig, StepPolicy};
+    use super::{helix_count, ControllerConfig, StepPolicy};
     use needlesteer_math::{non_negative, positive, InvalidValue};
     use serde::de::{self, DeserializeSeed, Deserializer, MapAccess, Visitor};
     use serde::Deserialize;
@@ -193,7 +212,7 @@ mod serde_form {
                         set.push(Box::new(move |c| c.max_twist = v));
                     }
                     "helices" => {
-                        let v = map.next_value_seed(Checked::<usize>("helices", at_least_one))?;
+                        let v = map.next_value_seed(Checked::<usize>("helices", helix_count))?;
                         set.push(Box::new(move |c| c.helices = v));
                     }
                     "refresh" => {

@@ -20,7 +20,7 @@
 //!   first, then the helices nearest it in twist, so its closest point becomes the
 //!   initial upper bound that prunes the rest.
 
-use crate::config::{ControllerConfig, StepPolicy};
+use crate::config::{ControllerConfig, StepPolicy, MAX_COORDINATE};
 use crate::maneuver::ManeuverSearch;
 use crate::step::{Command, Estimate, Selected, Step, StepReport, Termination};
 use crate::workspace::Truncation;
@@ -331,7 +331,7 @@ impl Controller {
     /// One controller iteration from the imaged `estimate` (Section IV-A).
     pub fn step(&mut self, estimate: &Estimate) -> Result<Step, ControlError> {
         let start = Instant::now();
-        check_estimate(estimate)?;
+        check_estimate(estimate, self.config.radius)?;
         let tip = estimate.tip;
         let p = tip.inverse_transform_point(&estimate.target);
         let current = p.coords.norm();
@@ -447,8 +447,9 @@ impl Controller {
     }
 }
 
-fn check_estimate(e: &Estimate) -> Result<(), ControlError> {
+fn check_estimate(e: &Estimate, radius: f64) -> Result<(), ControlError> {
     let t = &e.tip;
+    let limit = MAX_COORDINATE * radius;
     let values = t
         .translation
         .vector
@@ -459,6 +460,13 @@ fn check_estimate(e: &Estimate) -> Result<(), ControlError> {
     for (name, value) in values {
         if !value.is_finite() {
             return Err(ControlError::NonFiniteInput { name, value });
+        }
+        if value.abs() > limit {
+            return Err(ControlError::OutOfRange {
+                name,
+                value,
+                limit: "MAX_COORDINATE = 1e12 r",
+            });
         }
     }
     Ok(())

@@ -7,7 +7,7 @@ use needlesteer_math::{InvalidValue, MathError};
 #[non_exhaustive]
 pub enum ControlError {
     /// A configuration value is out of range.
-    #[error("invalid {name} = {value}: {expected}")]
+    #[error("invalid {name} = {value:?}: {expected}")]
     InvalidConfig {
         /// The configuration key.
         name: &'static str,
@@ -17,12 +17,22 @@ pub enum ControlError {
         expected: &'static str,
     },
     /// An estimate (tip pose or target) contained NaN or infinity.
-    #[error("{name} must be finite, got {value}")]
+    #[error("{name} must be finite, got {value:?}")]
     NonFiniteInput {
         /// Which input.
         name: &'static str,
         /// The offending value.
         value: f64,
+    },
+    /// A value beyond a documented limit of the controller.
+    #[error("{name} = {value:?} exceeds the limit {limit}")]
+    OutOfRange {
+        /// Which input.
+        name: &'static str,
+        /// The offending value.
+        value: f64,
+        /// The limit, by name and value.
+        limit: &'static str,
     },
     /// An error from the math layer.
     #[error(transparent)]

@@ -41,7 +41,7 @@ pub mod proposal;
 pub mod step;
 pub mod workspace;
 
-pub use config::{ControllerConfig, StepPolicy};
+pub use config::{ControllerConfig, StepPolicy, MAX_COORDINATE, MAX_HELICES, MAX_TWIST};
 pub use controller::Controller;
 pub use error::ControlError;
 pub use maneuver::{Maneuver, ManeuverSearch};

@@ -18,7 +18,7 @@ impl ProposalSet {
     /// (rad per unit length, ≥ 0), evenly spaced in `θ`. With `n = 1` the only helix is
     /// `φ = 0`.
     pub fn new(radius: f64, max_twist: f64, n: usize) -> Result<Self, ControlError> {
-        crate::config::at_least_one("helices", n)?;
+        crate::config::helix_count("helices", n)?;
         needlesteer_math::non_negative("max_twist", max_twist)?;
         let theta_max = (radius * max_twist).atan();
         let helices = (0..n)

@@ -76,6 +76,7 @@ impl ExperimentError {
                 | ExperimentError::Merge(_)
                 | ExperimentError::UnknownExperiment(_)
                 | ExperimentError::Control(ControlError::InvalidConfig { .. })
+                | ExperimentError::Control(ControlError::OutOfRange { .. })
                 | ExperimentError::Sim(SimError::InvalidParameter { .. })
                 | ExperimentError::Fem(FemError::InvalidParameter { .. })
         )

@@ -199,6 +199,10 @@ pub struct OutputSection {
     pub heatmap: bool,
 }
 
+/// Most targets one scenario may hold (a grid's cells or a list's points): memory and
+/// the sweep's time grow with the count.
+pub const MAX_TARGETS: usize = 1_000_000;
+
 /// A validated scenario, ready to run.
 #[derive(Debug, Clone)]
 pub struct Scenario {
@@ -320,6 +324,15 @@ fn targets(
             if pts.is_empty() {
                 return Err(doc.invalid(points.span(), "expected at least one point".into()));
             }
+            if pts.len() > MAX_TARGETS {
+                return Err(doc.invalid(
+                    points.span(),
+                    format!(
+                        "{} points: more targets than the limit MAX_TARGETS = {MAX_TARGETS}",
+                        pts.len()
+                    ),
+                ));
+            }
             if let Some(p) = pts.iter().find(|p| p.iter().any(|v| !v.is_finite())) {
                 return Err(doc.invalid(points.span(), format!("non-finite point {p}")));
             }
@@ -355,6 +368,11 @@ fn grid_targets(g: &GridSpec, grid_override: Option<usize>) -> Result<GridCells,
     };
     if n[0] == 0 || n[1] == 0 {
         return Err(format!("n: expected cell counts >= 1, got {n:?}"));
+    }
+    if n[0].checked_mul(n[1]).is_none_or(|t| t > MAX_TARGETS) {
+        return Err(format!(
+            "n = {n:?}: more targets than the limit MAX_TARGETS = {MAX_TARGETS}"
+        ));
     }
     for (_, r) in &ranged {
         if !(r[0].is_finite() && r[1].is_finite() && r[0] < r[1]) {

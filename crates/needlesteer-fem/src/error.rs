@@ -5,7 +5,7 @@
 #[non_exhaustive]
 pub enum FemError {
     /// A parameter is out of range.
-    #[error("invalid {name} = {value}: {expected}")]
+    #[error("invalid {name} = {value:?}: {expected}")]
     InvalidParameter {
         /// The parameter.
         name: &'static str,

@@ -5,7 +5,7 @@
 #[non_exhaustive]
 pub enum MathError {
     /// An input that must be finite was NaN or infinite.
-    #[error("{name} must be finite, got {value}")]
+    #[error("{name} must be finite, got {value:?}")]
     NonFiniteInput {
         /// Name of the offending input.
         name: &'static str,
@@ -13,7 +13,7 @@ pub enum MathError {
         value: f64,
     },
     /// An input that must be strictly positive was not.
-    #[error("{name} must be positive, got {value}")]
+    #[error("{name} must be positive, got {value:?}")]
     NonPositive {
         /// Name of the offending input.
         name: &'static str,
@@ -21,7 +21,7 @@ pub enum MathError {
         value: f64,
     },
     /// An input that must be non-negative was negative.
-    #[error("{name} must be non-negative, got {value}")]
+    #[error("{name} must be non-negative, got {value:?}")]
     Negative {
         /// Name of the offending input.
         name: &'static str,

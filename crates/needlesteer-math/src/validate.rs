@@ -4,7 +4,7 @@
 
 /// An input outside its allowed range.
 #[derive(Debug, Clone, Copy, PartialEq, thiserror::Error)]
-#[error("invalid {name} = {value}: {expected}")]
+#[error("invalid {name} = {value:?}: {expected}")]
 pub struct InvalidValue {
     /// The input's name (a parameter, flag or key).
     pub name: &'static str,
@@ -109,6 +109,11 @@ mod tests {
         assert_eq!(finite("x", -3.0), Ok(-3.0));
         assert!(finite("x", f64::NEG_INFINITY).is_err());
         let e = positive("refresh", -2.0).unwrap_err();
-        assert_eq!(e.to_string(), "invalid refresh = -2: a finite number > 0");
+        assert_eq!(e.to_string(), "invalid refresh = -2.0: a finite number > 0");
+        // Huge values print in exponent form, so a one-line error stays one short line.
+        assert_eq!(
+            positive("radius", -1e200).unwrap_err().to_string(),
+            "invalid radius = -1e200: a finite number > 0"
+        );
     }
 }

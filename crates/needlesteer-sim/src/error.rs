@@ -8,7 +8,7 @@ use needlesteer_math::InvalidValue;
 #[non_exhaustive]
 pub enum SimError {
     /// A parameter is out of range.
-    #[error("invalid {name} = {value}: {expected}")]
+    #[error("invalid {name} = {value:?}: {expected}")]
     InvalidParameter {
         /// The parameter.
         name: &'static str,

@@ -5,7 +5,7 @@ use crate::perturbation::{DeflectionScaling, Perturbations};
 use crate::plant::{Executed, Plant, Truth};
 use crate::SimError;
 use nalgebra::Point3;
-use needlesteer_control::{Command, Estimate, Workspace};
+use needlesteer_control::{Command, Estimate, Workspace, MAX_COORDINATE};
 use needlesteer_math::{finite, kinematics::advance, positive, Pose};
 use rand::{Rng, RngCore};
 
@@ -41,6 +41,13 @@ impl RigidTissue {
         positive("radius", radius)?;
         for v in target.coords.iter().chain(tip.translation.vector.iter()) {
             finite("start or target coordinate", *v)?;
+            if v.abs() > MAX_COORDINATE * radius {
+                return Err(SimError::InvalidParameter {
+                    name: "start or target coordinate",
+                    value: *v,
+                    expected: "within the limit MAX_COORDINATE = 1e12 r",
+                });
+            }
         }
         Ok(Self {
             tip,
