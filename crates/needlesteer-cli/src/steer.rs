@@ -6,7 +6,7 @@ use crate::outln;
 use anyhow::{Context, Result};
 use nalgebra::Point3;
 use needlesteer_control::{Controller, ControllerConfig, StepPolicy, Workspace};
-use needlesteer_experiments::scenario::MAX_TARGETS;
+use needlesteer_experiments::targets::parse_targets;
 use needlesteer_math::{Helix, Pose};
 use needlesteer_sim::{region_r_grid, run_trial, trial_rng, RigidTissue, TrialConfig, TrialResult};
 use serde::Serialize;
@@ -151,33 +151,11 @@ pub fn parse_point(s: &str, what: &str) -> Result<Point3<f64>> {
     Ok(Point3::new(v[0], v[1], v[2]))
 }
 
-/// Reads and validates a targets CSV (one `x,y,z` per line; blank lines, `#` comments
-/// and an `x,y,z` header are skipped). Nothing runs until the whole file is valid.
+/// Reads and validates a targets CSV (see `needlesteer_experiments::targets`).
 pub fn read_targets(path: &Path) -> Result<Vec<Point3<f64>>> {
     let text = std::fs::read_to_string(path)
         .map_err(|e| input_error!("cannot read --targets '{}': {e}", path.display()))?;
-    let mut out = Vec::new();
-    for (i, line) in text.lines().enumerate() {
-        let t = line.trim();
-        if t.is_empty() || t.starts_with('#') || (out.is_empty() && t.replace(' ', "") == "x,y,z") {
-            continue;
-        }
-        let p = parse_point(t, &format!("{} line {}", path.display(), i + 1))?;
-        if out.len() == MAX_TARGETS {
-            return Err(input_error!(
-                "--targets '{}' holds more than the limit MAX_TARGETS = {MAX_TARGETS} targets",
-                path.display()
-            ));
-        }
-        out.push(p);
-    }
-    if out.is_empty() {
-        return Err(input_error!(
-            "--targets '{}' holds no targets",
-            path.display()
-        ));
-    }
-    Ok(out)
+    Ok(parse_targets(&text, &path.display().to_string())?)
 }
 
 /// One JSON line of `steer --json`.

@@ -18,6 +18,7 @@ pub mod reproduce;
 pub mod scenario;
 pub mod stats;
 pub mod sweep;
+pub mod targets;
 mod toml_file;
 
 pub use error::ExperimentError;
