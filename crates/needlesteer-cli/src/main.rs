@@ -44,29 +44,21 @@ macro_rules! outln {
     }};
 }
 
-/// Whether a controller error is about its input (a parameter out of range).
-fn control_input(e: &needlesteer_control::ControlError) -> bool {
-    use needlesteer_control::ControlError;
-    matches!(
-        e,
-        ControlError::InvalidConfig { .. } | ControlError::OutOfRange { .. }
-    )
-}
-
 /// The one place errors become exit codes: 2 for the user's input (an [`InputError`], or
-/// a library error about a scenario, scene, shard or parameter), 1 for anything else.
+/// a library error its type calls input: a scenario, scene, shard or parameter), 1 for
+/// anything else.
 fn exit_code(e: &anyhow::Error) -> u8 {
-    use needlesteer_experiments::ExperimentError;
     let input = e.downcast_ref::<InputError>().is_some()
-        || e.downcast_ref::<ExperimentError>()
-            .is_some_and(ExperimentError::is_input)
+        || e.downcast_ref::<needlesteer_experiments::ExperimentError>()
+            .is_some_and(|e| e.is_input())
+        || e.downcast_ref::<needlesteer_sim::SimError>()
+            .is_some_and(|e| e.is_input())
+        || e.downcast_ref::<needlesteer_fem::FemError>()
+            .is_some_and(|e| e.is_input())
         || e.downcast_ref::<needlesteer_control::ControlError>()
-            .is_some_and(control_input)
-        || match e.downcast_ref::<needlesteer_sim::SimError>() {
-            Some(needlesteer_sim::SimError::InvalidParameter { .. }) => true,
-            Some(needlesteer_sim::SimError::Control(c)) => control_input(c),
-            _ => false,
-        };
+            .is_some_and(|e| e.is_input())
+        || e.downcast_ref::<needlesteer_math::MathError>().is_some()
+        || e.downcast_ref::<needlesteer_math::InvalidValue>().is_some();
     if input {
         2
     } else {
@@ -114,7 +106,8 @@ fn main() -> ExitCode {
     match result {
         Ok(()) => ExitCode::SUCCESS,
         Err(e) => {
-            let msg = format!("{e:#}").replace('\n', " ");
+            // The outermost message: library errors already state their cause.
+            let msg = format!("{e}").replace('\n', " ");
             eprintln!("error: {msg}");
             ExitCode::from(exit_code(&e))
         }

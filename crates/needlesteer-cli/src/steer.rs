@@ -3,7 +3,7 @@
 use crate::args::{ControllerArgs, DemoArgs, HelixArgs, SteerArgs};
 use crate::input_error;
 use crate::outln;
-use anyhow::{Context, Result};
+use anyhow::Result;
 use nalgebra::Point3;
 use needlesteer_control::{Controller, ControllerConfig, StepPolicy, Workspace};
 use needlesteer_experiments::targets::parse_targets;
@@ -345,7 +345,7 @@ pub fn demo(a: &DemoArgs) -> Result<()> {
         "controller: {} helices, phi_max = {:.4} rad/r, refresh {} r, epsilon {} r, maneuver on, twist refinement on",
         cfg.helices, cfg.max_twist, cfg.refresh, cfg.epsilon
     );
-    let mut controller = Controller::new(cfg).context("default controller")?;
+    let mut controller = Controller::new(cfg)?;
     let target = Point3::new(0.5, -1.5, 4.0);
     let r = run_one(&mut controller, target, 0, 0, false)?;
     let j = trial_json(&target, &r, 1.0);

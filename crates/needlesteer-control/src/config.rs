@@ -59,6 +59,7 @@ pub struct ControllerConfig {
     #[cfg_attr(feature = "serde", serde(rename = "step"))]
     pub step_policy: StepPolicy,
     /// Longest insertion any proposal may predict, or `None` for unbounded.
+    #[cfg_attr(feature = "serde", serde(skip_serializing_if = "Option::is_none"))]
     pub horizon: Option<f64>,
     /// Refine the selected helix's twist continuously between its neighbours (an
     /// extension of the paper; `false` gives the paper's discrete selection).
@@ -202,7 +203,11 @@ mod serde_form {
             // Read everything first: the defaults depend on `radius`, wherever it is.
             let mut radius = None;
             let mut set: Vec<Setter> = Vec::new();
+            let mut seen = [false; FIELDS.len()];
             while let Some(Key(k)) = map.next_key()? {
+                if std::mem::replace(&mut seen[k], true) {
+                    return Err(de::Error::duplicate_field(FIELDS[k]));
+                }
                 let f64_of =
                     |map: &mut A, check| map.next_value_seed(Checked::<f64>(FIELDS[k], check));
                 match FIELDS[k] {
@@ -228,8 +233,11 @@ mod serde_form {
                         set.push(Box::new(move |c| c.tolerance = v));
                     }
                     "horizon" => {
-                        let v = f64_of(&mut map, positive)?;
-                        set.push(Box::new(move |c| c.horizon = Some(v)));
+                        let v: Option<f64> = map.next_value()?;
+                        if let Some(h) = v {
+                            positive("horizon", h).map_err(de::Error::custom)?;
+                        }
+                        set.push(Box::new(move |c| c.horizon = v));
                     }
                     "margin" => {
                         let v = f64_of(&mut map, non_negative)?;
@@ -253,6 +261,8 @@ mod serde_form {
             for f in set {
                 f(&mut config);
             }
+            // The rules across keys (and the same rules again: one definition of valid).
+            config.validate().map_err(de::Error::custom)?;
             Ok(config)
         }
     }

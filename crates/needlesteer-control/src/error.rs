@@ -48,3 +48,17 @@ impl From<InvalidValue> for ControlError {
         }
     }
 }
+
+impl ControlError {
+    /// Whether the error is about the caller's input (a parameter out of range), not a
+    /// failure inside the controller. A non-finite estimate is an internal failure of
+    /// whatever produced it.
+    pub fn is_input(&self) -> bool {
+        matches!(
+            self,
+            ControlError::InvalidConfig { .. }
+                | ControlError::OutOfRange { .. }
+                | ControlError::Math(_)
+        )
+    }
+}

@@ -62,11 +62,14 @@ pub enum Termination {
     PlanComplete,
     /// The needle tip left the simulated tissue (deformable plants).
     LeftTissue,
+    /// The trial was stopped from outside the loop: an observer failed, or the user
+    /// interrupted it.
+    Interrupted,
 }
 
 impl Termination {
     /// A stable lower-case name (`"converged"`, `"iteration_limit"`, `"length_limit"`,
-    /// `"blocked"`, `"plan_complete"`, `"left_tissue"`), the same as its serde form.
+    /// `"blocked"`, `"plan_complete"`, `"left_tissue"`, `"interrupted"`), the same as its serde form.
     pub fn as_str(&self) -> &'static str {
         match self {
             Termination::Converged => "converged",
@@ -75,6 +78,7 @@ impl Termination {
             Termination::Blocked => "blocked",
             Termination::PlanComplete => "plan_complete",
             Termination::LeftTissue => "left_tissue",
+            Termination::Interrupted => "interrupted",
         }
     }
 }

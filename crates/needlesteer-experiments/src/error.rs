@@ -51,6 +51,15 @@ pub enum ExperimentError {
         /// What went wrong.
         message: String,
     },
+    /// An output folder could not be created (the user's `--out`).
+    #[error("cannot create the output folder {path}: {source}")]
+    OutputDir {
+        /// The folder.
+        path: String,
+        /// Why.
+        #[source]
+        source: std::io::Error,
+    },
     /// From the controller.
     #[error(transparent)]
     Control(#[from] ControlError),
@@ -68,17 +77,16 @@ impl ExperimentError {
     /// of the run (I/O, a figure, a solver). Command-line tools exit with code 2 for
     /// these.
     pub fn is_input(&self) -> bool {
-        use needlesteer_fem::FemError;
-        matches!(
-            self,
+        match self {
             ExperimentError::Scenario { .. }
-                | ExperimentError::InvalidShard(_)
-                | ExperimentError::Merge(_)
-                | ExperimentError::UnknownExperiment(_)
-                | ExperimentError::Control(ControlError::InvalidConfig { .. })
-                | ExperimentError::Control(ControlError::OutOfRange { .. })
-                | ExperimentError::Sim(SimError::InvalidParameter { .. })
-                | ExperimentError::Fem(FemError::InvalidParameter { .. })
-        )
+            | ExperimentError::InvalidShard(_)
+            | ExperimentError::Merge(_)
+            | ExperimentError::UnknownExperiment(_)
+            | ExperimentError::OutputDir { .. } => true,
+            ExperimentError::Control(c) => c.is_input(),
+            ExperimentError::Sim(e) => e.is_input(),
+            ExperimentError::Fem(e) => e.is_input(),
+            _ => false,
+        }
     }
 }

@@ -4,11 +4,11 @@
 //! Figure 9.
 
 use crate::deformable::section;
-use crate::paper::{self, Experiment, Partial};
+use crate::paper::{self, create_dir, Experiment, Partial};
 use crate::progress::Progress;
 use crate::report::{self, ReportInput};
 use crate::{ExperimentError, Shard};
-use std::path::{Path, PathBuf};
+use std::path::PathBuf;
 use std::time::Instant;
 
 /// What to reproduce, and where.
@@ -128,13 +128,5 @@ pub fn reproduce(
     Ok(Reproduced {
         report: report_path,
         wall_s: input.wall_s,
-    })
-}
-
-/// Creates `dir` and its parents.
-pub fn create_dir(dir: &Path) -> Result<(), ExperimentError> {
-    std::fs::create_dir_all(dir).map_err(|e| ExperimentError::Io {
-        path: dir.display().to_string(),
-        source: e,
     })
 }

@@ -231,6 +231,7 @@ impl Scenario {
         grid_override: Option<usize>,
     ) -> Result<Self, ExperimentError> {
         let mut doc = Document::parse(text, source)?;
+        doc.forbid(("controller", "radius"), "the radius is needle.radius")?;
         doc.inherit(("needle", "radius"), ("controller", "radius"));
         let file: ScenarioFile = doc.deserialize()?;
         Self::validate(file, &doc, grid_override)

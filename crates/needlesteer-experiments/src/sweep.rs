@@ -40,11 +40,37 @@ pub struct TrialRecord {
 /// A deterministic slice `index / count` of a sweep: trials `i` with
 /// `i % count == index`.
 #[derive(Debug, Clone, Copy, PartialEq, Eq, Serialize, Deserialize)]
+#[serde(try_from = "ShardFields")]
 pub struct Shard {
     /// This shard, `0 ≤ index < count`.
     pub index: usize,
     /// Number of shards.
     pub count: usize,
+}
+
+/// The serde form of a [`Shard`], checked on the way in (a partial result with a shard
+/// index at or above its count once made `merge` panic).
+#[derive(Deserialize)]
+struct ShardFields {
+    index: usize,
+    count: usize,
+}
+
+impl TryFrom<ShardFields> for Shard {
+    type Error = String;
+    fn try_from(f: ShardFields) -> Result<Self, String> {
+        if f.count == 0 || f.index >= f.count {
+            Err(format!(
+                "invalid shard {}/{}: expected I/N with 0 <= I < N",
+                f.index, f.count
+            ))
+        } else {
+            Ok(Shard {
+                index: f.index,
+                count: f.count,
+            })
+        }
+    }
 }
 
 impl Shard {
@@ -69,7 +95,7 @@ impl Shard {
 /// Runs one trial of `scenario` (trial `index`).
 pub fn run_one(scenario: &Scenario, index: usize) -> Result<TrialRecord, ExperimentError> {
     let target = scenario.targets[index];
-    let r = Trial::new(scenario.controller.radius)
+    let r = Trial::new(1.0)
         .controller(scenario.controller.clone())
         .workspace(scenario.workspace.clone())
         .perturbations(scenario.perturbations)
@@ -137,7 +163,11 @@ impl Summary {
             .map(|r| 100.0 * r.final_error / radius)
             .collect();
         let n = e.len().max(1) as f64;
-        let mean = e.iter().sum::<f64>() / n;
+        let mean = if e.is_empty() {
+            0.0
+        } else {
+            crate::stats::mean(&e)
+        };
         let var = e.iter().map(|x| (x - mean).powi(2)).sum::<f64>() / n;
         let median = if e.is_empty() {
             0.0

@@ -16,8 +16,7 @@ pub fn parse_targets(text: &str, origin: &str) -> Result<Vec<Point3<f64>>, Exper
     let mut out = Vec::new();
     for (i, line) in text.lines().enumerate() {
         let t = line.trim();
-        if t.is_empty() || t.starts_with('#') || (out.is_empty() && t.replace(' ', "") == "x,y,z")
-        {
+        if t.is_empty() || t.starts_with('#') || (out.is_empty() && t.replace(' ', "") == "x,y,z") {
             continue;
         }
         if out.len() == MAX_TARGETS {
@@ -42,7 +41,9 @@ pub fn parse_targets(text: &str, origin: &str) -> Result<Vec<Point3<f64>>, Exper
 pub fn parse_point(s: &str) -> Result<Point3<f64>, String> {
     let parts: Vec<&str> = s.split(',').map(str::trim).collect();
     if parts.len() != 3 {
-        return Err(format!("invalid target '{s}': expected X,Y,Z (three numbers)"));
+        return Err(format!(
+            "invalid target '{s}': expected X,Y,Z (three numbers)"
+        ));
     }
     let mut v = [0.0; 3];
     for (slot, p) in v.iter_mut().zip(&parts) {
@@ -62,8 +63,13 @@ mod tests {
     #[test]
     fn csv_targets_skip_headers_comments_and_blanks_and_name_bad_lines() {
         let t = parse_targets("x,y,z\n# a comment\n\n0,1,2\n 1e-3 , -4 , 5\n", "t.csv").unwrap();
-        assert_eq!(t, vec![Point3::new(0.0, 1.0, 2.0), Point3::new(1e-3, -4.0, 5.0)]);
-        let e = parse_targets("0,1,2\n0,nan,1\n", "t.csv").unwrap_err().to_string();
+        assert_eq!(
+            t,
+            vec![Point3::new(0.0, 1.0, 2.0), Point3::new(1e-3, -4.0, 5.0)]
+        );
+        let e = parse_targets("0,1,2\n0,nan,1\n", "t.csv")
+            .unwrap_err()
+            .to_string();
         assert!(e.contains("t.csv line 2") && e.contains("nan"), "{e}");
         let e = parse_targets("0,1\n", "t.csv").unwrap_err().to_string();
         assert!(e.contains("line 1") && e.contains("three numbers"), "{e}");

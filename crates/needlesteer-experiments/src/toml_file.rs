@@ -67,6 +67,17 @@ impl<'a> Document<'a> {
         }
     }
 
+    /// An error if `key.0.key.1` is written: `why` says where it belongs.
+    pub(crate) fn forbid(&self, key: (&str, &str), why: &str) -> Result<(), ExperimentError> {
+        match self.value(key.0, key.1) {
+            Some(v) => Err(self.invalid(
+                v.span(),
+                format!("{}.{}: not a key here ({why})", key.0, key.1),
+            )),
+            None => Ok(()),
+        }
+    }
+
     /// Moves `table.key` to the top level under the name `"table.key"`, so a type can
     /// take the rest of `table` as its own while the file keeps one section.
     pub(crate) fn hoist(&mut self, table: &str, key: &'a str, top: &'a str) {
@@ -95,12 +106,13 @@ impl<'a> Document<'a> {
     /// An error at `span`, named by the key written there (an inherited value is named
     /// by the key it was written under).
     fn at(&self, span: Option<Range<usize>>, message: String) -> ExperimentError {
-        let key = span
-            .as_ref()
-            .and_then(|s| match self.inherited.iter().find(|(i, _)| i == s) {
+        // The root table's span is empty: no key names a file-level error.
+        let key = span.as_ref().filter(|s| !s.is_empty()).and_then(|s| {
+            match self.inherited.iter().find(|(i, _)| i == s) {
                 Some((_, from)) => Some(from.clone()),
                 None => key_at(self.root.get_ref(), s, ""),
-            });
+            }
+        });
         located(self.source, self.text, span, key, message)
     }
 

@@ -79,3 +79,17 @@ impl From<needlesteer_math::InvalidValue> for FemError {
         }
     }
 }
+
+impl FemError {
+    /// Whether the error is about the caller's input (a parameter or node index out of
+    /// range), not a failure of the simulation.
+    pub fn is_input(&self) -> bool {
+        match self {
+            FemError::InvalidParameter { .. }
+            | FemError::NodeOutOfRange { .. }
+            | FemError::NodeCount { .. } => true,
+            FemError::Control(c) => c.is_input(),
+            _ => false,
+        }
+    }
+}

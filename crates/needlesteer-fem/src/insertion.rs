@@ -381,10 +381,29 @@ impl Insertion {
     }
 
     /// One step of `h` seconds, feeding the needle at `speed` (m/s).
+    ///
+    /// An error leaves the needle as it was: the parameters are checked before anything
+    /// changes, and a step that fails (the tip would leave the tissue, the solve fails)
+    /// is undone, so the fed length, the cut path and the tip frame are those before it.
     pub fn step(&mut self, h: f64, speed: f64) -> Result<StepReport, FemError> {
-        // Both checked before anything changes, so an error leaves the insertion as it was.
         positive("time step", h)?;
         non_negative("insertion speed", speed)?;
+        let saved = (
+            self.feed,
+            self.path.clone(),
+            self.front,
+            self.heading,
+            self.bevel,
+        );
+        let result = self.advance(h, speed);
+        if result.is_err() {
+            (self.feed, self.path, self.front, self.heading, self.bevel) = saved;
+        }
+        result
+    }
+
+    /// One step of `h` seconds at `speed` (checked), feeding, cutting and solving.
+    fn advance(&mut self, h: f64, speed: f64) -> Result<StepReport, FemError> {
         self.feed += speed * h;
         // Cut first: the front advances as far as the tip force exceeds F_c, so the
         // tissue never carries more than F_c at the tip.
@@ -637,6 +656,23 @@ mod tests {
             assert_eq!(ins.time(), time);
             assert_eq!(ins.tip(), tip);
         }
+        // Feed until the tip would leave the cube (x = 0.1 m): that step fails and is
+        // undone.
+        let mut ins = needle(4, NeedleParams::default());
+        let err = loop {
+            let (fed, cut, tip) = (ins.inserted_length(), ins.cut_length(), ins.tip());
+            match ins.step(0.05, 0.1) {
+                Ok(_) => assert!(ins.inserted_length() > fed),
+                Err(e) => {
+                    assert_eq!(ins.inserted_length(), fed);
+                    assert_eq!(ins.cut_length(), cut);
+                    assert_eq!(ins.tip(), tip);
+                    break e;
+                }
+            }
+            assert!(ins.inserted_length() < 0.2, "never left the tissue");
+        };
+        assert!(matches!(err, FemError::LeftTissue { .. }), "{err}");
     }
 
     /// The cutting-force threshold holds. The tip only advances into new tissue

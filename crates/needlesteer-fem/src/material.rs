@@ -73,7 +73,8 @@ fn poisson_ratio(name: &'static str, nu: f64) -> Result<f64, InvalidValue> {
 #[cfg(feature = "serde")]
 fn de_poisson_ratio<'de, D: serde::Deserializer<'de>>(d: D) -> Result<f64, D::Error> {
     let v = <f64 as serde::Deserialize>::deserialize(d)?;
-    poisson_ratio("value", v).map_err(serde::de::Error::custom)
+    poisson_ratio("value", v)
+        .map_err(|e| serde::de::Error::custom(format!("expected {}, got {v:?}", e.expected)))
 }
 
 impl Default for Material {

@@ -69,7 +69,8 @@ pub mod de {
         check: fn(&'static str, f64) -> Result<f64, super::InvalidValue>,
     ) -> Result<f64, D::Error> {
         let v = f64::deserialize(d)?;
-        check("value", v).map_err(D::Error::custom)
+        check("value", v)
+            .map_err(|e| D::Error::custom(format!("expected {}, got {v:?}", e.expected)))
     }
 
     /// A finite number `> 0`.

@@ -26,9 +26,11 @@ pub struct Trial {
     controller: ControllerConfig,
     workspace: Workspace,
     perturbations: Perturbations,
-    true_radius: f64,
+    /// `None`: the controller's radius.
+    true_radius: Option<f64>,
     start: Pose,
-    limits: TrialConfig,
+    /// `None`: [`TrialConfig::for_radius`] of the controller's radius.
+    limits: Option<TrialConfig>,
     seed: (u64, u64),
 }
 
@@ -41,14 +43,15 @@ impl Trial {
             controller: ControllerConfig::for_radius(radius),
             workspace: Workspace::unbounded(),
             perturbations: Perturbations::default(),
-            true_radius: radius,
+            true_radius: None,
             start: Pose::identity(),
-            limits: TrialConfig::for_radius(radius),
+            limits: None,
             seed: (0, 0),
         }
     }
 
-    /// Replaces the controller configuration (its `radius` is the model's `r`).
+    /// Replaces the controller configuration. Its `radius` is the model's `r`, which
+    /// the default limits and the default true radius follow.
     pub fn controller(mut self, config: ControllerConfig) -> Self {
         self.controller = config;
         self
@@ -70,7 +73,7 @@ impl Trial {
     /// The true curvature radius of the needle in the tissue (curvature-error studies;
     /// default: the model's).
     pub fn true_radius(mut self, radius: f64) -> Self {
-        self.true_radius = radius;
+        self.true_radius = Some(radius);
         self
     }
 
@@ -82,7 +85,7 @@ impl Trial {
 
     /// The iteration, length and tracing limits.
     pub fn limits(mut self, limits: TrialConfig) -> Self {
-        self.limits = limits;
+        self.limits = Some(limits);
         self
     }
 
@@ -105,14 +108,18 @@ impl Trial {
     ) -> Result<TrialResult, SimError> {
         let mut controller =
             Controller::new(self.controller.clone())?.with_workspace(self.workspace.clone());
-        let mut tissue = RigidTissue::new(self.start, target, self.true_radius)?
+        let r = self.controller.radius;
+        let mut tissue = RigidTissue::new(self.start, target, self.true_radius.unwrap_or(r))?
             .with_workspace(self.workspace.clone())
             .with_perturbations(self.perturbations);
         let mut rng = trial_rng(self.seed.0, self.seed.1);
         run_observed(
             &mut controller,
             &mut tissue,
-            &self.limits,
+            &self
+                .limits
+                .clone()
+                .unwrap_or_else(|| TrialConfig::for_radius(r)),
             &mut rng,
             observer,
         )

@@ -31,3 +31,13 @@ impl From<InvalidValue> for SimError {
         }
     }
 }
+
+impl SimError {
+    /// Whether the error is about the caller's input.
+    pub fn is_input(&self) -> bool {
+        match self {
+            SimError::InvalidParameter { .. } => true,
+            SimError::Control(c) => c.is_input(),
+        }
+    }
+}

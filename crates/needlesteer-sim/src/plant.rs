@@ -14,6 +14,7 @@
 
 use nalgebra::Point3;
 use needlesteer_control::{Command, ControlError, Estimate, Termination};
+use needlesteer_math::InvalidValue;
 use rand::RngCore;
 
 /// The true state of a plant, as only a simulator knows it.
@@ -53,7 +54,7 @@ pub enum Executed {
 /// passes, so every trial can draw from its own seeded stream.
 pub trait Plant {
     /// The plant's error type. The loop's controller errors convert into it.
-    type Error: From<ControlError>;
+    type Error: From<ControlError> + From<InvalidValue>;
 
     /// The imaging system's report at this refresh.
     fn observe(&mut self, rng: &mut dyn RngCore) -> Estimate;

@@ -4,7 +4,7 @@
 use crate::plant::{Executed, Plant, Truth};
 use crate::policy::Policy;
 use nalgebra::Point3;
-use needlesteer_control::{Command, ControlError, Estimate, Step, Termination};
+use needlesteer_control::{Command, Estimate, Step, Termination};
 use needlesteer_math::positive;
 use rand::{RngCore, SeedableRng};
 use rand_pcg::Pcg64;
@@ -110,6 +110,9 @@ pub struct TrialResult {
     pub collided: bool,
 }
 
+/// Relative tolerance of the length limit (see [`run_observed`]).
+const LENGTH_TOLERANCE: f64 = 1e-9;
+
 /// Watches a trial as it runs. Every hook has a default that does nothing.
 pub trait Observer<P: Plant> {
     /// After each policy call, before its command runs (or the trial ends).
@@ -118,6 +121,11 @@ pub trait Observer<P: Plant> {
     fn substep(&mut self, _plant: &P, _command: &Command, _iteration: usize) {}
     /// Once, when the trial has ended.
     fn finish(&mut self, _plant: &P, _termination: Termination) {}
+    /// Asked after every refresh and every executed command: `true` ends the trial with
+    /// [`Termination::Interrupted`] (an observer that failed, or a user's interrupt).
+    fn stop(&self) -> bool {
+        false
+    }
 }
 
 /// An observer that watches nothing.
@@ -149,7 +157,7 @@ pub fn run_observed<P: Plant, C: Policy + ?Sized>(
     rng: &mut impl RngCore,
     observer: &mut dyn Observer<P>,
 ) -> Result<TrialResult, P::Error> {
-    positive("trace_spacing", config.trace_spacing).map_err(ControlError::from)?;
+    positive("trace_spacing", config.trace_spacing)?;
     let rng: &mut dyn RngCore = rng;
     policy.reset();
     let mut trace = Vec::new();
@@ -173,7 +181,10 @@ pub fn run_observed<P: Plant, C: Policy + ?Sized>(
             break Termination::IterationLimit;
         }
         let inserted = plant.truth().inserted;
-        if inserted >= config.max_insertion {
+        // Within a relative 1e-9 of the limit counts as reached: a plant may stop a
+        // rounding error short of a cut command's end, and must not be asked again for
+        // a command too short to execute.
+        if inserted >= config.max_insertion * (1.0 - LENGTH_TOLERANCE) {
             break Termination::LengthLimit;
         }
         let estimate = plant.observe(rng);
@@ -181,6 +192,9 @@ pub fn run_observed<P: Plant, C: Policy + ?Sized>(
         times.push(step.report().elapsed_s);
         nodes.push(step.report().stats.nodes);
         observer.refresh(plant, &estimate, &step);
+        if observer.stop() {
+            break Termination::Interrupted;
+        }
         match step {
             Step::Done { termination, .. } => break termination,
             Step::Insert { mut command, .. } => {
@@ -197,6 +211,9 @@ pub fn run_observed<P: Plant, C: Policy + ?Sized>(
                 })?;
                 if let Executed::Stopped(termination) = executed {
                     break termination;
+                }
+                if observer.stop() {
+                    break Termination::Interrupted;
                 }
             }
         }

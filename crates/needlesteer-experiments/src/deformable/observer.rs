@@ -150,8 +150,8 @@ pub(crate) struct Recorder<'a> {
     pub(crate) trace: Vec<TissueTraceRow>,
     next_frame: f64,
     frames: usize,
-    /// The first error an observer returned (the trial runs on; the error is returned
-    /// after it).
+    /// The first error an observer returned: it stops the trial, and the trial returns
+    /// it.
     pub(crate) error: Option<ExperimentError>,
 }
 
@@ -213,6 +213,10 @@ impl<'a> Recorder<'a> {
 }
 
 impl needlesteer_sim::Observer<FemPlant> for Recorder<'_> {
+    fn stop(&self) -> bool {
+        self.error.is_some()
+    }
+
     fn refresh(&mut self, plant: &FemPlant, estimate: &Estimate, step: &Step) {
         let twist = match step {
             Step::Insert { command, report } => {

@@ -3,7 +3,7 @@
 
 use super::registry::{Experiment, FIG5_TWISTS};
 use super::run::Partial;
-use super::writers::{write_json, write_records_csv};
+use super::writers::{create_dir, write_json, write_records_csv};
 use crate::figures;
 use crate::sweep::Summary;
 use crate::{ExperimentError, Scenario};
@@ -90,10 +90,7 @@ pub fn finish(
     p: Option<&Partial>,
     out: &Path,
 ) -> Result<Finished, ExperimentError> {
-    std::fs::create_dir_all(out).map_err(|e| ExperimentError::Io {
-        path: out.display().to_string(),
-        source: e,
-    })?;
+    create_dir(out)?;
     let name = experiment.name();
     let mut figures_out = Vec::new();
     match experiment {
@@ -158,10 +155,7 @@ pub const FIG7_CAP_PCT: f64 = 10.0;
 /// `summary.json`, and `heatmap.png` when the targets are a grid and `output.heatmap`
 /// is set. Returns the summary row.
 pub fn finish_scenario(p: &Partial, out: &Path) -> Result<Row, ExperimentError> {
-    std::fs::create_dir_all(out).map_err(|e| ExperimentError::Io {
-        path: out.display().to_string(),
-        source: e,
-    })?;
+    create_dir(out)?;
     let row = rows(p)?
         .into_iter()
         .next()

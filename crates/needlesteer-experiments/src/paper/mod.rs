@@ -15,4 +15,4 @@ pub use finish::{finish, finish_scenario, rows, Finished, Row};
 pub use merge::merge;
 pub use registry::{run_experiment, scenarios, Experiment};
 pub use run::{run, trial_count, Partial, RunHeader, ScenarioFileTag, Study};
-pub use writers::{write_json, write_records_csv, write_text};
+pub use writers::{create_dir, write_json, write_records_csv, write_text};

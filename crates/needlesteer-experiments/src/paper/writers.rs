@@ -46,3 +46,11 @@ pub fn write_text(path: &Path, text: &str) -> Result<(), ExperimentError> {
     std::fs::write(&tmp, text).map_err(io)?;
     std::fs::rename(&tmp, path).map_err(io)
 }
+
+/// Creates the output folder `dir` and its parents.
+pub fn create_dir(dir: &Path) -> Result<(), ExperimentError> {
+    std::fs::create_dir_all(dir).map_err(|e| ExperimentError::OutputDir {
+        path: dir.display().to_string(),
+        source: e,
+    })
+}
