@@ -13,7 +13,9 @@ fuzz_target!(|data: &[u8]| {
         Ok(s) => {
             assert!(!s.targets.is_empty() && s.targets.len() <= MAX_TARGETS);
             assert!(s.targets.iter().all(|t| t.iter().all(|v| v.is_finite())));
-            s.controller.validate().expect("a parsed controller is valid");
+            s.controller
+                .validate()
+                .expect("a parsed controller is valid");
             assert!(s.true_radius.is_finite() && s.true_radius > 0.0);
         }
         Err(e) => {

@@ -11,7 +11,9 @@ fuzz_target!(|data: &[u8]| {
         Ok(s) => {
             assert!((1..=MAX_CELLS).contains(&s.cells));
             s.material.validate().expect("a parsed material is valid");
-            s.needle.validate().expect("parsed needle parameters are valid");
+            s.needle
+                .validate()
+                .expect("parsed needle parameters are valid");
             for v in s.entry.iter().chain(s.target.iter()) {
                 assert!((0.0..=0.1).contains(v), "{v}");
             }

@@ -2,6 +2,7 @@
 //! the curvature radius r); twist rates are in rad per that unit.
 
 use clap::{Args, Parser, Subcommand, ValueEnum};
+use needlesteer_fem::mesh::MAX_CELLS;
 use std::path::PathBuf;
 
 /// Closed-loop steering of bevel-tip flexible needles along helical paths
@@ -69,7 +70,7 @@ pub struct TissueArgs {
     #[arg(long, value_name = "DIR")]
     pub out: Option<PathBuf>,
     /// Override the scene's hexes per side (8: 729 nodes; 16: 4913 nodes).
-    #[arg(long, value_parser = clap::value_parser!(u32).range(1..=32))]
+    #[arg(long, value_parser = clap::value_parser!(u32).range(1..=MAX_CELLS as i64))]
     pub cells: Option<u32>,
     /// Override the scene's time step, s.
     #[arg(long, value_name = "S", allow_hyphen_values = true, value_parser = finite)]
@@ -82,7 +83,7 @@ pub struct CalibrateArgs {
     #[arg(long)]
     pub json: bool,
     /// Hexes per side of the 10 cm cube (8: the paper's 729-node mesh).
-    #[arg(long, default_value_t = 8, value_parser = clap::value_parser!(u32).range(1..=32))]
+    #[arg(long, default_value_t = 8, value_parser = clap::value_parser!(u32).range(1..=MAX_CELLS as i64))]
     pub cells: u32,
     /// Tune the bevel radius until the turning radius is 5 cm (within 0.01 cm).
     #[arg(long)]

@@ -1,8 +1,11 @@
 //! # needlesteer-experiments
 //!
-//! The experiments and I/O layer: user scenarios in TOML ([`scenario`]), parallel,
-//! shardable sweeps ([`sweep`]), the paper's tables and figures ([`paper`],
-//! [`figures`]) and the reproduction report ([`report`]).
+//! The experiments and I/O layer: user scenarios in TOML ([`scenario`]) and target lists
+//! in CSV ([`targets`]), parallel, shardable sweeps ([`sweep`]), the paper's tables and
+//! figures ([`paper`], [`figures`]), the deformable-tissue experiments
+//! ([`deformable`]), the whole reproduction ([`reproduce`]) and its report
+//! ([`report`]), with progress reported through [`progress`] and shared statistics in
+//! [`stats`].
 //!
 //! Lengths are in units of the curvature radius `r` unless a scenario sets another
 //! `needle.radius`; errors are reported in % r.

@@ -108,8 +108,7 @@ impl Default for CalibrationSetup {
     }
 }
 
-/// The finest mesh a calibration run accepts, hexes per side (35 937 nodes).
-pub const MAX_CELLS: usize = 32;
+pub use crate::mesh::MAX_CELLS;
 
 /// The most time steps a calibration run may take, `length / (speed · time_step)`.
 pub const MAX_STEPS: f64 = 1e6;

@@ -4,6 +4,10 @@ use crate::FemError;
 use nalgebra::Point3;
 use needlesteer_math::positive;
 
+/// The finest structured cube mesh, hexes per side (35 937 nodes, 196 608 tets): memory
+/// and time per step grow with its cube.
+pub const MAX_CELLS: usize = 32;
+
 /// A tetrahedral mesh: rest node positions and tetrahedra (node indices, positively
 /// oriented).
 #[derive(Debug, Clone, PartialEq)]
@@ -25,11 +29,11 @@ impl Mesh {
     /// paper's 729-node, 3072-tet mesh.
     pub fn cube(size: f64, cells: usize) -> Result<Self, FemError> {
         positive("size", size)?;
-        if cells == 0 {
+        if !(1..=MAX_CELLS).contains(&cells) {
             return Err(FemError::InvalidParameter {
                 name: "cells",
-                value: 0.0,
-                expected: "at least 1 cell per side",
+                value: cells as f64,
+                expected: "1 to MAX_CELLS = 32 cells per side",
             });
         }
         let n = cells + 1;

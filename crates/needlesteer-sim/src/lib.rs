@@ -18,8 +18,9 @@
 //! World coordinates: the needle starts at the origin, heading `+z`, bevel `+y`, unless a
 //! start pose is given.
 //!
-//! Randomness: every simulator entry point takes `&mut impl Rng`, so each trial can draw
-//! from its own seeded generator. The exact model draws nothing.
+//! Randomness: the runner takes the trial's generator and hands it to the plant
+//! (`&mut dyn RngCore`), so each trial draws from its own seeded stream
+//! ([`trial_rng`]). The exact model draws nothing.
 #![warn(missing_docs)]
 
 pub mod builder;

@@ -50,7 +50,8 @@ pub struct TrialConfig {
     pub max_iterations: usize,
     /// Stop with [`Termination::LengthLimit`] once this much has been inserted.
     pub max_insertion: f64,
-    /// Longest executed sub-step between trace rows (default `0.005 r`).
+    /// Longest executed sub-step between trace rows (default `0.005 r`), where the plant
+    /// chooses its sub-steps (the FEM plant steps by its time step instead).
     pub trace_spacing: f64,
     /// Record the trace (tip path) at all.
     pub record_trace: bool,

@@ -31,6 +31,6 @@ mod trial;
 pub use fig9::{fig9, fig9_targets, Fig9Row};
 pub use observer::{boundary_grid, Frame, Observer, Quiet, TissueTraceRow, VtkFrames};
 pub use plan::{plan_rigid, rigid_trial, Plan};
-pub use scene::{cube_workspace, Mode, Scene, ENTRY_FACE_SLACK, FIG1, FIG8};
+pub use scene::{cube_workspace, Mode, Scene, ENTRY_FACE_SLACK, FIG1, FIG8, MAX_CELLS};
 pub use section::{reproduce_section, write_fig9, write_trial, Fig9Summary};
 pub use trial::{run_trial_fem, TrialOutcome};

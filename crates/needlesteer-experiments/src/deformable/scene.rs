@@ -68,8 +68,7 @@ struct PaperFile {
     open_mm: f64,
 }
 
-/// Most hexes per side of a scene's cube (memory and time grow with its cube).
-pub const MAX_CELLS: usize = 32;
+pub use needlesteer_fem::mesh::MAX_CELLS;
 
 fn default_cells() -> usize {
     8

@@ -62,7 +62,8 @@ pub struct TrialOutcome {
     /// The deformed boundary grid lines of the cube at the end, m.
     #[serde(skip)]
     pub grid: Vec<Vec<Point3<f64>>>,
-    /// The trace: one row per refresh (closed) or millimetre (open).
+    /// The trace: one row per controller refresh (closed) or replayed command (open),
+    /// and a last row at the end.
     #[serde(skip)]
     pub trace: Vec<TissueTraceRow>,
     /// Wall time of every simulation step (needle coupling and tissue solve), s.

@@ -1,0 +1,144 @@
+//! The FEM trial at 10× and 0.1× every scene parameter: it completes, or stops with a
+//! named error, with finite results and the smallest element volume ratio reported. CI
+//! runs one short case per parameter; the full sweep and the soak tests are ignored
+//! (run them with `cargo test --release -p needlesteer-experiments --test fem_robustness
+//! -- --ignored`).
+
+use needlesteer_experiments::deformable::{run_trial_fem, Mode, Quiet, Scene, TrialOutcome};
+use needlesteer_experiments::ExperimentError;
+
+/// The parameters a scene sets, each scaled by `factor` (the Poisson ratio goes to 0.49
+/// instead of 4.5).
+const PARAMETERS: [&str; 8] = [
+    "youngs_modulus",
+    "poisson_ratio",
+    "cutting_force",
+    "friction_coefficient",
+    "viscous_friction",
+    "damping",
+    "speed",
+    "time_step",
+];
+
+fn scaled(base: &Scene, parameter: &str, factor: f64) -> Scene {
+    let mut s = base.clone();
+    match parameter {
+        "youngs_modulus" => s.material.youngs_modulus *= factor,
+        "poisson_ratio" => {
+            s.material.poisson_ratio = if factor > 1.0 {
+                0.49
+            } else {
+                s.material.poisson_ratio * factor
+            }
+        }
+        "cutting_force" => s.needle.cutting_force *= factor,
+        "friction_coefficient" => s.needle.friction_coefficient *= factor,
+        "viscous_friction" => s.needle.viscous_friction *= factor,
+        "damping" => {
+            s.material.mass_damping *= factor;
+            s.material.stiffness_damping *= factor;
+        }
+        "speed" => s.speed *= factor,
+        "time_step" => s.time_step *= factor,
+        other => panic!("unknown parameter {other}"),
+    }
+    s
+}
+
+/// Completed with finite results, or a named error; never NaN.
+fn check(label: &str, r: Result<TrialOutcome, ExperimentError>) {
+    match r {
+        Ok(t) => {
+            for (name, v) in [
+                ("final error", t.final_error_mm),
+                ("inserted length", t.inserted_length_mm),
+                ("target displacement", t.target_displacement_mm),
+                ("tip force", t.max_tip_force_n),
+                ("friction", t.max_friction_n),
+                ("volume ratio", t.min_volume_ratio),
+            ] {
+                assert!(v.is_finite(), "{label}: {name} = {v}");
+            }
+            assert!(
+                t.needle.iter().all(|p| p.iter().all(|c| c.is_finite())),
+                "{label}"
+            );
+        }
+        Err(e) => {
+            let m = e.to_string();
+            assert!(!m.is_empty() && !m.contains('\n'), "{label}: {m}");
+        }
+    }
+}
+
+/// One short closed-loop case per parameter (1 cm of insertion on a 4-cell mesh).
+#[test]
+fn every_parameter_scaled_gives_a_result_or_a_named_error() {
+    let base = Scene {
+        cells: 4,
+        max_insertion: 0.01,
+        ..Scene::builtin("fig8").unwrap()
+    };
+    for (k, p) in PARAMETERS.iter().enumerate() {
+        let factor = if k % 2 == 0 { 10.0 } else { 0.1 };
+        let s = scaled(&base, p, factor);
+        check(
+            &format!("{p} x {factor}"),
+            run_trial_fem(&s, Mode::Closed, f64::INFINITY, &mut Quiet),
+        );
+    }
+}
+
+/// The full sweep: both factors, every parameter, both modes, both scenes, full length.
+#[test]
+#[ignore = "minutes: the full parameter sweep"]
+fn full_parameter_sweep() {
+    for scene in ["fig8", "fig1"] {
+        let base = Scene::builtin(scene).unwrap();
+        for p in PARAMETERS {
+            for factor in [10.0, 0.1] {
+                for mode in [Mode::Closed, Mode::Open] {
+                    let s = scaled(&base, p, factor);
+                    let label = format!("{scene} {p} x {factor} {mode:?}");
+                    check(&label, run_trial_fem(&s, mode, f64::INFINITY, &mut Quiet));
+                }
+            }
+        }
+    }
+}
+
+/// Soak: the Figure 1 scene at 10× friction, to the trial's end.
+#[test]
+#[ignore = "minutes: soak"]
+fn soak_figure_1_at_ten_times_friction() {
+    let base = Scene::builtin("fig1").unwrap();
+    let s = scaled(
+        &scaled(&base, "friction_coefficient", 10.0),
+        "viscous_friction",
+        10.0,
+    );
+    check(
+        "fig1 friction x 10",
+        run_trial_fem(&s, Mode::Closed, f64::INFINITY, &mut Quiet),
+    );
+}
+
+/// Soak: a slow insertion at 0.1 cm/s for 60 s of simulated time (6 cm), with the
+/// tissue's displacement bounded (the target moves less than 1 cm).
+#[test]
+#[ignore = "minutes: soak"]
+fn soak_slow_insertion() {
+    let s = Scene {
+        speed: 0.001,
+        max_insertion: 0.06,
+        ..Scene::builtin("fig8").unwrap()
+    };
+    let r = run_trial_fem(&s, Mode::Open, f64::INFINITY, &mut Quiet).unwrap();
+    assert!(r.sim_time_s <= 60.0 + 1e-6, "{}", r.sim_time_s);
+    assert!(
+        r.target_displacement_mm < 10.0,
+        "{}",
+        r.target_displacement_mm
+    );
+    assert!(r.min_volume_ratio > 0.0);
+}
