@@ -7,7 +7,7 @@ use anyhow::Result;
 use nalgebra::Point3;
 use needlesteer_control::{Controller, ControllerConfig, StepPolicy, Workspace};
 use needlesteer_experiments::targets::parse_targets;
-use needlesteer_math::{Helix, Pose};
+use needlesteer_math::{non_negative, positive, Helix, Pose};
 use needlesteer_sim::{region_r_grid, run_trial, trial_rng, RigidTissue, TrialConfig, TrialResult};
 use serde::Serialize;
 use std::io::Write;
@@ -15,49 +15,26 @@ use std::path::Path;
 
 /// Builds and validates the controller configuration, naming the bad flag.
 pub fn controller_config(a: &ControllerArgs) -> Result<ControllerConfig> {
-    let r = a.radius;
-    if r <= 0.0 {
-        return Err(input_error!("invalid --radius {r}: expected a number > 0"));
-    }
-    let mut c = ControllerConfig::for_radius(r);
+    let mut c = ControllerConfig::for_radius(positive("--radius", a.radius)?);
     if let Some(v) = a.max_twist {
-        if v < 0.0 {
-            return Err(input_error!(
-                "invalid --max-twist {v}: expected a twist rate >= 0"
-            ));
-        }
-        c.max_twist = v;
-    }
-    if a.helices == 0 {
-        return Err(input_error!("invalid --helices 0: expected at least 1"));
+        c.max_twist = non_negative("--max-twist", v)?;
     }
     c.helices = a.helices;
     if let Some(v) = a.refresh {
-        if v <= 0.0 {
-            return Err(input_error!("invalid --refresh {v}: expected a length > 0"));
-        }
-        c.refresh = v;
+        c.refresh = positive("--refresh", v)?;
     }
     if let Some(v) = a.epsilon {
-        if v <= 0.0 {
-            return Err(input_error!("invalid --epsilon {v}: expected a length > 0"));
-        }
-        c.epsilon = v;
+        c.epsilon = positive("--epsilon", v)?;
     }
     if let Some(m) = a.margin {
-        if m < 0.0 {
-            return Err(input_error!(
-                "invalid --margin {m}: expected a clearance >= 0"
-            ));
-        }
-        c.margin = m;
+        c.margin = non_negative("--margin", m)?;
     }
     c.maneuver = !a.no_maneuver;
     c.refine = !a.no_refine;
     if a.full_refresh {
         c.step_policy = StepPolicy::FullRefresh;
     }
-    c.validate().map_err(|e| input_error!("{e}"))?;
+    c.validate()?;
     Ok(c)
 }
 
@@ -223,7 +200,7 @@ pub fn helix(a: &HelixArgs) -> Result<()> {
             a.distance
         ));
     }
-    let h = Helix::new(a.radius, a.twist).map_err(|e| input_error!("{e}"))?;
+    let h = Helix::new(a.radius, a.twist)?;
     let f = h.frame(a.distance);
     let p = f.translation.vector;
     let m = f.rotation.to_rotation_matrix().into_inner();

@@ -42,7 +42,7 @@ pub use policy::{Policy, Replay};
 pub use tissue::RigidTissue;
 pub use trial::{
     region_r_grid, run_observed, run_trial, trial_rng, Observer, TraceRow, TrialConfig,
-    TrialResult, Unobserved,
+    TrialResult, Unobserved, MAX_INSERTION, MAX_ITERATIONS, MAX_TRACE_ROWS,
 };
 
 /// The README's Rust examples, compiled and run as doctests.

@@ -5,7 +5,7 @@ use crate::plant::{Executed, Plant, Truth};
 use crate::policy::Policy;
 use nalgebra::Point3;
 use needlesteer_control::{Command, Estimate, Step, Termination};
-use needlesteer_math::positive;
+use needlesteer_math::{positive, InvalidValue};
 use rand::{RngCore, SeedableRng};
 use rand_pcg::Pcg64;
 
@@ -43,6 +43,16 @@ pub fn region_r_grid(n: usize, radius: f64) -> Vec<Point3<f64>> {
     out
 }
 
+/// The default iteration limit of a trial ([`TrialConfig::for_radius`]).
+pub const MAX_ITERATIONS: usize = 100_000;
+
+/// The default insertion-length limit of a trial, in units of `r`.
+pub const MAX_INSERTION: f64 = 100.0;
+
+/// Most trace rows a trial may record (`max_insertion / trace_spacing`): the trace's
+/// memory grows with it.
+pub const MAX_TRACE_ROWS: f64 = 1e7;
+
 /// Limits and tracing of a trial. Lengths in the controller's unit.
 #[derive(Debug, Clone, PartialEq)]
 pub struct TrialConfig {
@@ -58,12 +68,12 @@ pub struct TrialConfig {
 }
 
 impl TrialConfig {
-    /// Defaults for a needle of radius `radius`: 100 000 iterations, `100 r` of
-    /// insertion, trace rows every `0.005 r`, trace off.
+    /// Defaults for a needle of radius `radius`: [`MAX_ITERATIONS`] iterations,
+    /// [`MAX_INSERTION`] `r` of insertion, trace rows every `0.005 r`, trace off.
     pub fn for_radius(radius: f64) -> Self {
         Self {
-            max_iterations: 100_000,
-            max_insertion: 100.0 * radius,
+            max_iterations: MAX_ITERATIONS,
+            max_insertion: MAX_INSERTION * radius,
             trace_spacing: 0.005 * radius,
             record_trace: false,
         }
@@ -159,6 +169,14 @@ pub fn run_observed<P: Plant, C: Policy + ?Sized>(
     observer: &mut dyn Observer<P>,
 ) -> Result<TrialResult, P::Error> {
     positive("trace_spacing", config.trace_spacing)?;
+    if config.record_trace && config.max_insertion / config.trace_spacing > MAX_TRACE_ROWS {
+        return Err(InvalidValue {
+            name: "trace_spacing",
+            value: config.trace_spacing,
+            expected: "at least max_insertion / MAX_TRACE_ROWS (1e7 trace rows)",
+        }
+        .into());
+    }
     let rng: &mut dyn RngCore = rng;
     policy.reset();
     let mut trace = Vec::new();
@@ -263,6 +281,22 @@ mod tests {
         }
         assert!((r.trace.last().unwrap().s - r.inserted_length).abs() < 1e-12);
         assert_eq!(r.step_times_s.len(), r.iterations + 1);
+    }
+
+    /// A trace denser than MAX_TRACE_ROWS over the length limit is refused up front
+    /// instead of filling memory.
+    #[test]
+    fn trace_density_has_a_named_limit() {
+        let mut c = Controller::new(ControllerConfig::default()).unwrap();
+        let mut t = RigidTissue::new(Pose::identity(), Point3::new(0.5, -1.0, 3.0), 1.0).unwrap();
+        let cfg = TrialConfig {
+            record_trace: true,
+            trace_spacing: 1e-9,
+            ..TrialConfig::for_radius(1.0)
+        };
+        let e = run_trial(&mut c, &mut t, &cfg, &mut trial_rng(0, 0)).unwrap_err();
+        assert!(e.to_string().contains("MAX_TRACE_ROWS"), "{e}");
+        assert!(e.is_input());
     }
 
     #[test]
