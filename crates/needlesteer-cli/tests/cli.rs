@@ -710,4 +710,13 @@ fn extreme_inputs_get_a_result_or_a_named_limit() {
     assert!(o.status.success(), "{}", String::from_utf8_lossy(&o.stderr));
     let o = run(&["helix", "--twist", "-31.4", "--distance", "1e-3", "--json"]);
     assert!(o.status.success(), "{}", String::from_utf8_lossy(&o.stderr));
+    // A target at the coordinate limit: the trial runs to its length limit, fast, with
+    // a finite error.
+    let t0 = std::time::Instant::now();
+    let o = run(&["steer", "--target", "0,0,1e12", "--json"]);
+    assert!(o.status.success(), "{}", String::from_utf8_lossy(&o.stderr));
+    let v = json(&o);
+    assert!(v["final_error"].as_f64().unwrap().is_finite());
+    assert_eq!(v["termination"], "length_limit");
+    assert!(t0.elapsed().as_secs() < 20, "{:?}", t0.elapsed());
 }

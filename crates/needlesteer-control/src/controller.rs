@@ -230,6 +230,7 @@ impl Controller {
             horizon: self.horizon(),
             upper: best.distance,
             tolerance: self.config.tolerance,
+            bounded: !ws.is_unbounded(),
         };
         let found = m.closest(p, &search, st, &mut limit);
         st.boxes += boxes;

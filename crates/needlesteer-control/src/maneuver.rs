@@ -31,6 +31,10 @@ pub struct ManeuverSearch {
     pub upper: f64,
     /// A point must beat `upper` by more than this.
     pub tolerance: f64,
+    /// Whether `limit` may cut segments short (a bounded workspace). When it cannot,
+    /// whole cycles that provably cannot beat `upper` are skipped at once, so a far
+    /// target costs no more than a near one.
+    pub bounded: bool,
 }
 
 /// The alternating-twist maneuver at twist rate `±φ` (Section IV-D).
@@ -136,6 +140,7 @@ impl Maneuver {
             horizon,
             upper,
             tolerance: tol,
+            bounded,
         } = *search;
         let (first, second) = self.helix_at(phase);
         let (_, len0) = self.segment_at(phase);
@@ -161,6 +166,9 @@ impl Maneuver {
         for _ in 0..MAX_SEGMENTS {
             if start >= horizon {
                 break;
+            }
+            if !bounded {
+                self.skip_cycles(&p1, upper - tol, &mut offset, &mut start, horizon, stats);
             }
             let local = p1 - offset;
             // Every point of this and all later segments has z ≥ offset.z − turn, and
@@ -196,6 +204,41 @@ impl Maneuver {
             };
         }
         best
+    }
+
+    /// Skips the whole cycles (two segments each, so the helix order is kept) from the
+    /// segment starting at `offset` (frame `f1`, insertion `start`) that cannot beat
+    /// the best point to come. A segment lies in the ball of radius `turn` about its
+    /// start, whose `z` grows by `Δz = cycle_displacement().z / 2` per segment. The start
+    /// of the cycle nearest the target in `z`, a point of the trajectory, is at a
+    /// distance `U` from `p1`, so the best point is within `min(bound, U)`, and a segment
+    /// starting at `z ≤ p1.z − min(bound, U) − turn` cannot come closer. Stays before
+    /// `horizon`. The skipped segments count as pruned.
+    fn skip_cycles(
+        &self,
+        p1: &Point3<f64>,
+        bound: f64,
+        offset: &mut Vector3<f64>,
+        start: &mut f64,
+        horizon: f64,
+        stats: &mut SearchStats,
+    ) {
+        let cycle = self.cycle_displacement();
+        if !(cycle.z > 0.0 && bound.is_finite()) {
+            return;
+        }
+        let by_length = ((horizon - *start) / self.cycle_length() - 1.0).max(0.0);
+        let nearest = ((p1.z - offset.z) / cycle.z).floor().clamp(0.0, by_length);
+        let reach = bound.min((p1.coords - (*offset + cycle * nearest)).norm());
+        // The last segment of a skipped cycle starts half a cycle later; keep one cycle
+        // of slack against rounding.
+        let room = p1.z - reach - self.turn - offset.z - 2.0 * cycle.z;
+        let n = (room / cycle.z).min(nearest).floor();
+        if n >= 1.0 {
+            *offset += cycle * n;
+            *start += self.cycle_length() * n;
+            stats.pruned += 2 * n as u64;
+        }
     }
 
     /// The admissible length of the maneuver from `phase` (Section V-D), up to
@@ -264,6 +307,37 @@ mod tests {
         assert!((m.cycle_length() - 4.0 * std::f64::consts::PI * th.cos()).abs() < 1e-12);
     }
 
+    /// Skipping the cycles that cannot win finds the same closest point as visiting
+    /// every segment: a far target once cost a search of up to 100 000 segments per
+    /// iteration (6.5 ms at 10⁶ r, 36 s for a trial toward 10¹² r).
+    #[test]
+    fn skipping_cycles_finds_the_exhaustive_closest_point() {
+        let m = Maneuver::new(1.0, 10.0 * std::f64::consts::PI).unwrap();
+        for p in [
+            Point3::new(0.3, -0.2, 2.0e3),
+            Point3::new(-5.0, 4.0, 7.5e3),
+            Point3::new(0.0, 0.0, 40.0),
+        ] {
+            let search = |bounded| {
+                let mut st = SearchStats::default();
+                let s = ManeuverSearch {
+                    phase: 0.3,
+                    horizon: f64::INFINITY,
+                    upper: p.coords.norm(),
+                    tolerance: 1e-9,
+                    bounded,
+                };
+                (m.closest(&p, &s, &mut st, &mut |_, _, l| l).unwrap(), st)
+            };
+            let ((skip, fast), (all, slow)) = (search(false), search(true));
+            assert!(
+                (skip.distance - all.distance).abs() < 1e-9,
+                "{skip:?} vs {all:?}"
+            );
+            assert!(fast.nodes <= slow.nodes, "{fast:?} vs {slow:?}");
+        }
+    }
+
     /// The maneuver's closest point agrees with dense sampling of its trajectory.
     #[test]
     fn closest_matches_dense_sampling() {
@@ -286,6 +360,7 @@ mod tests {
                         horizon: 8.0,
                         upper: f64::INFINITY,
                         tolerance: 1e-9,
+                        bounded: false,
                     },
                     &mut st,
                     &mut |_, _, l| l,
