@@ -168,32 +168,10 @@ pub fn run_observed<P: Plant, C: Policy + ?Sized>(
     rng: &mut impl RngCore,
     observer: &mut dyn Observer<P>,
 ) -> Result<TrialResult, P::Error> {
-    positive("trace_spacing", config.trace_spacing)?;
-    if config.record_trace && config.max_insertion / config.trace_spacing > MAX_TRACE_ROWS {
-        return Err(InvalidValue {
-            name: "trace_spacing",
-            value: config.trace_spacing,
-            expected: "at least max_insertion / MAX_TRACE_ROWS (1e7 trace rows)",
-        }
-        .into());
-    }
+    check_limits(config)?;
     let rng: &mut dyn RngCore = rng;
     policy.reset();
-    let mut trace = Vec::new();
-    let row = |truth: Truth, twist: f64, iteration: usize| TraceRow {
-        s: truth.inserted,
-        x: truth.tip.x,
-        y: truth.tip.y,
-        z: truth.tip.z,
-        twist,
-        iteration,
-    };
-    if config.record_trace {
-        trace.push(row(plant.truth(), 0.0, 0));
-    }
-    let mut times = Vec::new();
-    let mut nodes = Vec::new();
-    let mut min_clearance = plant.truth().clearance;
+    let mut log = Log::start(plant.truth(), config.record_trace);
     let mut iterations = 0;
     let termination = loop {
         if iterations >= config.max_iterations {
@@ -208,48 +186,103 @@ pub fn run_observed<P: Plant, C: Policy + ?Sized>(
         }
         let estimate = plant.observe(rng);
         let step = policy.step(&estimate)?;
-        times.push(step.report().elapsed_s);
-        nodes.push(step.report().stats.nodes);
+        log.times.push(step.report().elapsed_s);
+        log.nodes.push(step.report().stats.nodes);
         observer.refresh(plant, &estimate, &step);
         if observer.stop() {
             break Termination::Interrupted;
         }
-        match step {
+        let mut command = match step {
             Step::Done { termination, .. } => break termination,
-            Step::Insert { mut command, .. } => {
-                iterations += 1;
-                command.insertion = command.insertion.min(config.max_insertion - inserted);
-                let it = iterations;
-                let executed = plant.execute(&command, config.trace_spacing, rng, &mut |p| {
-                    let truth = p.truth();
-                    min_clearance = min_clearance.min(truth.clearance);
-                    if config.record_trace {
-                        trace.push(row(truth, command.twist_rate, it));
-                    }
-                    observer.substep(p, &command, it);
-                })?;
-                if let Executed::Stopped(termination) = executed {
-                    break termination;
-                }
-                if observer.stop() {
-                    break Termination::Interrupted;
-                }
-            }
+            Step::Insert { command, .. } => command,
+        };
+        iterations += 1;
+        command.insertion = command.insertion.min(config.max_insertion - inserted);
+        let it = iterations;
+        let executed = plant.execute(&command, config.trace_spacing, rng, &mut |p| {
+            log.substep(p.truth(), command.twist_rate, it);
+            observer.substep(p, &command, it);
+        })?;
+        if let Executed::Stopped(termination) = executed {
+            break termination;
+        }
+        if observer.stop() {
+            break Termination::Interrupted;
         }
     };
     observer.finish(plant, termination);
-    let truth = plant.truth();
-    Ok(TrialResult {
-        final_error: truth.error(),
-        iterations,
-        inserted_length: truth.inserted,
-        termination,
-        step_times_s: times,
-        step_nodes: nodes,
-        trace,
-        min_clearance,
-        collided: min_clearance < 0.0,
-    })
+    Ok(log.result(plant.truth(), iterations, termination))
+}
+
+/// The limits of `config` that bound the trial's memory.
+fn check_limits(config: &TrialConfig) -> Result<(), InvalidValue> {
+    positive("trace_spacing", config.trace_spacing)?;
+    if config.record_trace && config.max_insertion / config.trace_spacing > MAX_TRACE_ROWS {
+        return Err(InvalidValue {
+            name: "trace_spacing",
+            value: config.trace_spacing,
+            expected: "at least max_insertion / MAX_TRACE_ROWS (1e7 trace rows)",
+        });
+    }
+    Ok(())
+}
+
+/// What a trial records as it runs: the trace, the smallest clearance and each
+/// controller call's time and node count.
+struct Log {
+    record_trace: bool,
+    trace: Vec<TraceRow>,
+    min_clearance: f64,
+    times: Vec<f64>,
+    nodes: Vec<u64>,
+}
+
+impl Log {
+    fn start(truth: Truth, record_trace: bool) -> Self {
+        let mut log = Self {
+            record_trace,
+            trace: Vec::new(),
+            min_clearance: truth.clearance,
+            times: Vec::new(),
+            nodes: Vec::new(),
+        };
+        if record_trace {
+            log.trace.push(Self::row(truth, 0.0, 0));
+        }
+        log
+    }
+
+    fn row(truth: Truth, twist: f64, iteration: usize) -> TraceRow {
+        TraceRow {
+            s: truth.inserted,
+            x: truth.tip.x,
+            y: truth.tip.y,
+            z: truth.tip.z,
+            twist,
+            iteration,
+        }
+    }
+
+    fn substep(&mut self, truth: Truth, twist: f64, iteration: usize) {
+        self.min_clearance = self.min_clearance.min(truth.clearance);
+        if self.record_trace {
+            self.trace.push(Self::row(truth, twist, iteration));
+        }
+    }
+
+    fn result(self, truth: Truth, iterations: usize, termination: Termination) -> TrialResult {
+        TrialResult {
+            final_error: truth.error(),
+            iterations,
+            inserted_length: truth.inserted,
+            termination,
+            step_times_s: self.times,
+            step_nodes: self.nodes,
+            trace: self.trace,
+            min_clearance: self.min_clearance,
+            collided: self.min_clearance < 0.0,
+        }
+    }
 }
 
 #[cfg(test)]
