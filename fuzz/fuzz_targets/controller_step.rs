@@ -81,6 +81,9 @@ fuzz_target!(|data: &[u8]| {
     let Ok((config, ws, estimates)) = setup(&mut u) else {
         return;
     };
+    if std::env::var_os("FUZZ_DEBUG").is_some() {
+        eprintln!("{config:?}\n{ws:?}\n{estimates:?}");
+    }
     let Ok(controller) = Controller::new(config.clone()) else {
         return;
     };

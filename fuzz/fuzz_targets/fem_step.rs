@@ -43,6 +43,9 @@ fuzz_target!(|data: &[u8]| {
     let Ok((cells, material, h, forces, steps)) = setup(&mut u) else {
         return;
     };
+    if std::env::var_os("FUZZ_DEBUG").is_some() {
+        eprintln!("cells {cells} {material:?} h {h:?} forces {forces:?} steps {steps}");
+    }
     let Ok(mut tissue) = Tissue::paper_cube(cells, material) else {
         return;
     };

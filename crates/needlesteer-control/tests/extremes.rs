@@ -98,3 +98,29 @@ fn at_the_limits() {
         );
     }
 }
+
+/// Found by fuzzing: a twist bound of 6e-308 rad per length unit makes every helix
+/// near-planar, and one controller step searched for minutes (branch and bound could not
+/// tell the turns apart over an interval of 1e306). The search now has a work cap; the
+/// step ends, with a finite command or the end of the trial.
+#[test]
+fn near_planar_helices_do_not_hang_the_search() {
+    use nalgebra::{Translation3, UnitQuaternion};
+    let c = ControllerConfig {
+        max_twist: 6.097_476_835_605_99e-308,
+        helices: 16,
+        maneuver: false,
+        refine: false,
+        ..ControllerConfig::for_radius(0.01)
+    };
+    let mut controller = Controller::new(c.clone()).unwrap();
+    let tip = Pose::from_parts(
+        Translation3::new(-0.00841672, -0.00841672, 0.00184805),
+        UnitQuaternion::identity(),
+    );
+    let target = Point3::new(0.0110883, -0.05050032, 0.01036518);
+    let t0 = std::time::Instant::now();
+    let step = controller.step(&Estimate { tip, target }).unwrap();
+    check(&c, &step);
+    assert!(t0.elapsed().as_secs_f64() < 5.0, "{:?}", t0.elapsed());
+}

@@ -65,6 +65,15 @@ pub enum FemError {
         /// World z, m.
         z: f64,
     },
+    /// A time step produced a non-finite velocity update (a material or time step
+    /// beyond what the integrator resolves); the state is left at the last finite step.
+    #[error("time step {step} diverged (velocity update {value:?}): check the material constants and the time step")]
+    NonFiniteStep {
+        /// Steps taken before it.
+        step: usize,
+        /// The first non-finite value.
+        value: f64,
+    },
     /// An error of the controller driving the needle.
     #[error(transparent)]
     Control(#[from] needlesteer_control::ControlError),

@@ -56,6 +56,21 @@ pub struct Material {
     pub stiffness_damping: f64,
 }
 
+/// `v` if it is positive and a normal number: a subnormal stiffness or density (below
+/// 2.2e-308) makes the integrator divide by zero.
+fn normal(name: &'static str, v: f64) -> Result<f64, InvalidValue> {
+    positive(name, v)?;
+    if v.is_normal() {
+        Ok(v)
+    } else {
+        Err(InvalidValue {
+            name,
+            value: v,
+            expected: "a normal positive number (at least 2.2e-308)",
+        })
+    }
+}
+
 /// `ν` if it is in the open interval `(-1, 0.5)` (which excludes NaN and the
 /// infinities).
 fn poisson_ratio(name: &'static str, nu: f64) -> Result<f64, InvalidValue> {
@@ -94,9 +109,9 @@ impl Default for Material {
 impl Material {
     /// Checks every value, naming the first bad one.
     pub fn validate(&self) -> Result<(), FemError> {
-        positive("youngs_modulus", self.youngs_modulus)?;
+        normal("youngs_modulus", self.youngs_modulus)?;
         poisson_ratio("poisson_ratio", self.poisson_ratio)?;
-        positive("density", self.density)?;
+        normal("density", self.density)?;
         non_negative("mass_damping", self.mass_damping)?;
         non_negative("stiffness_damping", self.stiffness_damping)?;
         Ok(())
@@ -108,5 +123,50 @@ impl Material {
         let mu = e / (2.0 * (1.0 + nu));
         let lambda = e * nu / ((1.0 + nu) * (1.0 - 2.0 * nu));
         (lambda, mu)
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::Tissue;
+    use nalgebra::Vector3;
+
+    /// Found by fuzzing: a subnormal stiffness and density (7.3e-320 Pa, 3.1e-319
+    /// kg/m³) passed validation and an accepted step returned non-finite positions.
+    /// Such a material is refused, and a step that diverges is an error that leaves the
+    /// state finite.
+    #[test]
+    fn subnormal_material_is_refused_and_no_step_returns_nan() {
+        let fuzzed = Material {
+            youngs_modulus: 7.336e-320,
+            poisson_ratio: -0.99,
+            density: 3.099e-319,
+            mass_damping: 0.371_535_229_097_172_6,
+            stiffness_damping: 0.007_762_471_166_286_917,
+        };
+        let e = Tissue::paper_cube(1, fuzzed).unwrap_err().to_string();
+        assert!(e.contains("youngs_modulus") && e.contains("normal"), "{e}");
+        // Extreme but normal values: each step is finite or an error.
+        for (e_mod, rho) in [(1e-300, 1e-300), (1e300, 1e-300), (1e-300, 1e300)] {
+            let m = Material {
+                youngs_modulus: e_mod,
+                density: rho,
+                ..Material::default()
+            };
+            let mut t = Tissue::paper_cube(1, m).unwrap();
+            let mut f = vec![Vector3::zeros(); t.positions().len()];
+            f[2] = Vector3::new(1e-3, 0.0, 0.0);
+            for _ in 0..3 {
+                let ok = t.step(0.001_177_687_310_711_178, &f).is_ok();
+                assert!(t
+                    .positions()
+                    .iter()
+                    .all(|p| p.iter().all(|c| c.is_finite())));
+                if !ok {
+                    break;
+                }
+            }
+        }
     }
 }

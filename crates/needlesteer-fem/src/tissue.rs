@@ -383,6 +383,13 @@ impl Tissue {
         let mut rhs = self.step_rhs(h, &pass, &ke_v);
         let t2 = Instant::now();
         self.solver.solve(&pass.values, &mut rhs)?;
+        if let Some(bad) = rhs.iter().find(|v| !v.is_finite()) {
+            // Nothing has changed yet: the state stays the last finite one.
+            return Err(FemError::NonFiniteStep {
+                step: self.timings.steps,
+                value: *bad,
+            });
+        }
         let t3 = Instant::now();
         self.timings.steps += 1;
         self.timings.elements_s += (t1 - t0).as_secs_f64();

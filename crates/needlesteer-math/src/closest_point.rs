@@ -22,7 +22,8 @@
 //! * **Search.** Depth-first, nearest child first; a node is pruned when its lower bound
 //!   is within `tol` of the best value found. Each split evaluates the midpoint, and small
 //!   nodes are polished by a few safeguarded Newton steps, which only tightens the upper
-//!   bound. The returned distance is therefore within `tol` of the true global minimum.
+//!   bound. The returned distance is therefore within `tol` of the true global minimum
+//!   (unless the search hits its work cap [`MAX_NODES`], which it reports).
 
 use crate::helix::Helix;
 use nalgebra::Point3;
@@ -50,6 +51,8 @@ pub struct SearchStats {
     pub boxes: u64,
     /// Local minimisations of the continuous twist refinement (not branch and bound).
     pub refinements: u64,
+    /// Searches stopped by [`MAX_NODES`] (the result is the best point found).
+    pub exhausted: u64,
 }
 
 impl SearchStats {
@@ -60,6 +63,7 @@ impl SearchStats {
         self.pruned += other.pruned;
         self.boxes += other.boxes;
         self.refinements += other.refinements;
+        self.exhausted += other.exhausted;
     }
 }
 
@@ -77,6 +81,25 @@ pub struct HelixQuery {
     /// `4 a r_p`.
     k: f64,
 }
+
+/// The midpoint of `[a, b]`, without overflow at the ends of the float range (near-planar
+/// helices put an interval's ends near 1e308).
+#[inline]
+fn midpoint(a: f64, b: f64) -> f64 {
+    let m = 0.5 * (a + b);
+    if m.is_finite() {
+        m
+    } else {
+        a + 0.5 * (b - a)
+    }
+}
+
+/// Most nodes one search may examine. The depth cap alone bounds the stack, not the
+/// work: on a near-planar helix (twist ~1e-300) the bounds cannot tell its turns apart
+/// over an interval of 1e300, and a search once ran for minutes. Past the cap the search
+/// returns the best point found so far and counts the event in
+/// [`SearchStats::exhausted`]; no test trial comes near it (about ten nodes per helix).
+pub const MAX_NODES: u64 = 1 << 18;
 
 /// Safety cap on the search depth: intervals are never split below this width relative
 /// to the initial interval (2⁻⁶⁰), so the search always terminates, even with `tol = 0`.
@@ -209,7 +232,7 @@ impl HelixQuery {
     #[inline]
     fn node(&self, d0: f64, d1: f64) -> (f64, f64, f64) {
         let patch = self.lower_bound_sq(d0, d1);
-        let m = 0.5 * (d0 + d1);
+        let m = midpoint(d0, d1);
         let h = 0.5 * (d1 - d0);
         let x = self.q * m - self.angle;
         let (sx, cx) = x.sin_cos();
@@ -260,7 +283,8 @@ impl HelixQuery {
             if h <= 0.0 {
                 break;
             }
-            let next = (d - g / h).clamp(d0, d1);
+            // max/min, not clamp: never a panic, whatever the interval's ends are.
+            let next = (d - g / h).max(d0).min(d1);
             let v = self.distance_sq(next);
             if v < best_sq {
                 best_sq = v;
@@ -277,7 +301,7 @@ impl HelixQuery {
     /// on `f²`, kept inside `[lo, hi]`. Not global (use [`HelixQuery::closest`] for
     /// that); it never returns a point worse than `start`.
     pub fn local_min(&self, start: f64, lo: f64, hi: f64, iterations: usize) -> ClosestPoint {
-        let d = start.clamp(lo, hi);
+        let d = start.max(lo).min(hi);
         let mut best = (d, self.distance_sq(d));
         for _ in 0..iterations.div_ceil(3) {
             let next = self.polish(best.0, best.1, lo, hi);
@@ -335,7 +359,15 @@ impl HelixQuery {
         let mut top = 0usize;
         stack[top] = (d0, d1, lb0, 0);
         top += 1;
+        let mut budget = MAX_NODES;
         while top > 0 {
+            if budget == 0 {
+                // A degenerate query (a near-planar helix whose turns the bounds cannot
+                // tell apart over a huge interval): keep the best point found.
+                stats.exhausted += 1;
+                break;
+            }
+            budget -= 1;
             top -= 1;
             let (a, b, lb, depth) = stack[top];
             stats.nodes += 1;
@@ -343,7 +375,7 @@ impl HelixQuery {
             if lb.max(0.0).sqrt() >= cut || depth >= MAX_DEPTH {
                 continue;
             }
-            let mid = 0.5 * (a + b);
+            let mid = midpoint(a, b);
             if b - a <= polish_width {
                 let (pd, pv) = self.polish(mid, self.distance_sq(mid), a, b);
                 if pv < best_sq {
