@@ -11,8 +11,8 @@ pub fn within_bar(row: &Row) -> Option<bool> {
 /// A Markdown table of `rows` beside the paper's values.
 pub fn markdown_table(rows: &[Row]) -> String {
     let mut s = String::from(
-        "| Simulation | Parameters | Accuracy (std), % r | Paper, % r | Trials | Blocked | Collided | Within paper + 50 % |\n\
-         |---|---|---|---|---|---|---|---|\n",
+        "| Simulation | Parameters | Accuracy (std), % r | Paper, % r | Trials | Blocked | Collided | Ended by a limit | Within paper + 50 % |\n\
+         |---|---|---|---|---|---|---|---|---|\n",
     );
     for r in rows {
         let paper = match (r.paper_mean_pct_r, r.paper_std_pct_r) {
@@ -25,7 +25,7 @@ pub fn markdown_table(rows: &[Row]) -> String {
             _ => "-".into(),
         };
         s.push_str(&format!(
-            "| {} | {} | {:.2} ({:.2}) | {} | {} | {} | {} | {} |\n",
+            "| {} | {} | {:.2} ({:.2}) | {} | {} | {} | {} | {} | {} |\n",
             r.name,
             r.parameters,
             r.mean_pct_r,
@@ -34,10 +34,22 @@ pub fn markdown_table(rows: &[Row]) -> String {
             r.trials,
             r.blocked,
             r.collided,
+            limits(r),
             bar
         ));
     }
     s
+}
+
+/// The trials of `row` that ended by the length or iteration limit, e.g. `4 (length 4)`.
+fn limits(row: &Row) -> String {
+    use needlesteer_control::Termination::{IterationLimit, LengthLimit};
+    let count = |t| row.terminations.get(&t).copied().unwrap_or(0);
+    let (l, i) = (count(LengthLimit), count(IterationLimit));
+    match (l, i) {
+        (0, 0) => "0".into(),
+        _ => format!("{} (length {l}, iterations {i})", l + i),
+    }
 }
 
 /// The machine's CPU model (from `/proc/cpuinfo`) and logical core count.
@@ -286,6 +298,7 @@ mod tests {
             max_pct_r: mean,
             blocked: 0,
             collided: 0,
+            terminations: Default::default(),
             source: "s".into(),
             note: None,
         }

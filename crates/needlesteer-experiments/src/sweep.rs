@@ -135,7 +135,7 @@ pub fn run_scenario(
 }
 
 /// Summary statistics of a set of trials, in % of the curvature radius.
-#[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
 pub struct Summary {
     /// Number of trials.
     pub trials: usize,
@@ -153,6 +153,30 @@ pub struct Summary {
     pub blocked: usize,
     /// Trials that hit an iteration or length limit.
     pub limited: usize,
+    /// Trials by how they ended; `converged`, `blocked`, `length_limit` and
+    /// `iteration_limit` are always present.
+    pub terminations: Terminations,
+}
+
+/// Trial counts by [`Termination`].
+pub type Terminations = std::collections::BTreeMap<Termination, usize>;
+
+/// The counts of `records` by termination, with the four usual ways of ending present
+/// even at zero.
+fn terminations(records: &[TrialRecord]) -> Terminations {
+    let mut t: Terminations = [
+        Termination::Converged,
+        Termination::Blocked,
+        Termination::LengthLimit,
+        Termination::IterationLimit,
+    ]
+    .into_iter()
+    .map(|k| (k, 0))
+    .collect();
+    for r in records {
+        *t.entry(r.termination).or_default() += 1;
+    }
+    t
 }
 
 impl Summary {
@@ -195,6 +219,7 @@ impl Summary {
                     )
                 })
                 .count(),
+            terminations: terminations(records),
         }
     }
 }

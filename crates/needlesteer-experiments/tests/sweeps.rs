@@ -161,3 +161,26 @@ fn figures_are_written() {
     assert_eq!(done.rows.len(), 3);
     assert!(dir.join("fig7-x0.csv").exists());
 }
+
+/// Every row counts its trials by how they ended, with the four usual ways present even
+/// at zero, in its JSON form too.
+#[test]
+fn rows_count_terminations() {
+    use needlesteer_control::Termination;
+    let p = run_golden(2, None);
+    let rows = paper::rows(&p).unwrap();
+    let t = &rows[0].terminations;
+    assert_eq!(t[&Termination::Converged], 9);
+    for k in [
+        Termination::Blocked,
+        Termination::LengthLimit,
+        Termination::IterationLimit,
+    ] {
+        assert_eq!(t[&k], 0);
+    }
+    let json = serde_json::to_value(&rows[0]).unwrap();
+    assert_eq!(json["terminations"]["converged"], 9);
+    assert_eq!(json["terminations"]["length_limit"], 0);
+    let back: paper::Row = serde_json::from_value(json).unwrap();
+    assert_eq!(back, rows[0]);
+}

@@ -35,6 +35,9 @@ pub struct Row {
     pub blocked: usize,
     /// Trials that collided.
     pub collided: usize,
+    /// Trials by how they ended (`converged`, `blocked`, `length_limit`,
+    /// `iteration_limit`, and any other way that occurred).
+    pub terminations: crate::sweep::Terminations,
     /// The scenario file.
     pub source: String,
     /// The scenario's note, if any.
@@ -67,6 +70,7 @@ pub fn rows(p: &Partial) -> Result<Vec<Row>, ExperimentError> {
                 max_pct_r: sum.max_pct_r,
                 blocked: sum.blocked,
                 collided: sum.collided,
+                terminations: sum.terminations.clone(),
                 source: source.clone(),
                 note: s.file.note.clone(),
             })
