@@ -31,7 +31,7 @@ pub enum Selected {
     None,
     /// Constant-twist helix number `index` of the proposal set, twist rate `twist`.
     Helix {
-        /// Index into [`ProposalSet::helices`].
+        /// Index into [`ProposalSet::helices`](crate::ProposalSet::helices).
         index: usize,
         /// Its twist rate.
         twist: f64,
@@ -109,7 +109,7 @@ pub struct StepReport {
 /// The outcome of one iteration.
 #[derive(Debug, Clone, Copy, PartialEq)]
 pub enum Step {
-    /// Execute `command`, then call [`Controller::step`] again.
+    /// Execute `command`, then call [`Controller::step`](crate::Controller::step) again.
     Insert {
         /// What to execute.
         command: Command,

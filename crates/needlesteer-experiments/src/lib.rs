@@ -3,7 +3,7 @@
 //! The experiments and I/O layer: user scenarios in TOML ([`scenario`]) and target lists
 //! in CSV ([`targets`]), parallel, shardable sweeps ([`sweep`]), the paper's tables and
 //! figures ([`paper`], [`figures`]), the deformable-tissue experiments
-//! ([`deformable`]), the whole reproduction ([`reproduce`]) and its report
+//! ([`deformable`]), the whole reproduction ([`mod@reproduce`]) and its report
 //! ([`report`]), with progress reported through [`progress`] and shared statistics in
 //! [`stats`].
 //!
