@@ -183,11 +183,6 @@ impl RigidTissue {
             }
         }
     }
-
-    /// Distance from the true tip to the true target.
-    pub fn error(&self) -> f64 {
-        (self.tip.translation.vector - self.target.coords).norm()
-    }
 }
 
 impl Plant for RigidTissue {
