@@ -61,6 +61,24 @@ pub struct ControllerConfig {
     /// Longest insertion any proposal may predict, or `None` for unbounded.
     #[cfg_attr(feature = "serde", serde(skip_serializing_if = "Option::is_none"))]
     pub horizon: Option<f64>,
+    /// The first prediction horizon of each iteration, or `None` to predict to
+    /// `horizon` at once. Each iteration searches within `lead`, then `2 lead`,
+    /// `4 lead`, … up to `64 r`, then `horizon`, and stops widening at the first horizon
+    /// within which a proposal improves on the current distance by more than `ε`. So
+    /// short plans win when they exist, and the controller converges only when nothing
+    /// improves within the full horizon.
+    #[cfg_attr(feature = "serde", serde(skip_serializing_if = "Option::is_none"))]
+    pub lead: Option<f64>,
+    /// The stall window `W` of [`crate::stall`] (default `2π r`): the insertion after
+    /// which an iteration without a new closest approach sends the controller into
+    /// recovery, and a second one stops it ([`crate::Termination::Stalled`]).
+    pub stall_length: f64,
+    /// The first prediction horizon in recovery (default `1 r`; widened as `lead` is).
+    pub recovery_lead: f64,
+    /// In recovery, a horizon `H` is kept only if a proposal within it improves the
+    /// distance by more than `max(ε, recovery_progress · min(H, ‖p‖))` (default 0.5):
+    /// short plans must make real progress, not creep.
+    pub recovery_progress: f64,
     /// Refine the selected helix's twist continuously between its neighbours (an
     /// extension of the paper; `false` gives the paper's discrete selection).
     pub refine: bool,
@@ -88,6 +106,10 @@ impl ControllerConfig {
             tolerance: 1e-6 * radius,
             step_policy: StepPolicy::ClampToClosest,
             horizon: None,
+            lead: None,
+            stall_length: 2.0 * std::f64::consts::PI * radius,
+            recovery_lead: radius,
+            recovery_progress: 0.5,
             refine: true,
             margin: 0.0,
         }
@@ -108,6 +130,18 @@ impl ControllerConfig {
             });
         }
         helix_count("helices", self.helices)?;
+        positive("stall_length", self.stall_length)?;
+        positive("recovery_lead", self.recovery_lead)?;
+        if !(0.0..=1.0).contains(&self.recovery_progress) {
+            return Err(ControlError::OutOfRange {
+                name: "recovery_progress",
+                value: self.recovery_progress,
+                limit: "between 0 and 1",
+            });
+        }
+        if let Some(l) = self.lead {
+            positive("lead", l)?;
+        }
         if let Some(h) = self.horizon {
             positive("horizon", h)?;
         }
@@ -149,6 +183,10 @@ mod serde_form {
         "tolerance",
         "step",
         "horizon",
+        "lead",
+        "stall_length",
+        "recovery_lead",
+        "recovery_progress",
         "refine",
         "margin",
     ];
@@ -238,6 +276,22 @@ mod serde_form {
                             positive("horizon", h).map_err(de::Error::custom)?;
                         }
                         set.push(Box::new(move |c| c.horizon = v));
+                    }
+                    "lead" => {
+                        let v = f64_of(&mut map, positive)?;
+                        set.push(Box::new(move |c| c.lead = Some(v)));
+                    }
+                    "stall_length" => {
+                        let v = f64_of(&mut map, positive)?;
+                        set.push(Box::new(move |c| c.stall_length = v));
+                    }
+                    "recovery_lead" => {
+                        let v = f64_of(&mut map, positive)?;
+                        set.push(Box::new(move |c| c.recovery_lead = v));
+                    }
+                    "recovery_progress" => {
+                        let v = f64_of(&mut map, non_negative)?;
+                        set.push(Box::new(move |c| c.recovery_progress = v));
                     }
                     "margin" => {
                         let v = f64_of(&mut map, non_negative)?;

@@ -22,6 +22,7 @@
 
 use crate::config::{ControllerConfig, StepPolicy, MAX_COORDINATE};
 use crate::maneuver::ManeuverSearch;
+use crate::stall::{StallState, StallWatch};
 use crate::step::{Command, Estimate, Selected, Step, StepReport, Termination};
 use crate::workspace::Truncation;
 use crate::{ControlError, Maneuver, ProposalSet, Workspace};
@@ -43,6 +44,7 @@ pub struct Controller {
     workspace: Workspace,
     previous: Selected,
     phase: Option<f64>,
+    stall: StallWatch,
 }
 
 impl Controller {
@@ -62,6 +64,7 @@ impl Controller {
             workspace: Workspace::unbounded(),
             previous: Selected::None,
             phase: None,
+            stall: StallWatch::new(),
         })
     }
 
@@ -91,6 +94,7 @@ impl Controller {
     pub fn reset(&mut self) {
         self.previous = Selected::None;
         self.phase = None;
+        self.stall = StallWatch::new();
     }
 
     /// Propose and select (Sections IV-A and V): the best proposal for target `p` given
@@ -103,6 +107,17 @@ impl Controller {
         p: &Point3<f64>,
         stats: &mut SearchStats,
     ) -> (Selected, ClosestPoint) {
+        self.select_within(tip, p, self.horizon(), stats)
+    }
+
+    /// [`Controller::select`] with every proposal's prediction cut at insertion `horizon`.
+    pub fn select_within(
+        &self,
+        tip: &Pose,
+        p: &Point3<f64>,
+        horizon: f64,
+        stats: &mut SearchStats,
+    ) -> (Selected, ClosestPoint) {
         let cfg = &self.config;
         let mut best = ClosestPoint {
             distance: p.coords.norm(),
@@ -111,10 +126,11 @@ impl Controller {
         let mut selected = Selected::None;
         let phase = self.phase.unwrap_or(0.0);
         let search_helix = |h: &Helix, best: &mut ClosestPoint, st: &mut SearchStats| {
-            self.search_helix(tip, p, h, best, st)
+            self.search_helix(tip, p, h, horizon, best, st)
         };
-        let search_maneuver =
-            |best: &mut ClosestPoint, st: &mut SearchStats| self.search_maneuver(tip, p, best, st);
+        let search_maneuver = |best: &mut ClosestPoint, st: &mut SearchStats| {
+            self.search_maneuver(tip, p, horizon, best, st)
+        };
         // Temporal coherence: the previous selection first, as the initial upper bound.
         match self.previous {
             Selected::Maneuver { .. } => {
@@ -164,7 +180,7 @@ impl Controller {
             selected = Selected::Maneuver { phase };
         }
         if let (true, Selected::Helix { index, .. }) = (cfg.refine, selected) {
-            if let Some((twist, c)) = self.refine(index, tip, p, &best, stats) {
+            if let Some((twist, c)) = self.refine(index, tip, p, horizon, &best, stats) {
                 best = c;
                 selected = Selected::Helix { index, twist };
             }
@@ -180,10 +196,11 @@ impl Controller {
         tip: &Pose,
         p: &Point3<f64>,
         h: &Helix,
+        horizon: f64,
         best: &mut ClosestPoint,
         st: &mut SearchStats,
     ) -> bool {
-        let (tol, horizon) = (self.config.tolerance, self.horizon());
+        let tol = self.config.tolerance;
         let Some(q) = HelixQuery::within(h, p, best.distance - tol) else {
             st.pruned += 1;
             return false;
@@ -214,6 +231,7 @@ impl Controller {
         &self,
         tip: &Pose,
         p: &Point3<f64>,
+        horizon: f64,
         best: &mut ClosestPoint,
         st: &mut SearchStats,
     ) -> bool {
@@ -227,7 +245,7 @@ impl Controller {
         };
         let search = ManeuverSearch {
             phase: self.phase.unwrap_or(0.0),
-            horizon: self.horizon(),
+            horizon,
             upper: best.distance,
             tolerance: self.config.tolerance,
             bounded: !ws.is_unbounded(),
@@ -261,6 +279,7 @@ impl Controller {
         index: usize,
         tip: &Pose,
         p: &Point3<f64>,
+        horizon: f64,
         best: &ClosestPoint,
         stats: &mut SearchStats,
     ) -> Option<(f64, ClosestPoint)> {
@@ -271,7 +290,6 @@ impl Controller {
         if hi <= lo {
             return None;
         }
-        let horizon = cfg.horizon.unwrap_or(f64::INFINITY);
         let mut found: Option<(f64, ClosestPoint)> = None;
         // Each evaluation is a local minimisation in d from the best insertion so far:
         // the closest point moves continuously with θ inside one bracket.
@@ -349,7 +367,37 @@ impl Controller {
         if !ws.admits(&Point3::from(tip.translation.vector)) {
             return Ok(self.finish(Termination::Blocked, report, start));
         }
-        let (selected, best) = self.select(&tip, &p, &mut stats);
+        let cfg = &self.config;
+        let window_steps = (4.0 * cfg.stall_length / cfg.refresh).ceil().min(1e15) as usize;
+        let (lead, gain) =
+            match self
+                .stall
+                .observe(current, cfg.epsilon, cfg.stall_length, window_steps)
+            {
+                StallState::Stalled => return Ok(self.finish(Termination::Stalled, report, start)),
+                StallState::Recovering => (Some(cfg.recovery_lead), cfg.recovery_progress),
+                StallState::Progressing => (cfg.lead, 0.0),
+            };
+        // Adaptive horizon: the shortest of lead, 2 lead, 4 lead, … (then the full
+        // horizon) within which some proposal improves on the current distance by more
+        // than ε (in recovery: by more than max(ε, gain · min(horizon, ‖p‖))).
+        let full = self.horizon();
+        let mut horizon = lead.map_or(full, |l| l.min(full));
+        let (selected, best) = loop {
+            let (selected, best) = self.select_within(&tip, &p, horizon, &mut stats);
+            let want = self.config.epsilon.max(gain * horizon.min(current));
+            if horizon >= full || current - best.distance > want {
+                break (selected, best);
+            }
+            horizon = if 2.0 * horizon >= full {
+                full
+            } else {
+                2.0 * horizon
+            };
+            if horizon > 64.0 * self.config.radius {
+                horizon = full;
+            }
+        };
         report.predicted_distance = best.distance;
         report.predicted_insertion = best.insertion;
         report.selected = selected;
@@ -396,6 +444,7 @@ impl Controller {
             return Ok(self.finish(Termination::Blocked, report, start));
         }
         self.previous = selected;
+        self.stall.inserted(insertion);
         report.elapsed_s = start.elapsed().as_secs_f64();
         Ok(Step::Insert {
             command: Command {
@@ -416,8 +465,7 @@ impl Controller {
 
     /// Ends the trial: clears the carried state and stamps the time.
     fn finish(&mut self, termination: Termination, mut report: StepReport, start: Instant) -> Step {
-        self.previous = Selected::None;
-        self.phase = None;
+        self.reset();
         report.elapsed_s = start.elapsed().as_secs_f64();
         Step::Done {
             termination,

@@ -38,6 +38,7 @@ pub mod controller;
 pub mod error;
 pub mod maneuver;
 pub mod proposal;
+pub mod stall;
 pub mod step;
 pub mod workspace;
 
@@ -46,5 +47,6 @@ pub use controller::Controller;
 pub use error::ControlError;
 pub use maneuver::{Maneuver, ManeuverSearch};
 pub use proposal::ProposalSet;
+pub use stall::{StallState, StallWatch};
 pub use step::{Command, Estimate, Selected, Step, StepReport, Termination};
 pub use workspace::{Shape, Truncation, Workspace};

@@ -62,6 +62,10 @@ pub enum Termination {
     PlanComplete,
     /// The needle tip left the simulated tissue (deformable plants).
     LeftTissue,
+    /// The observed distance made no new closest approach (by more than `ε`) within
+    /// the stall window, once in the paper's selection and once more with the short
+    /// recovery horizon: the controller gives up instead of circling.
+    Stalled,
     /// The trial was stopped from outside the loop: an observer failed, or the user
     /// interrupted it.
     Interrupted,
@@ -69,7 +73,8 @@ pub enum Termination {
 
 impl Termination {
     /// A stable lower-case name (`"converged"`, `"iteration_limit"`, `"length_limit"`,
-    /// `"blocked"`, `"plan_complete"`, `"left_tissue"`, `"interrupted"`), the same as its serde form.
+    /// `"blocked"`, `"plan_complete"`, `"left_tissue"`, `"stalled"`, `"interrupted"`), the
+    /// same as its serde form.
     pub fn as_str(&self) -> &'static str {
         match self {
             Termination::Converged => "converged",
@@ -78,6 +83,7 @@ impl Termination {
             Termination::Blocked => "blocked",
             Termination::PlanComplete => "plan_complete",
             Termination::LeftTissue => "left_tissue",
+            Termination::Stalled => "stalled",
             Termination::Interrupted => "interrupted",
         }
     }

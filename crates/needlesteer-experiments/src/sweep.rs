@@ -153,15 +153,15 @@ pub struct Summary {
     pub blocked: usize,
     /// Trials that hit an iteration or length limit.
     pub limited: usize,
-    /// Trials by how they ended; `converged`, `blocked`, `length_limit` and
-    /// `iteration_limit` are always present.
+    /// Trials by how they ended; `converged`, `blocked`, `length_limit`,
+    /// `iteration_limit` and `stalled` are always present.
     pub terminations: Terminations,
 }
 
 /// Trial counts by [`Termination`].
 pub type Terminations = std::collections::BTreeMap<Termination, usize>;
 
-/// The counts of `records` by termination, with the four usual ways of ending present
+/// The counts of `records` by termination, with the five usual ways of ending present
 /// even at zero.
 fn terminations(records: &[TrialRecord]) -> Terminations {
     let mut t: Terminations = [
@@ -169,6 +169,7 @@ fn terminations(records: &[TrialRecord]) -> Terminations {
         Termination::Blocked,
         Termination::LengthLimit,
         Termination::IterationLimit,
+        Termination::Stalled,
     ]
     .into_iter()
     .map(|k| (k, 0))

@@ -162,7 +162,7 @@ fn figures_are_written() {
     assert!(dir.join("fig7-x0.csv").exists());
 }
 
-/// Every row counts its trials by how they ended, with the four usual ways present even
+/// Every row counts its trials by how they ended, with the five usual ways present even
 /// at zero, in its JSON form too.
 #[test]
 fn rows_count_terminations() {
@@ -175,6 +175,7 @@ fn rows_count_terminations() {
         Termination::Blocked,
         Termination::LengthLimit,
         Termination::IterationLimit,
+        Termination::Stalled,
     ] {
         assert_eq!(t[&k], 0);
     }

@@ -1,0 +1,151 @@
+//! The stall rule: the controller's guarantee that every trial ends, whatever the plant
+//! does.
+//!
+//! The paper's rule (Section IV-A) stops when no proposal improves the distance by more
+//! than `ε`. Under a perturbation the model does not know (twist lag, deflections) the
+//! predicted improvement can stay large while the true distance does not shrink, so that
+//! rule alone may never fire. The stall rule watches what the controller observes, the
+//! current tip–target distance `‖p‖` of each iteration:
+//!
+//! * a **record** is an iteration whose `‖p‖` is below the best so far by more than `ε`;
+//! * a **window** is `W` of insertion (default `2πr`, one full circle of the unturned
+//!   needle) or `K = ⌈4W / refresh⌉` iterations, whichever comes first;
+//! * after one window without a record the controller switches to **recovery** (short
+//!   prediction horizons first, [`ControllerConfig::recovery_lead`](crate::ControllerConfig::recovery_lead)) for
+//!   the rest of the trial; after a second window without a record it stops with
+//!   [`Termination::Stalled`](crate::Termination::Stalled).
+//!
+//! **Termination argument.** Let `d₀` be the first observed distance. Every record lowers
+//! the best distance by more than `ε`, and distances are `≥ 0`, so there are at most
+//! `⌊d₀/ε⌋ + 1` records. Between two records there are at most two windows, so a trial
+//! ends after at most `2K (⌊d₀/ε⌋ + 1)` iterations and `2(W + refresh)(⌊d₀/ε⌋ + 1)` of
+//! insertion. The argument uses only the controller's own observations, so it holds for
+//! every plant, every perturbation and every noise sequence.
+
+/// The stall rule's state over one trial.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct StallWatch {
+    /// Best observed distance at a record (`+∞` before the first iteration).
+    record: f64,
+    /// Insertion since the last record (or since recovery began).
+    since: f64,
+    /// Iterations since the last record (or since recovery began).
+    steps: usize,
+    /// Whether the first window has run out.
+    recovering: bool,
+}
+
+/// What the stall rule says about the current iteration.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub enum StallState {
+    /// Progress is being made: select as usual.
+    Progressing,
+    /// One window without progress: select with short horizons first.
+    Recovering,
+    /// Two windows without progress: stop.
+    Stalled,
+}
+
+impl Default for StallWatch {
+    fn default() -> Self {
+        Self::new()
+    }
+}
+
+impl StallWatch {
+    /// The state at the start of a trial.
+    pub fn new() -> Self {
+        Self {
+            record: f64::INFINITY,
+            since: 0.0,
+            steps: 0,
+            recovering: false,
+        }
+    }
+
+    /// Takes the observed distance `current` of this iteration; `epsilon` is the record
+    /// margin, `window` the window length `W` and `max_steps` its iteration count `K`.
+    pub fn observe(
+        &mut self,
+        current: f64,
+        epsilon: f64,
+        window: f64,
+        max_steps: usize,
+    ) -> StallState {
+        if current < self.record - epsilon {
+            self.record = current;
+            self.since = 0.0;
+            self.steps = 0;
+        } else if self.since >= window || self.steps >= max_steps {
+            if self.recovering {
+                return StallState::Stalled;
+            }
+            self.recovering = true;
+            self.since = 0.0;
+            self.steps = 0;
+        }
+        if self.recovering {
+            StallState::Recovering
+        } else {
+            StallState::Progressing
+        }
+    }
+
+    /// Counts an executed command of length `insertion`.
+    pub fn inserted(&mut self, insertion: f64) {
+        self.since += insertion;
+        self.steps += 1;
+    }
+
+    /// Whether recovery has begun.
+    pub fn recovering(&self) -> bool {
+        self.recovering
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use proptest::prelude::*;
+
+    proptest! {
+        /// The termination argument, for any sequence of observed distances and
+        /// insertions: the watch says `Stalled` within `2K (⌊d₀/ε⌋ + 1)` iterations.
+        #[test]
+        fn any_observation_sequence_stalls_within_the_bound(
+            d0 in 0.0f64..10.0,
+            seq in proptest::collection::vec((0.0f64..1.0, 0.0f64..0.05), 1..64),
+        ) {
+            let (eps, window) = (0.002, 2.0 * std::f64::consts::PI);
+            let k = (4.0 * window / 0.02).ceil() as usize;
+            let bound = 2 * k * ((d0 / eps).floor() as usize + 1);
+            let mut w = StallWatch::new();
+            let mut stopped = None;
+            for i in 0..=bound + 1 {
+                // Distances anywhere in [0, d0], insertions in [0, 0.05): the worst the
+                // plant can do.
+                let (f, ins) = seq[i % seq.len()];
+                let current = if i == 0 { d0 } else { d0 * f };
+                if w.observe(current, eps, window, k) == StallState::Stalled {
+                    stopped = Some(i);
+                    break;
+                }
+                w.inserted(ins);
+            }
+            prop_assert!(stopped.is_some_and(|i| i <= bound), "{stopped:?} > {bound}");
+        }
+    }
+
+    #[test]
+    fn steady_progress_never_stalls() {
+        let mut w = StallWatch::new();
+        for i in 0..100_000 {
+            let d = 1000.0 - 0.003 * i as f64;
+            assert_eq!(
+                w.observe(d, 0.002, std::f64::consts::TAU, 1000),
+                StallState::Progressing
+            );
+            w.inserted(0.02);
+        }
+    }
+}

@@ -1,0 +1,79 @@
+//! The stall rule's termination argument (see `needlesteer_control::stall`), end to end:
+//! random perturbed trials, with every perturbation at or beyond the paper's strength,
+//! always end by the controller's own rule (`converged`, `blocked` or `stalled`), never
+//! by the runner's length or iteration limit, and within the argument's bound.
+
+use needlesteer_sim::prelude::*;
+use proptest::prelude::*;
+
+fn perturbations(kind: u8, strength: f64) -> Perturbations {
+    let mut p = Perturbations::default();
+    match kind {
+        0 => {
+            p.target_noise = Some(TargetNoise {
+                sigma: 0.04 * strength,
+            })
+        }
+        1 => {
+            p.pose_noise = Some(PoseNoise {
+                position: 0.04 * strength,
+                orientation: (2.0 * strength).to_radians(),
+            })
+        }
+        // The true Wiener process: far beyond what feedback can correct.
+        2 => p.deflection = Some(Deflection::table_ii(1.0)),
+        3 => {
+            p.deflection = Some(Deflection {
+                scaling: DeflectionScaling::PerRefreshLinear,
+                ..Deflection::table_ii(1.0)
+            })
+        }
+        _ => {
+            p.twist_lag = Some(TwistLag {
+                eta: (6.0 * strength).to_radians(),
+            })
+        }
+    }
+    p
+}
+
+proptest! {
+    #![proptest_config(ProptestConfig { cases: 24, ..ProptestConfig::default() })]
+
+    #[test]
+    fn perturbed_trials_end_by_the_rule_not_a_limit(
+        y in -3.0f64..3.0,
+        z in 1.5f64..6.0,
+        kind in 0u8..5,
+        strength in 1.0f64..3.0,
+        true_radius in 0.8f64..1.2,
+        seed in 0u64..1000,
+    ) {
+        let config = ControllerConfig::default();
+        let target = Point3::new(0.0, y, z);
+        // The bound of the argument, with the first observed distance at most ‖target‖
+        // plus the largest imaging error these models make (well under 1 r).
+        let records = ((target.coords.norm() + 1.0) / config.epsilon).floor() + 1.0;
+        let bound = 2.0 * (config.stall_length + config.refresh) * records;
+        let r = Trial::new(1.0)
+            .perturbations(perturbations(kind, strength))
+            .true_radius(true_radius)
+            .seed(7, seed)
+            .limits(TrialConfig {
+                max_insertion: bound,
+                ..TrialConfig::for_radius(1.0)
+            })
+            .run(target)
+            .unwrap();
+        prop_assert!(
+            matches!(
+                r.termination,
+                Termination::Converged | Termination::Blocked | Termination::Stalled
+            ),
+            "{:?} after {} r",
+            r.termination,
+            r.inserted_length
+        );
+        prop_assert!(r.inserted_length <= bound);
+    }
+}
