@@ -79,6 +79,13 @@ pub struct ControllerConfig {
     /// distance by more than `max(ε, recovery_progress · min(H, ‖p‖))` (default 0.5):
     /// short plans must make real progress, not creep.
     pub recovery_progress: f64,
+    /// Predict each proposal under twist lag ([`crate::lag`]; an extension of the
+    /// paper). Off by default.
+    pub lag_compensation: bool,
+    /// The twist-lag band rate `η` in degrees per `r`, if known; without it the
+    /// controller estimates `η` online. Used only with `lag_compensation`.
+    #[cfg_attr(feature = "serde", serde(skip_serializing_if = "Option::is_none"))]
+    pub lag_eta_deg_per_r: Option<f64>,
     /// Refine the selected helix's twist continuously between its neighbours (an
     /// extension of the paper; `false` gives the paper's discrete selection).
     pub refine: bool,
@@ -110,6 +117,8 @@ impl ControllerConfig {
             stall_length: 2.0 * std::f64::consts::PI * radius,
             recovery_lead: radius,
             recovery_progress: 0.5,
+            lag_compensation: false,
+            lag_eta_deg_per_r: None,
             refine: true,
             margin: 0.0,
         }
@@ -146,6 +155,9 @@ impl ControllerConfig {
             positive("horizon", h)?;
         }
         non_negative("margin", self.margin)?;
+        if let Some(eta) = self.lag_eta_deg_per_r {
+            non_negative("lag_eta_deg_per_r", eta)?;
+        }
         Ok(())
     }
 }
@@ -187,6 +199,8 @@ mod serde_form {
         "stall_length",
         "recovery_lead",
         "recovery_progress",
+        "lag_compensation",
+        "lag_eta_deg_per_r",
         "refine",
         "margin",
     ];
@@ -292,6 +306,14 @@ mod serde_form {
                     "recovery_progress" => {
                         let v = f64_of(&mut map, non_negative)?;
                         set.push(Box::new(move |c| c.recovery_progress = v));
+                    }
+                    "lag_compensation" => {
+                        let v: bool = map.next_value()?;
+                        set.push(Box::new(move |c| c.lag_compensation = v));
+                    }
+                    "lag_eta_deg_per_r" => {
+                        let v = f64_of(&mut map, non_negative)?;
+                        set.push(Box::new(move |c| c.lag_eta_deg_per_r = Some(v)));
                     }
                     "margin" => {
                         let v = f64_of(&mut map, non_negative)?;

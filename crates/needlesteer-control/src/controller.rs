@@ -21,13 +21,15 @@
 //!   initial upper bound that prunes the rest.
 
 use crate::config::{ControllerConfig, StepPolicy, MAX_COORDINATE};
+use crate::lag::LagTracker;
 use crate::maneuver::ManeuverSearch;
 use crate::stall::{StallState, StallWatch};
 use crate::step::{Command, Estimate, Selected, Step, StepReport, Termination};
 use crate::workspace::Truncation;
 use crate::{ControlError, Maneuver, ProposalSet, Workspace};
 use nalgebra::Point3;
-use needlesteer_math::{ClosestPoint, Helix, HelixQuery, Pose, SearchStats};
+use needlesteer_math::kinematics::advance;
+use needlesteer_math::{ClosestPoint, Helix, HelixQuery, LagState, Pose, SearchStats};
 
 /// Golden-section iterations of the continuous twist refinement (the bracket shrinks by
 /// 0.618 per iteration: 24 iterations take the paper's 100-helix spacing to ~1e-6 rad).
@@ -45,6 +47,7 @@ pub struct Controller {
     previous: Selected,
     phase: Option<f64>,
     stall: StallWatch,
+    lag: Option<LagTracker>,
 }
 
 impl Controller {
@@ -58,13 +61,21 @@ impl Controller {
             None
         };
         Ok(Self {
-            config,
             proposals,
             maneuver,
             workspace: Workspace::unbounded(),
             previous: Selected::None,
             phase: None,
             stall: StallWatch::new(),
+            lag: config.lag_compensation.then(|| {
+                LagTracker::new(
+                    config.radius,
+                    config
+                        .lag_eta_deg_per_r
+                        .map(|d| d.to_radians() / config.radius),
+                )
+            }),
+            config,
         })
     }
 
@@ -95,6 +106,42 @@ impl Controller {
         self.previous = Selected::None;
         self.phase = None;
         self.stall = StallWatch::new();
+        if let Some(l) = &mut self.lag {
+            l.reset();
+        }
+    }
+
+    /// The tip pose the controller predicts after `command` from the imaged pose `tip`:
+    /// the screw exponential of Section III-B, or under compensated twist lag the
+    /// frozen arc and then the following helix ([`needlesteer_math::twist_lag`]).
+    pub fn predict(&self, tip: &Pose, command: &Command) -> Pose {
+        let r = self.config.radius;
+        match self.lag_model() {
+            Some((state, eta)) => {
+                state.advance_pose(tip, r, eta, command.twist_rate, command.insertion)
+            }
+            None => advance(tip, r, command.twist_rate, command.insertion),
+        }
+    }
+
+    /// The band rate `η` of twist lag the controller compensates (given or estimated),
+    /// rad per length unit; `None` without lag compensation.
+    pub fn lag_eta(&self) -> Option<f64> {
+        self.lag.as_ref().map(LagTracker::eta)
+    }
+
+    /// The twist-lag state the controller predicts from (slack and inserted length);
+    /// `None` without lag compensation.
+    pub fn lag_state(&self) -> Option<LagState> {
+        self.lag.as_ref().map(LagTracker::state)
+    }
+
+    /// The lag state and band rate the predictions use, when compensating a known or
+    /// estimated (non-zero) twist lag.
+    fn lag_model(&self) -> Option<(LagState, f64)> {
+        let l = self.lag.as_ref()?;
+        let eta = l.eta();
+        (eta > 0.0).then(|| (l.state(), eta))
     }
 
     /// Propose and select (Sections IV-A and V): the best proposal for target `p` given
@@ -188,10 +235,63 @@ impl Controller {
         (selected, best)
     }
 
+    /// The closest point of the proposal with base twist rate `h.twist()`: helix `h`
+    /// itself, or under compensated twist lag the frozen arc and then the following
+    /// helix it actually produces. Replaces `best` and returns `true` only if it beats
+    /// `best` by more than the tolerance.
+    fn search_helix(
+        &self,
+        tip: &Pose,
+        p: &Point3<f64>,
+        h: &Helix,
+        horizon: f64,
+        best: &mut ClosestPoint,
+        st: &mut SearchStats,
+    ) -> bool {
+        let Some((state, eta)) = self.lag_model() else {
+            return self.search_plain(tip, p, h, horizon, best, st);
+        };
+        let r = self.config.radius;
+        let m = state.motion(eta, h.twist());
+        let arc = m.frozen.min(horizon);
+        let mut found = false;
+        let mut admitted = arc;
+        if arc > 0.0 {
+            let Ok(h0) = Helix::new(r, 0.0) else {
+                return false;
+            };
+            found |= self.search_plain(tip, p, &h0, arc, best, st);
+            if !self.workspace.is_unbounded() {
+                admitted =
+                    self.workspace
+                        .truncate(tip, &h0, 0.0..arc, &self.truncation(), &mut st.boxes);
+            }
+        }
+        if arc < horizon && admitted >= arc {
+            let Ok(h1) = Helix::new(r, m.tip_twist) else {
+                return found;
+            };
+            let start = advance(&Pose::identity(), r, 0.0, arc);
+            let p1 = start.inverse_transform_point(p);
+            let mut b1 = ClosestPoint {
+                distance: best.distance,
+                insertion: (best.insertion - arc).max(0.0),
+            };
+            if self.search_plain(&(tip * start), &p1, &h1, horizon - arc, &mut b1, st) {
+                *best = ClosestPoint {
+                    distance: b1.distance,
+                    insertion: b1.insertion + arc,
+                };
+                found = true;
+            }
+        }
+        found
+    }
+
     /// The closest point of helix `h` (from the tip at `tip`, target `p` in the tip
     /// frame), truncated to the workspace if it could still win; replaces `best` and
     /// returns `true` only if it beats `best` by more than the tolerance.
-    fn search_helix(
+    fn search_plain(
         &self,
         tip: &Pose,
         p: &Point3<f64>,
@@ -266,6 +366,40 @@ impl Controller {
         self.config.horizon.unwrap_or(f64::INFINITY)
     }
 
+    /// A local minimum of the distance from `p` along the proposal with base rate
+    /// `h.twist()` (lagged as in [`Controller::search_helix`]), by Newton iterations from
+    /// insertion `d_start`.
+    fn local_min(&self, h: &Helix, p: &Point3<f64>, d_start: f64, horizon: f64) -> ClosestPoint {
+        let Some((state, eta)) = self.lag_model() else {
+            return HelixQuery::new(h, p).local_min(d_start, 0.0, horizon, 9);
+        };
+        let r = self.config.radius;
+        let m = state.motion(eta, h.twist());
+        let arc = m.frozen.min(horizon);
+        let flat = Helix::new(r, 0.0).expect("radius validated");
+        let mut best = HelixQuery::new(&flat, p).local_min(d_start.min(arc), 0.0, arc, 9);
+        if arc < horizon {
+            let Ok(h1) = Helix::new(r, m.tip_twist) else {
+                return best;
+            };
+            let start = advance(&Pose::identity(), r, 0.0, arc);
+            let p1 = start.inverse_transform_point(p);
+            let c = HelixQuery::new(&h1, &p1).local_min(
+                (d_start - arc).max(0.0),
+                0.0,
+                horizon - arc,
+                9,
+            );
+            if c.distance < best.distance {
+                best = ClosestPoint {
+                    distance: c.distance,
+                    insertion: c.insertion + arc,
+                };
+            }
+        }
+        best
+    }
+
     /// Continuous refinement of the twist rate between the neighbours of helix `index`
     /// (golden-section search on `g(θ) = min_d ‖t_θ(d) − p‖` over `[θ_{i−1}, θ_{i+1}]`).
     /// Each `g` is a local minimisation in `d` (Newton iterations from the best insertion
@@ -299,7 +433,7 @@ impl Controller {
                 return f64::INFINITY;
             };
             stats.refinements += 1;
-            let c = HelixQuery::new(&h, p).local_min(d_start, 0.0, horizon, 9);
+            let c = self.local_min(&h, p, d_start, horizon);
             let current = found.map_or(best.distance, |f| f.1.distance);
             if c.distance < current {
                 *found = Some((h.twist(), c));
@@ -352,6 +486,9 @@ impl Controller {
         let start = Instant::now();
         check_estimate(estimate, self.config.radius)?;
         let tip = estimate.tip;
+        if let Some(l) = &mut self.lag {
+            l.observe(&tip);
+        }
         let p = tip.inverse_transform_point(&estimate.target);
         let current = p.coords.norm();
         let mut stats = SearchStats::default();
@@ -445,6 +582,9 @@ impl Controller {
         }
         self.previous = selected;
         self.stall.inserted(insertion);
+        if let Some(l) = &mut self.lag {
+            l.commanded(&tip, twist_rate, insertion);
+        }
         report.elapsed_s = start.elapsed().as_secs_f64();
         Ok(Step::Insert {
             command: Command {

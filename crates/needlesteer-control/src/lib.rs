@@ -36,6 +36,7 @@
 pub mod config;
 pub mod controller;
 pub mod error;
+pub mod lag;
 pub mod maneuver;
 pub mod proposal;
 pub mod stall;
@@ -45,6 +46,7 @@ pub mod workspace;
 pub use config::{ControllerConfig, StepPolicy, MAX_COORDINATE, MAX_HELICES, MAX_TWIST};
 pub use controller::Controller;
 pub use error::ControlError;
+pub use lag::LagTracker;
 pub use maneuver::{Maneuver, ManeuverSearch};
 pub use proposal::ProposalSet;
 pub use stall::{StallState, StallWatch};

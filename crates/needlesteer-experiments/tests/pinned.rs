@@ -19,7 +19,7 @@ const RIGID: [(&str, usize, u64); 12] = [
     ("table2-deflections-linear", 18, 0x3f8f0960c444db79),
     ("table2-curvature-08", 6, 0x3f7d29f20123aec2),
     ("table2-curvature-12", 22, 0x3f6ab94a88ae29c5), // was 0x3f443637728455aa before the stall rule
-    ("table2-twist-lag", 12, 0x3f89816642c3cc90),
+    ("table2-twist-lag", 12, 0x3f1c3496ca530a9a), // was 0x3f89816642c3cc90 with the piecewise lag integrator
 ];
 
 fn scenario(name: &str, grid: usize) -> Scenario {

@@ -19,6 +19,7 @@
 //!   erratum: the angle argument is `(d/r) sec θ = q d`, and `a = r cos²θ = 1/(r q²)`).
 //! * [`closest_point`]: the branch-and-bound closest point of Section V-A to V-C.
 //! * [`interval`]: conservative bounding boxes of helix segments (Section V-D).
+//! * [`twist_lag`]: the twist-lag model of Section VI-B 5 in closed form.
 //! * [`validate`]: the range checks every layer uses on its scalar inputs.
 #![warn(missing_docs)]
 
@@ -27,6 +28,7 @@ pub mod error;
 pub mod helix;
 pub mod interval;
 pub mod kinematics;
+pub mod twist_lag;
 pub mod validate;
 
 pub use closest_point::{ClosestPoint, HelixQuery, SearchStats};
@@ -34,6 +36,7 @@ pub use error::MathError;
 pub use helix::Helix;
 pub use interval::Aabb;
 pub use kinematics::{screw_exp, Pose};
+pub use twist_lag::{LagState, LaggedMotion};
 #[cfg(feature = "serde")]
 pub use validate::de;
 pub use validate::{finite, non_negative, positive, InvalidValue};

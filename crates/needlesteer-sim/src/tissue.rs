@@ -6,7 +6,7 @@ use crate::plant::{Executed, Plant, Truth};
 use crate::SimError;
 use nalgebra::Point3;
 use needlesteer_control::{Command, Estimate, Workspace, MAX_COORDINATE};
-use needlesteer_math::{finite, kinematics::advance, positive, Pose};
+use needlesteer_math::{finite, kinematics::advance, positive, LagState, Pose};
 use rand::{Rng, RngCore};
 
 /// The true state of a needle in rigid tissue.
@@ -132,25 +132,21 @@ impl RigidTissue {
     }
 
     /// Inserts `distance` with base twist rate `twist`: the exact model, with twist lag
-    /// (the tip turns only once `|θ_b − θ_t| ≥ η L`, evaluated in pieces of at most
-    /// 0.02 rad of base twist) and then a deflection increment, if modelled.
+    /// in the closed form of [`needlesteer_math::twist_lag`] (the tip is frozen until
+    /// `|θ_b − θ_t|` reaches `η L`, then rolls at the base rate less `η`), and then a
+    /// deflection increment, if modelled.
     pub fn insert(&mut self, twist: f64, distance: f64, rng: &mut impl Rng) {
         match self.perturbations.twist_lag {
             None => self.tip = advance(&self.tip, self.radius, twist, distance),
             Some(lag) => {
-                let pieces = ((twist.abs() * distance) / 0.02).ceil().max(1.0) as usize;
-                let ds = distance / pieces as f64;
-                for k in 0..pieces {
-                    let l = self.inserted + ds * k as f64;
-                    let tip_twist = if (self.base_angle - self.tip_angle).abs() < lag.eta * l {
-                        0.0
-                    } else {
-                        twist
-                    };
-                    self.base_angle += twist * ds;
-                    self.tip_angle += tip_twist * ds;
-                    self.tip = advance(&self.tip, self.radius, tip_twist, ds);
-                }
+                let state = LagState {
+                    slack: self.base_angle - self.tip_angle,
+                    inserted: self.inserted,
+                };
+                self.tip = state.advance_pose(&self.tip, self.radius, lag.eta, twist, distance);
+                let (_, roll) = state.advance(lag.eta, twist, distance);
+                self.base_angle += twist * distance;
+                self.tip_angle += roll;
             }
         }
         if let Some(d) = &self.perturbations.deflection {
@@ -219,9 +215,8 @@ mod tests {
     use crate::perturbation::TwistLag;
     use crate::trial_rng;
 
-    /// Twist lag: under a constant base twist the tip angle trails the base by η L
-    /// (to within one 0.02 rad piece), and a reversal freezes the tip until the base
-    /// has turned back by 2 η L.
+    /// Twist lag: under a constant base twist the tip angle trails the base by η L, and
+    /// a reversal freezes the tip until the base has turned back by 2 η L.
     #[test]
     fn twist_lag_dead_band() {
         let eta = 0.1;
@@ -236,7 +231,7 @@ mod tests {
             t.insert(2.0, 0.02, &mut rng);
         }
         let lag = t.base_angle - t.tip_angle;
-        assert!((lag - eta * t.inserted).abs() < 0.03, "lag {lag}");
+        assert!((lag - eta * t.inserted).abs() < 1e-12, "lag {lag}");
         // Reverse: the tip stays put while the base turns back through 2 η L.
         let tip_before = t.tip_angle;
         let base_before = t.base_angle;
