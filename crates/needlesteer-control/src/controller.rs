@@ -21,6 +21,7 @@
 //!   initial upper bound that prunes the rest.
 
 use crate::config::{ControllerConfig, StepPolicy, MAX_COORDINATE};
+use crate::estimator::{Estimator, EstimatorConfig};
 use crate::lag::LagTracker;
 use crate::maneuver::ManeuverSearch;
 use crate::stall::{StallState, StallWatch};
@@ -48,6 +49,10 @@ pub struct Controller {
     phase: Option<f64>,
     stall: StallWatch,
     lag: Option<LagTracker>,
+    estimator: Estimator,
+    /// The curvature radius the predictions use: `config.radius`, or its online
+    /// estimate.
+    radius: f64,
 }
 
 impl Controller {
@@ -75,8 +80,49 @@ impl Controller {
                         .map(|d| d.to_radians() / config.radius),
                 )
             }),
+            estimator: Estimator::new(EstimatorConfig::default(), config.radius),
+            radius: config.radius,
             config,
         })
+    }
+
+    /// The same controller with state estimation `estimator` between the images and the
+    /// selection ([`crate::estimator`]).
+    pub fn with_estimator(mut self, estimator: EstimatorConfig) -> Result<Self, ControlError> {
+        estimator.validate()?;
+        self.estimator = Estimator::new(estimator, self.config.radius);
+        Ok(self)
+    }
+
+    /// The estimator.
+    pub fn estimator(&self) -> &Estimator {
+        &self.estimator
+    }
+
+    /// The curvature radius the predictions use (the configured one, or its online
+    /// estimate).
+    pub fn model_radius(&self) -> f64 {
+        self.radius
+    }
+
+    /// Uses curvature radius `radius` for the predictions from now on, rebuilding the
+    /// proposals when it has moved by more than 0.1 %.
+    fn set_model_radius(&mut self, radius: f64) -> Result<(), ControlError> {
+        if (radius / self.radius - 1.0).abs() <= 1e-3 {
+            return Ok(());
+        }
+        self.rebuild(radius)
+    }
+
+    /// Rebuilds the proposals and the maneuver for curvature radius `radius`.
+    fn rebuild(&mut self, radius: f64) -> Result<(), ControlError> {
+        let cfg = &self.config;
+        self.proposals = ProposalSet::new(radius, cfg.max_twist, cfg.helices)?;
+        if let Some(m) = &mut self.maneuver {
+            *m = Maneuver::new(radius, cfg.max_twist)?;
+        }
+        self.radius = radius;
+        Ok(())
     }
 
     /// The same controller, restricted to `workspace` (Section V-D): every proposal is
@@ -109,13 +155,18 @@ impl Controller {
         if let Some(l) = &mut self.lag {
             l.reset();
         }
+        self.estimator.reset();
+        if self.radius != self.config.radius {
+            // The configured radius built these proposals once already.
+            let _ = self.rebuild(self.config.radius);
+        }
     }
 
     /// The tip pose the controller predicts after `command` from the imaged pose `tip`:
     /// the screw exponential of Section III-B, or under compensated twist lag the
     /// frozen arc and then the following helix ([`needlesteer_math::twist_lag`]).
     pub fn predict(&self, tip: &Pose, command: &Command) -> Pose {
-        let r = self.config.radius;
+        let r = self.radius;
         match self.lag_model() {
             Some((state, eta)) => {
                 state.advance_pose(tip, r, eta, command.twist_rate, command.insertion)
@@ -186,7 +237,7 @@ impl Controller {
                 }
             }
             Selected::Helix { index, twist } => {
-                if let Ok(h) = Helix::new(cfg.radius, twist) {
+                if let Ok(h) = Helix::new(self.radius, twist) {
                     if search_helix(&h, &mut best, stats) {
                         selected = Selected::Helix { index, twist };
                     }
@@ -251,7 +302,7 @@ impl Controller {
         let Some((state, eta)) = self.lag_model() else {
             return self.search_plain(tip, p, h, horizon, best, st);
         };
-        let r = self.config.radius;
+        let r = self.radius;
         let m = state.motion(eta, h.twist());
         let arc = m.frozen.min(horizon);
         let mut found = false;
@@ -373,7 +424,7 @@ impl Controller {
         let Some((state, eta)) = self.lag_model() else {
             return HelixQuery::new(h, p).local_min(d_start, 0.0, horizon, 9);
         };
-        let r = self.config.radius;
+        let r = self.radius;
         let m = state.motion(eta, h.twist());
         let arc = m.frozen.min(horizon);
         let flat = Helix::new(r, 0.0).expect("radius validated");
@@ -417,7 +468,6 @@ impl Controller {
         best: &ClosestPoint,
         stats: &mut SearchStats,
     ) -> Option<(f64, ClosestPoint)> {
-        let cfg = &self.config;
         let helices = self.proposals.helices();
         let lo = helices[index.saturating_sub(1)].slope();
         let hi = helices[(index + 1).min(helices.len() - 1)].slope();
@@ -429,7 +479,7 @@ impl Controller {
         // the closest point moves continuously with θ inside one bracket.
         let mut d_start = best.insertion;
         let mut eval = |theta: f64, found: &mut Option<(f64, ClosestPoint)>| -> f64 {
-            let Ok(h) = Helix::from_slope(cfg.radius, theta) else {
+            let Ok(h) = Helix::from_slope(self.radius, theta) else {
                 return f64::INFINITY;
             };
             stats.refinements += 1;
@@ -466,7 +516,7 @@ impl Controller {
         if !self.workspace.is_unbounded() {
             // One truncation of the final candidate (Section V-D); if it is cut short,
             // keep its best point within the admitted length.
-            let h = Helix::new(cfg.radius, twist).ok()?;
+            let h = Helix::new(self.radius, twist).ok()?;
             let d = self.workspace.truncate(
                 tip,
                 &h,
@@ -485,6 +535,11 @@ impl Controller {
     pub fn step(&mut self, estimate: &Estimate) -> Result<Step, ControlError> {
         let start = Instant::now();
         check_estimate(estimate, self.config.radius)?;
+        let raw = *estimate;
+        let estimate = &self.estimator.filter(&raw);
+        if let Some(r) = self.estimator.radius() {
+            self.set_model_radius(r)?;
+        }
         let tip = estimate.tip;
         if let Some(l) = &mut self.lag {
             l.observe(&tip);
@@ -564,7 +619,7 @@ impl Controller {
         insertion = insertion.min(holds);
         if !ws.is_unbounded() {
             // Never command past the truncated length (Section V-D).
-            let h = Helix::new(self.config.radius, twist_rate)?;
+            let h = Helix::new(self.radius, twist_rate)?;
             insertion = ws.truncate(
                 &tip,
                 &h,
@@ -582,17 +637,19 @@ impl Controller {
         }
         self.previous = selected;
         self.stall.inserted(insertion);
+        let command = Command {
+            twist_rate,
+            insertion,
+        };
+        if self.estimator.config().is_active() {
+            let motion = self.predict(&Pose::identity(), &command);
+            self.estimator.commanded(&raw, &command, motion);
+        }
         if let Some(l) = &mut self.lag {
             l.commanded(&tip, twist_rate, insertion);
         }
         report.elapsed_s = start.elapsed().as_secs_f64();
-        Ok(Step::Insert {
-            command: Command {
-                twist_rate,
-                insertion,
-            },
-            report,
-        })
+        Ok(Step::Insert { command, report })
     }
 
     /// How proposals are truncated to the workspace: to `ε`, keeping the margin.

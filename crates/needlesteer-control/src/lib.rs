@@ -36,6 +36,7 @@
 pub mod config;
 pub mod controller;
 pub mod error;
+pub mod estimator;
 pub mod lag;
 pub mod maneuver;
 pub mod proposal;
@@ -46,6 +47,7 @@ pub mod workspace;
 pub use config::{ControllerConfig, StepPolicy, MAX_COORDINATE, MAX_HELICES, MAX_TWIST};
 pub use controller::Controller;
 pub use error::ControlError;
+pub use estimator::{EstimatorConfig, EstimatorKind};
 pub use lag::LagTracker;
 pub use maneuver::{Maneuver, ManeuverSearch};
 pub use proposal::ProposalSet;

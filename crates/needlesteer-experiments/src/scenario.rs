@@ -27,6 +27,9 @@
 //! refine = true         # false: the paper's discrete selection
 //! step = "clamp"        # or "full": always the full refresh
 //! margin = 0.0          # clearance kept from obstacles
+//! stall_length = 6.2832 # the stall rule's window (default 2 pi r)
+//! lag_compensation = false        # predict under twist lag (extension)
+//! # lag_eta_deg_per_r = 6.0       # the lag's band rate, if known (else estimated)
 //!
 //! [workspace]           # optional: all of R^3 without it
 //! box = [-3.0, 3.0, -3.0, 3.0, 0.0, 6.0]   # xmin, xmax, ymin, ymax, zmin, zmax
@@ -44,6 +47,13 @@
 //! deflection = { position = 0.4, orientation_deg = 25.0 }   # per r inserted
 //! twist_lag_deg_per_r = 6.0
 //!
+//! [estimator]           # every key optional; the noise levels are learned if left out
+//! kind = "kalman"       # or "none" (default): filter the target and the tip pose
+//! curvature = true      # estimate the curvature radius online (default false)
+//! target_sigma = 0.02   # imaging noise, length units / degrees
+//! position_sigma = 0.04
+//! orientation_sigma_deg = 2.0
+//!
 //! [output]
 //! heatmap = true        # a PNG heat map for grid targets
 //! ```
@@ -51,7 +61,7 @@
 use crate::toml_file::Document;
 use crate::ExperimentError;
 use nalgebra::Point3;
-use needlesteer_control::{ControllerConfig, Workspace};
+use needlesteer_control::{ControllerConfig, EstimatorConfig, Workspace};
 use needlesteer_sim::Perturbations;
 use serde::Deserialize;
 use std::ops::Range;
@@ -91,6 +101,9 @@ pub struct ScenarioFile {
     /// The perturbations, rates per `r`.
     #[serde(default)]
     pub perturbations: Perturbations,
+    /// State estimation between the images and the controller.
+    #[serde(default)]
+    pub estimator: EstimatorConfig,
     /// The outputs.
     #[serde(default)]
     pub output: OutputSection,

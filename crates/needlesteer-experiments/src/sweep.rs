@@ -99,6 +99,7 @@ pub fn run_one(scenario: &Scenario, index: usize) -> Result<TrialRecord, Experim
         .controller(scenario.controller.clone())
         .workspace(scenario.workspace.clone())
         .perturbations(scenario.perturbations)
+        .estimator(scenario.file.estimator)
         .true_radius(scenario.true_radius)
         .seed(scenario.file.seed, index as u64)
         .run(target)?;

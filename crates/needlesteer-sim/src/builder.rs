@@ -6,7 +6,7 @@ use crate::perturbation::Perturbations;
 use crate::trial::{run_observed, trial_rng, Observer, TrialConfig, TrialResult};
 use crate::{RigidTissue, SimError};
 use nalgebra::Point3;
-use needlesteer_control::{Controller, ControllerConfig, Workspace};
+use needlesteer_control::{Controller, ControllerConfig, EstimatorConfig, Workspace};
 use needlesteer_math::Pose;
 
 /// A rigid-tissue trial, configured by chained calls and run with [`Trial::run`].
@@ -24,6 +24,7 @@ use needlesteer_math::Pose;
 #[derive(Debug, Clone)]
 pub struct Trial {
     controller: ControllerConfig,
+    estimator: EstimatorConfig,
     workspace: Workspace,
     perturbations: Perturbations,
     /// `None`: the controller's radius.
@@ -41,6 +42,7 @@ impl Trial {
     pub fn new(radius: f64) -> Self {
         Self {
             controller: ControllerConfig::for_radius(radius),
+            estimator: EstimatorConfig::default(),
             workspace: Workspace::unbounded(),
             perturbations: Perturbations::default(),
             true_radius: None,
@@ -77,6 +79,12 @@ impl Trial {
         self
     }
 
+    /// State estimation between the images and the controller (none by default).
+    pub fn estimator(mut self, estimator: EstimatorConfig) -> Self {
+        self.estimator = estimator;
+        self
+    }
+
     /// The start pose (tip frame → world).
     pub fn start(mut self, pose: Pose) -> Self {
         self.start = pose;
@@ -106,8 +114,9 @@ impl Trial {
         target: Point3<f64>,
         observer: &mut dyn Observer<RigidTissue>,
     ) -> Result<TrialResult, SimError> {
-        let mut controller =
-            Controller::new(self.controller.clone())?.with_workspace(self.workspace.clone());
+        let mut controller = Controller::new(self.controller.clone())?
+            .with_workspace(self.workspace.clone())
+            .with_estimator(self.estimator)?;
         let r = self.controller.radius;
         let mut tissue = RigidTissue::new(self.start, target, self.true_radius.unwrap_or(r))?
             .with_workspace(self.workspace.clone())

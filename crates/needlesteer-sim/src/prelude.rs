@@ -15,6 +15,7 @@ pub use crate::trial::{
 pub use crate::SimError;
 pub use nalgebra::{self, Point3, Vector3};
 pub use needlesteer_control::{
-    Command, Controller, ControllerConfig, Estimate, Step, StepPolicy, Termination, Workspace,
+    Command, Controller, ControllerConfig, Estimate, EstimatorConfig, EstimatorKind, Step,
+    StepPolicy, Termination, Workspace,
 };
 pub use needlesteer_math::{Helix, Pose};
