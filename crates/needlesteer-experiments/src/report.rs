@@ -3,29 +3,53 @@
 use crate::deformable::TrialOutcome;
 use crate::paper::Row;
 
-/// Whether `row` is within the paper's mean + 50 %: the acceptance bar for a reproduced row.
+/// How far above the paper's mean a reproduced row may lie, % r.
+pub const PAPER_MARGIN_PCT_R: f64 = 0.5;
+
+/// The acceptance bar of `row`, % r: its goal if it has one (the rows beyond the
+/// paper), else the paper's mean + [`PAPER_MARGIN_PCT_R`].
+pub fn bar(row: &Row) -> Option<f64> {
+    row.goal_pct_r
+        .or(row.paper_mean_pct_r.map(|p| p + PAPER_MARGIN_PCT_R))
+}
+
+/// Whether `row`'s mean is at or below its [`bar`].
 pub fn within_bar(row: &Row) -> Option<bool> {
-    row.paper_mean_pct_r.map(|p| row.mean_pct_r <= 1.5 * p)
+    bar(row).map(|b| row.mean_pct_r <= b)
 }
 
 /// A Markdown table of `rows` beside the paper's values.
 pub fn markdown_table(rows: &[Row]) -> String {
     let mut s = String::from(
-        "| Simulation | Parameters | Accuracy (std), % r | Paper, % r | Trials | Blocked | Collided | Ended by a limit | Within paper + 50 % |\n\
-         |---|---|---|---|---|---|---|---|---|\n",
+        "| Simulation | Parameters | Accuracy (std), % r | Paper, % r | Trials | Blocked | Stalled | Ended by a limit | Bar, % r | Within bar |\n\
+         |---|---|---|---|---|---|---|---|---|---|\n",
     );
     for r in rows {
         let paper = match (r.paper_mean_pct_r, r.paper_std_pct_r) {
             (Some(m), Some(sd)) => format!("{m} ({sd})"),
             _ => "-".into(),
         };
-        let bar = match (within_bar(r), r.paper_mean_pct_r) {
-            (Some(true), _) => "yes".to_string(),
-            (Some(false), Some(p)) => format!("no: {:.2} over", r.mean_pct_r - 1.5 * p),
-            _ => "-".into(),
+        let (limit, verdict) = match bar(r) {
+            Some(b) if r.mean_pct_r <= b => {
+                let kind = if r.goal_pct_r.is_some() { "goal" } else { "paper + 0.5" };
+                (format!("{b:.2} ({kind})"), "yes".to_string())
+            }
+            Some(b) => {
+                let kind = if r.goal_pct_r.is_some() { "goal" } else { "paper + 0.5" };
+                (
+                    format!("{b:.2} ({kind})"),
+                    format!("no: {:.2} over", r.mean_pct_r - b),
+                )
+            }
+            None => ("-".into(), "-".into()),
         };
+        let stalled = r
+            .terminations
+            .get(&needlesteer_control::Termination::Stalled)
+            .copied()
+            .unwrap_or(0);
         s.push_str(&format!(
-            "| {} | {} | {:.2} ({:.2}) | {} | {} | {} | {} | {} | {} |\n",
+            "| {} | {} | {:.2} ({:.2}) | {} | {} | {} | {} | {} | {} | {} |\n",
             r.name,
             r.parameters,
             r.mean_pct_r,
@@ -33,9 +57,10 @@ pub fn markdown_table(rows: &[Row]) -> String {
             paper,
             r.trials,
             r.blocked,
-            r.collided,
+            stalled,
             limits(r),
-            bar
+            limit,
+            verdict
         ));
     }
     s
@@ -257,15 +282,16 @@ pub fn report_markdown(r: &ReportInput) -> String {
             .filter(|x| within_bar(x) == Some(false))
             .collect();
         if !misses.is_empty() {
-            s.push_str("\nRows above the paper's mean + 50 %:\n\n");
+            s.push_str("\nRows above their bar:\n\n");
             for m in misses {
+                let b = bar(m).unwrap_or(0.0);
                 s.push_str(&format!(
                     "- {} ({}): {:.2} % r against a bar of {:.2} % r, {:.2} % r over. {}\n",
                     m.name,
                     m.parameters,
                     m.mean_pct_r,
-                    1.5 * m.paper_mean_pct_r.unwrap_or(0.0),
-                    m.mean_pct_r - 1.5 * m.paper_mean_pct_r.unwrap_or(0.0),
+                    b,
+                    m.mean_pct_r - b,
                     m.note.as_deref().unwrap_or("")
                 ));
             }
@@ -293,6 +319,7 @@ mod tests {
             std_pct_r: 0.1,
             paper_mean_pct_r: paper,
             paper_std_pct_r: paper,
+            goal_pct_r: None,
             trials: 4,
             median_pct_r: mean,
             max_pct_r: mean,
@@ -327,11 +354,16 @@ mod tests {
     }
 
     #[test]
-    fn bar_is_paper_mean_plus_half() {
-        assert_eq!(within_bar(&row(0.29, Some(0.2))), Some(true));
-        assert_eq!(within_bar(&row(0.31, Some(0.2))), Some(false));
+    fn bar_is_the_goal_or_paper_mean_plus_half() {
+        assert_eq!(within_bar(&row(0.69, Some(0.2))), Some(true));
+        assert_eq!(within_bar(&row(0.71, Some(0.2))), Some(false));
         assert_eq!(within_bar(&row(0.31, None)), None);
-        let t = markdown_table(&[row(0.31, Some(0.2))]);
+        let t = markdown_table(&[row(0.71, Some(0.2))]);
         assert!(t.contains("no: 0.01 over"), "{t}");
+        let goal = Row {
+            goal_pct_r: Some(0.3),
+            ..row(0.31, Some(0.9))
+        };
+        assert_eq!(within_bar(&goal), Some(false));
     }
 }

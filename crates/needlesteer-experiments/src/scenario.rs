@@ -12,6 +12,7 @@
 //! parameters = "sigma = 2 % r"
 //! seed = 2009
 //! paper = { mean_pct_r = 2.8, std_pct_r = 1.5 }   # optional, for reports
+//! goal_pct_r = 1.4      # optional: a row beyond the paper states its own bar
 //!
 //! [needle]
 //! radius = 1.0          # r, the model's curvature radius
@@ -87,6 +88,9 @@ pub struct ScenarioFile {
     /// A note for reports (e.g. why a row differs from the paper).
     #[serde(default)]
     pub note: Option<String>,
+    /// The row's own goal, % r (rows beyond the paper), for reports.
+    #[serde(default)]
+    pub goal_pct_r: Option<f64>,
     /// The needle.
     #[serde(default)]
     pub needle: NeedleSection,

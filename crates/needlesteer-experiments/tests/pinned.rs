@@ -16,7 +16,7 @@ const RIGID: [(&str, usize, u64); 12] = [
     ("table2-target-noise-2", 2, 0x3f8a7fb19ff156bc),
     ("table2-target-noise-4", 8, 0x3fa58f4f0942b5f8),
     ("table2-pose-noise", 13, 0x3fa8d49ba4cdc996),
-    ("table2-deflections-linear", 18, 0x3f8f0960c444db79),
+    ("table2-deflections", 18, 0x3f8f0960c444db79),
     ("table2-curvature-08", 6, 0x3f7d29f20123aec2),
     ("table2-curvature-12", 22, 0x3f6ab94a88ae29c5), // was 0x3f443637728455aa before the stall rule
     ("table2-twist-lag", 12, 0x3f1c3496ca530a9a), // was 0x3f89816642c3cc90 with the piecewise lag integrator

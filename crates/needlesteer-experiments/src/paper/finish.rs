@@ -25,6 +25,10 @@ pub struct Row {
     pub paper_mean_pct_r: Option<f64>,
     /// The paper's standard deviation, % r.
     pub paper_std_pct_r: Option<f64>,
+    /// The row's own goal, % r, for rows beyond the paper (the bar is then the goal,
+    /// not the paper's mean).
+    #[serde(default)]
+    pub goal_pct_r: Option<f64>,
     /// Trials.
     pub trials: usize,
     /// Median, % r.
@@ -65,6 +69,7 @@ pub fn rows(p: &Partial) -> Result<Vec<Row>, ExperimentError> {
                 std_pct_r: sum.std_pct_r,
                 paper_mean_pct_r: s.file.paper.map(|v| v.mean_pct_r),
                 paper_std_pct_r: s.file.paper.map(|v| v.std_pct_r),
+                goal_pct_r: s.file.goal_pct_r,
                 trials: sum.trials,
                 median_pct_r: sum.median_pct_r,
                 max_pct_r: sum.max_pct_r,

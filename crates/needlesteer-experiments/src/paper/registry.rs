@@ -74,7 +74,8 @@ pub const TABLE1: &[(&str, &str)] = scenario_files!(
     "table1-reference-discrete.toml",
 );
 
-/// Table II rows; the last row is an extension (deflections read as a linear rate).
+/// Table II rows: the paper's eight, then the extensions (the true Wiener reading of
+/// the deflections, the estimator, curvature estimation and lag compensation).
 pub const TABLE2: &[(&str, &str)] = scenario_files!(
     "table1-reference.toml",
     "table2-target-noise-2.toml",
@@ -84,7 +85,15 @@ pub const TABLE2: &[(&str, &str)] = scenario_files!(
     "table2-curvature-08.toml",
     "table2-curvature-12.toml",
     "table2-twist-lag.toml",
-    "table2-deflections-linear.toml",
+    "table2-deflections-wiener.toml",
+    "table2-target-noise-2-kalman.toml",
+    "table2-target-noise-4-kalman.toml",
+    "table2-pose-noise-kalman.toml",
+    "table2-curvature-08-estimated.toml",
+    "table2-curvature-12-estimated.toml",
+    "table2-twist-lag-compensated.toml",
+    "table2-twist-lag-12-compensated.toml",
+    "table2-twist-lag-20-compensated.toml",
 );
 
 /// Figure 7 slices.
