@@ -120,6 +120,21 @@ pub fn experiment(a: &ExperimentArgs) -> Result<()> {
 }
 
 /// `needlesteer run SCENARIO.toml`.
+/// The library's overrides from the command line's.
+fn overrides(a: &crate::args::OverrideArgs) -> needlesteer_experiments::Overrides {
+    use crate::args::EstimatorChoice;
+    use needlesteer_control::EstimatorKind;
+    needlesteer_experiments::Overrides {
+        lag_compensation: a.lag_compensation || a.lag_eta.is_some(),
+        lag_eta_deg_per_r: a.lag_eta,
+        estimator: a.estimator.map(|e| match e {
+            EstimatorChoice::None => EstimatorKind::None,
+            EstimatorChoice::Kalman => EstimatorKind::Kalman,
+        }),
+        estimate_curvature: a.estimate_curvature,
+    }
+}
+
 pub fn run(a: &RunArgs) -> Result<()> {
     let path = &a.scenario;
     let text = std::fs::read_to_string(path)
@@ -130,6 +145,7 @@ pub fn run(a: &RunArgs) -> Result<()> {
             "{source} is a deformable-tissue scene: run it with `needlesteer tissue --scenario {source}`"
         ));
     }
+    let text = overrides(&a.overrides).apply(&text, &source)?;
     let grid = a.grid.map(|g| g as usize);
     let s = Scenario::parse(&text, &source, grid)?;
     let shard = parse_shard(&a.shard)?;

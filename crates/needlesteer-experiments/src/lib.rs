@@ -14,6 +14,7 @@
 pub mod deformable;
 pub mod error;
 pub mod figures;
+pub mod overrides;
 pub mod paper;
 pub mod progress;
 pub mod report;
@@ -25,6 +26,7 @@ pub mod targets;
 mod toml_file;
 
 pub use error::ExperimentError;
+pub use overrides::Overrides;
 pub use progress::{Progress, Silent};
 pub use reproduce::{reproduce, ReproduceOptions, Reproduced};
 pub use scenario::Scenario;

@@ -31,11 +31,19 @@ pub fn markdown_table(rows: &[Row]) -> String {
         };
         let (limit, verdict) = match bar(r) {
             Some(b) if r.mean_pct_r <= b => {
-                let kind = if r.goal_pct_r.is_some() { "goal" } else { "paper + 0.5" };
+                let kind = if r.goal_pct_r.is_some() {
+                    "goal"
+                } else {
+                    "paper + 0.5"
+                };
                 (format!("{b:.2} ({kind})"), "yes".to_string())
             }
             Some(b) => {
-                let kind = if r.goal_pct_r.is_some() { "goal" } else { "paper + 0.5" };
+                let kind = if r.goal_pct_r.is_some() {
+                    "goal"
+                } else {
+                    "paper + 0.5"
+                };
                 (
                     format!("{b:.2} ({kind})"),
                     format!("no: {:.2} over", r.mean_pct_r - b),

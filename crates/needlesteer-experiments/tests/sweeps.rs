@@ -123,9 +123,28 @@ fn shipped_scenarios_parse_with_paper_rows() {
         ]
     );
     let t2 = paper::scenarios(Experiment::Table2, Some(2), None).unwrap();
-    assert_eq!(t2.len(), 9);
+    assert_eq!(t2.len(), 17);
+    let names: Vec<&str> = t2.iter().map(|s| s.file.name.as_str()).collect();
+    assert_eq!(
+        &names[..8],
+        [
+            "Reference",
+            "Target noise",
+            "Target noise",
+            "Needle pose noise",
+            "Needle deflections",
+            "Curvature errors",
+            "Curvature errors",
+            "Twist lag"
+        ],
+        "the paper's eight rows keep their names and order"
+    );
     assert_eq!(t2[5].true_radius, 0.8);
     assert!(t2[4].perturbations.deflection.is_some());
+    // Every row beyond the paper's eight says so in its parameters.
+    for s in &t2[8..] {
+        assert!(s.file.parameters.contains("extension"), "{}", s.file.parameters);
+    }
     let dir = concat!(env!("CARGO_MANIFEST_DIR"), "/../../scenarios");
     for entry in std::fs::read_dir(dir).unwrap() {
         let path = entry.unwrap().path();

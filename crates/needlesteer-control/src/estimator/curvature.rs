@@ -6,9 +6,12 @@
 //! vector of `R_prevᵀ R_now` measures `κ Δ`. The estimate is the scalar Kalman filter
 //! of a constant `κ` under these measurements: prior `N(1/r, (0.25/r)²)` (the model's
 //! radius, ±25 %), each measurement `b = κ Δ + n` with the noise variance of `n`
-//! learned from the residuals (floored at `(1e-4 rad)²`; exact images make it that
-//! small). Twist lag or roll within a step changes the other components, not `b`, to
-//! first order.
+//! learned from the residuals, starting from a default of `(0.01 rad)²` held by five
+//! pseudo-samples (so the first few bends cannot make it overconfident; exact images
+//! drive it down toward the floor `(1e-4 rad)²`). The model radius follows the estimate
+//! only once its standard deviation is below 5 % of `κ`: until then the controller keeps
+//! its configured radius. Twist lag or roll within a step changes the other components,
+//! not `b`, to first order.
 
 /// Prior standard deviation of `κ`, relative to the model's `1/r`.
 const PRIOR_RELATIVE_SIGMA: f64 = 0.25;
@@ -16,6 +19,10 @@ const PRIOR_RELATIVE_SIGMA: f64 = 0.25;
 const MIN_BEND_VARIANCE: f64 = 1e-8;
 /// Largest relative change of `r̃` from the model's `r` that the estimate may report.
 const MAX_RELATIVE_CHANGE: f64 = 0.5;
+/// Default bend-noise variance (rad²) and its weight in pseudo-samples.
+const DEFAULT_BEND_VARIANCE: (f64, f64) = (1e-4, 5.0);
+/// Relative standard deviation of `κ̂` below which the estimate is used.
+const CONFIDENT: f64 = 0.05;
 
 /// Scalar Kalman filter of the curvature.
 #[derive(Debug, Clone, Copy, PartialEq)]
@@ -48,7 +55,8 @@ impl CurvatureEstimate {
         let innovation = bend - self.kappa * insertion;
         self.residual_sq += innovation * innovation;
         self.n += 1;
-        let noise = (self.residual_sq / self.n as f64).max(MIN_BEND_VARIANCE);
+        let (v0, w0) = DEFAULT_BEND_VARIANCE;
+        let noise = ((self.residual_sq + w0 * v0) / (self.n as f64 + w0)).max(MIN_BEND_VARIANCE);
         let s = insertion * insertion * self.variance + noise;
         let k = self.variance * insertion / s;
         self.kappa += k * innovation;
@@ -60,9 +68,13 @@ impl CurvatureEstimate {
         self.kappa = self.kappa.clamp(lo, hi);
     }
 
-    /// The estimated curvature radius `r̃ = 1/κ̂`.
+    /// The estimated curvature radius `r̃ = 1/κ̂`, once confident (else the prior's).
     pub fn radius(&self) -> f64 {
-        1.0 / self.kappa
+        if self.variance.sqrt() < CONFIDENT * self.kappa {
+            1.0 / self.kappa
+        } else {
+            1.0 / self.prior
+        }
     }
 }
 
@@ -70,14 +82,39 @@ impl CurvatureEstimate {
 mod tests {
     use super::*;
 
+    /// Exact bends (one refresh each): within 1 % after 1 r of insertion, 0.1 % after
+    /// 4 r.
     #[test]
     fn exact_bends_give_the_true_radius() {
         for truth in [0.8, 1.2] {
             let mut c = CurvatureEstimate::new(1.0);
-            for _ in 0..50 {
+            for k in 1..=200 {
                 c.update(0.02 / truth, 0.02);
+                if k == 50 {
+                    assert!((c.radius() - truth).abs() < 1e-2 * truth, "{}", c.radius());
+                }
             }
             assert!((c.radius() - truth).abs() < 1e-3 * truth, "{}", c.radius());
         }
+    }
+
+    /// Noisy bends (0.03 rad per measurement, larger than the bend itself): the estimate
+    /// is not used before it is confident, and never leaves the clamp.
+    #[test]
+    fn noisy_bends_keep_the_prior_until_confident() {
+        use rand::SeedableRng;
+        use rand_distr::{Distribution, Normal};
+        let mut rng = rand_pcg::Pcg64::seed_from_u64(1);
+        let n = Normal::new(0.0, 0.03).unwrap();
+        let mut c = CurvatureEstimate::new(1.0);
+        for _ in 0..5 {
+            c.update(0.02 / 0.8 + n.sample(&mut rng), 0.02);
+            assert_eq!(c.radius(), 1.0);
+        }
+        for _ in 0..20_000 {
+            c.update(0.02 / 0.8 + n.sample(&mut rng), 0.02);
+        }
+        // 20 000 bends: σ(κ̂) = 0.03 / (0.02 √20000) ≈ 1 %, so 5 % is a 5 σ bound.
+        assert!((c.radius() - 0.8).abs() < 0.05 * 0.8, "{}", c.radius());
     }
 }

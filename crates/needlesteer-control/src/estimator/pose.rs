@@ -16,7 +16,8 @@
 //!   `K = P (P + R_meas)⁻¹`, `T̂ ← T̂ exp(K y)`, `P ← (I − K) P (I − K)ᵀ + K R_meas Kᵀ`.
 //! * **Noise levels** per axis, for position and orientation separately: the user's,
 //!   or learned from the residuals of the images through the model
-//!   ([`super::ResidualNoise`]). Isotropic noise in the world frame is isotropic in the
+//!   ([`super::ResidualNoise`]), written in the world frame (the lag-one correlation
+//!   that reveals the measurement noise survives only in a common frame). Isotropic noise in the world frame is isotropic in the
 //!   body frame, so the body-frame model fits the imaging models of Section VI-B.
 
 use super::noise::ResidualNoise;
@@ -68,6 +69,13 @@ impl PoseFilter {
         }
     }
 
+    /// Whether both measurement variances are known (given or learned): until then the
+    /// filter passes the images through.
+    fn ready(&self) -> bool {
+        (self.given_r.0.is_some() || self.position.estimate().is_some())
+            && (self.given_r.1.is_some() || self.orientation.estimate().is_some())
+    }
+
     /// `((Q_p, R_p), (Q_o, R_o))` per axis in use; `R = 0` until learned.
     pub fn noise(&self) -> ((f64, f64), (f64, f64)) {
         let pick = |n: &ResidualNoise, given: Option<f64>, floor: f64| match (n.estimate(), given) {
@@ -93,7 +101,11 @@ impl PoseFilter {
         let motion = self.motion.take();
         match (self.last_raw, motion) {
             (Some(last), Some(m)) => {
-                let (rho, theta) = difference(&(last * m), z);
+                // World-frame residuals: consecutive ones share the measurement noise of
+                // the image between them only if they are written in one frame.
+                let predicted = last * m;
+                let rho = z.translation.vector - predicted.translation.vector;
+                let theta = (z.rotation * predicted.rotation.inverse()).scaled_axis();
                 self.position.push(rho);
                 self.orientation.push(theta);
             }
@@ -105,6 +117,12 @@ impl PoseFilter {
         self.last_raw = Some(*z);
         let ((qp, rp), (qo, ro)) = self.noise();
         let r_meas = Matrix6::from_diagonal(&Vector6::new(rp, rp, rp, ro, ro, ro));
+        if !self.ready() {
+            // No covariance is known yet: the image is all there is, and the filter
+            // starts from it (with the learned covariance) once the noise is known.
+            self.estimate = None;
+            return *z;
+        }
         let (mut pose, mut p) = match (self.estimate, motion) {
             (Some((pose, p)), Some(m)) => {
                 let f = adjoint_inverse(&m);
@@ -135,6 +153,11 @@ impl PoseFilter {
         );
         self.estimate = Some((pose, p));
         pose
+    }
+
+    /// The current estimate.
+    pub fn estimate(&self) -> Option<Pose> {
+        self.estimate.map(|e| e.0)
     }
 
     /// The covariance of the current estimate's error `(ρ, θ)`.
