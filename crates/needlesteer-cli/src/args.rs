@@ -55,8 +55,13 @@ pub enum ModeName {
 /// the simulator is SI. The cube is [0, 10]^3 cm, y up, bottom face fixed.
 #[derive(Debug, Args)]
 pub struct TissueArgs {
-    /// Built-in scene `fig8` or `fig1`, or a scene file (TOML, see scenarios/tissue-*.toml).
-    #[arg(long, default_value = "fig8", value_name = "fig8|fig1|FILE.toml")]
+    /// Built-in scene `fig8`, `fig1` or `fig8-imaging`, or a scene file (TOML, see
+    /// scenarios/tissue-*.toml).
+    #[arg(
+        long,
+        default_value = "fig8",
+        value_name = "fig8|fig1|fig8-imaging|FILE.toml"
+    )]
     pub scenario: String,
     /// Closed-loop control or open-loop execution.
     #[arg(long, value_enum, default_value = "closed")]
@@ -75,6 +80,8 @@ pub struct TissueArgs {
     /// Override the scene's time step, s.
     #[arg(long, value_name = "S", allow_hyphen_values = true, value_parser = finite)]
     pub time_step: Option<f64>,
+    #[command(flatten)]
+    pub overrides: OverrideArgs,
 }
 
 #[derive(Debug, Args)]

@@ -121,7 +121,7 @@ pub fn experiment(a: &ExperimentArgs) -> Result<()> {
 
 /// `needlesteer run SCENARIO.toml`.
 /// The library's overrides from the command line's.
-fn overrides(a: &crate::args::OverrideArgs) -> needlesteer_experiments::Overrides {
+pub fn overrides(a: &crate::args::OverrideArgs) -> needlesteer_experiments::Overrides {
     use crate::args::EstimatorChoice;
     use needlesteer_control::EstimatorKind;
     needlesteer_experiments::Overrides {

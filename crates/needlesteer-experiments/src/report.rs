@@ -153,6 +153,9 @@ pub struct DeformableReport {
     pub threads: usize,
     /// Figure 9's summary line, if run.
     pub fig9: Option<String>,
+    /// The Figure 8 scene imaged with noise, closed loop, over several imaging seeds:
+    /// final errors (mm) without and with the Kalman filter.
+    pub imaging: Option<(Vec<f64>, Vec<f64>)>,
     /// Figures: caption, file (relative to the report).
     pub figures: Vec<(String, String)>,
 }
@@ -239,6 +242,22 @@ pub fn deformable_markdown(d: &DeformableReport) -> String {
     }
     if let Some(f) = &d.fig9 {
         s.push_str(&format!("- {f}\n"));
+    }
+    if let Some((raw, filtered)) = &d.imaging {
+        let list = |v: &[f64]| {
+            v.iter()
+                .map(|e| format!("{e:.2}"))
+                .collect::<Vec<_>>()
+                .join(", ")
+        };
+        s.push_str(&format!(
+            "- Figure 8 imaged with noise (scenarios/tissue-fig8-imaging.toml: tip position 0.8 mm per axis, orientation 2 deg), closed loop over {} imaging seeds: mean {:.2} mm on the raw images ({}), mean {:.2} mm with the Kalman filter, noise learned online ({}).\n",
+            raw.len(),
+            crate::stats::mean(raw),
+            list(raw),
+            crate::stats::mean(filtered),
+            list(filtered)
+        ));
     }
     s.push('\n');
     for (caption, file) in &d.figures {
@@ -354,6 +373,7 @@ mod tests {
             },
             threads: 3,
             fig9: None,
+            imaging: None,
             figures: Vec::new(),
         };
         let md = deformable_markdown(&d);

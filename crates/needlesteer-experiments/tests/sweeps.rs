@@ -143,7 +143,11 @@ fn shipped_scenarios_parse_with_paper_rows() {
     assert!(t2[4].perturbations.deflection.is_some());
     // Every row beyond the paper's eight says so in its parameters.
     for s in &t2[8..] {
-        assert!(s.file.parameters.contains("extension"), "{}", s.file.parameters);
+        assert!(
+            s.file.parameters.contains("extension"),
+            "{}",
+            s.file.parameters
+        );
     }
     let dir = concat!(env!("CARGO_MANIFEST_DIR"), "/../../scenarios");
     for entry in std::fs::read_dir(dir).unwrap() {

@@ -6,9 +6,11 @@
 //! step the base is twisted by `twist_rate · Δs` (the bevel turns with it at the tip),
 //! then [`Insertion::step`] cuts, bends and solves needle and tissue together.
 //!
-//! **Imaging** reports the exact tip pose (position; heading = tip frame `z`; bevel =
-//! tip frame `y`) and the current position of the target, a material point embedded in
-//! the tissue. **Truth** is the same tip and target; the plant knows no workspace, so its
+//! **Imaging** reports the tip pose (position; heading = tip frame `z`; bevel = tip
+//! frame `y`) and the current position of the target, a material point embedded in the
+//! tissue: exactly, or with the tip pose perturbed by [`FemPlant::with_imaging`]'s noise
+//! (isotropic position noise, m, and a rotation about a uniformly random axis, rad, as
+//! in Section VI-B 2), drawn from the trial's generator. **Truth** is the same tip and target; the plant knows no workspace, so its
 //! clearance is `+∞`. A step whose tip would leave the tissue ends the trial with
 //! [`Termination::LeftTissue`].
 
@@ -18,7 +20,7 @@ use crate::{FemError, Insertion};
 use nalgebra::Point3;
 use needlesteer_control::{Command, Estimate, Termination};
 use needlesteer_math::positive;
-use needlesteer_sim::{Executed, Plant, Truth};
+use needlesteer_sim::{Executed, Plant, PoseNoise, Truth};
 use rand::RngCore;
 use std::time::Instant;
 
@@ -42,6 +44,7 @@ pub struct FemPlant {
     max_tip_force: f64,
     max_friction: f64,
     last: StepReport,
+    imaging: Option<PoseNoise>,
 }
 
 impl FemPlant {
@@ -62,7 +65,14 @@ impl FemPlant {
                 friction_force: 0.0,
                 cut: 0.0,
             },
+            imaging: None,
         })
+    }
+
+    /// The same plant imaged with tip-pose noise `noise` (SI: m and rad).
+    pub fn with_imaging(mut self, noise: PoseNoise) -> Self {
+        self.imaging = Some(noise);
+        self
     }
 
     /// The needle insertion (needle and tissue state).
@@ -104,9 +114,13 @@ impl FemPlant {
 impl Plant for FemPlant {
     type Error = FemError;
 
-    fn observe(&mut self, _rng: &mut dyn RngCore) -> Estimate {
+    fn observe(&mut self, mut rng: &mut dyn RngCore) -> Estimate {
+        let tip = self.insertion.tip().pose();
         Estimate {
-            tip: self.insertion.tip().pose(),
+            tip: match &self.imaging {
+                Some(noise) => noise.apply(&tip, &mut rng),
+                None => tip,
+            },
             target: self.target(),
         }
     }

@@ -77,3 +77,42 @@ proptest! {
         prop_assert!(r.inserted_length <= bound);
     }
 }
+
+/// The pose filter learns the imaging noise from the images alone: after a trial under
+/// Table II's pose noise (σp = 4 % r per axis, σo = 2° about a random axis), the learned
+/// position variance is within 15 % of σp² (about 500 residual pairs: the standard error
+/// of the lag-one moment is about 5 %).
+#[test]
+fn pose_filter_learns_the_imaging_noise() {
+    let mut c = Controller::new(ControllerConfig::default())
+        .unwrap()
+        .with_estimator(EstimatorConfig {
+            kind: EstimatorKind::Kalman,
+            ..Default::default()
+        })
+        .unwrap();
+    let mut t = RigidTissue::new(Pose::identity(), Point3::new(0.0, 1.5, 4.875), 1.0)
+        .unwrap()
+        .with_perturbations(Perturbations {
+            pose_noise: Some(PoseNoise::table_ii(1.0)),
+            ..Default::default()
+        });
+    let mut rng = trial_rng(2009, 77);
+    let mut learned = None;
+    for _ in 0..5000 {
+        let e = t.image(&mut rng);
+        match c.step(&e).unwrap() {
+            Step::Insert { command, .. } => {
+                learned = Some(c.estimator().pose_filter().noise());
+                t.execute(&command, 0.005, &mut rng, |_| {});
+            }
+            Step::Done { .. } => break,
+        }
+    }
+    let ((q_p, r_p), _) = learned.unwrap();
+    assert!((r_p / 0.0016 - 1.0).abs() < 0.15, "R_p {r_p}");
+    assert!(
+        q_p < 0.1 * r_p,
+        "Q_p {q_p}: the exact model has no process noise"
+    );
+}

@@ -4,9 +4,10 @@
 use crate::toml_file::Document;
 use crate::ExperimentError;
 use nalgebra::{Point3, Vector3};
-use needlesteer_control::Workspace;
+use needlesteer_control::{ControllerConfig, EstimatorConfig, Workspace};
 use needlesteer_fem::{Material, NeedleParams, TipPose};
 use needlesteer_math::Pose;
+use needlesteer_sim::PoseNoise;
 use serde::de::Error as _;
 use serde::{Deserialize, Deserializer, Serialize};
 
@@ -30,8 +31,9 @@ impl Mode {
     }
 }
 
-/// A deformable scene file (TOML), as written: lengths in cm, the material and the
-/// needle in the library's own types (SI, as their keys say). `[tissue] cells` and
+/// A deformable scene file (TOML), as written: lengths in cm (imaging noise in mm and
+/// degrees), the material, the needle and the estimator in the library's own types (SI,
+/// as their keys say). `[tissue] cells` and
 /// `[needle] radius_cm` are hoisted out of those tables before the rest is read as a
 /// [`Material`] and [`NeedleParams`].
 #[derive(Debug, Clone, Deserialize)]
@@ -59,6 +61,22 @@ struct SceneFile {
     #[serde(default)]
     needle: NeedleParams,
     insertion: InsertionFile,
+    #[serde(default)]
+    imaging: Option<ImagingFile>,
+    #[serde(default)]
+    estimator: EstimatorConfig,
+}
+
+/// `[imaging]`: noise on the imaged tip pose (mm and degrees) and the seed it draws from.
+#[derive(Debug, Clone, Deserialize)]
+#[serde(deny_unknown_fields)]
+struct ImagingFile {
+    #[serde(default, deserialize_with = "needlesteer_math::de::non_negative")]
+    position_sigma_mm: f64,
+    #[serde(default, deserialize_with = "needlesteer_math::de::non_negative")]
+    heading_sigma_deg: f64,
+    #[serde(default)]
+    seed: u64,
 }
 
 #[derive(Debug, Clone, Deserialize)]
@@ -195,24 +213,36 @@ pub struct Scene {
     pub time_step: f64,
     /// Insertion limit, m.
     pub max_insertion: f64,
+    /// Noise on the imaged tip pose (SI: m, rad), if any.
+    pub imaging: Option<PoseNoise>,
+    /// Master seed of the imaging noise (the trial draws from `trial_rng(seed, 0)`).
+    pub seed: u64,
+    /// The controller: the paper's reference for the scene's radius.
+    pub controller: ControllerConfig,
+    /// State estimation between the images and the controller; its noise levels, if
+    /// given, are in SI (m, degrees).
+    pub estimator: EstimatorConfig,
 }
 
 /// Figure 8's scene file.
 pub const FIG8: &str = include_str!("../../../../scenarios/tissue-fig8.toml");
 /// Figure 1's scene file.
 pub const FIG1: &str = include_str!("../../../../scenarios/tissue-fig1.toml");
+/// Figure 8's scene imaged with noise.
+pub const FIG8_IMAGING: &str = include_str!("../../../../scenarios/tissue-fig8-imaging.toml");
 
 impl Scene {
-    /// A built-in scene by name: `fig8` or `fig1`.
+    /// A built-in scene by name: `fig8`, `fig1` or `fig8-imaging`.
     pub fn builtin(name: &str) -> Result<Self, ExperimentError> {
         match name {
             "fig8" => Self::parse(FIG8, "scenarios/tissue-fig8.toml"),
             "fig1" => Self::parse(FIG1, "scenarios/tissue-fig1.toml"),
+            "fig8-imaging" => Self::parse(FIG8_IMAGING, "scenarios/tissue-fig8-imaging.toml"),
             _ => Err(ExperimentError::Scenario {
                 origin: "--scenario".into(),
                 line: None,
                 message: format!(
-                    "unknown tissue scenario '{name}': expected fig8, fig1 or a .toml file"
+                    "unknown tissue scenario '{name}': expected fig8, fig1, fig8-imaging or a .toml file"
                 ),
             }),
         }
@@ -247,6 +277,13 @@ impl Scene {
             speed: i.speed_cm_s / 100.0,
             time_step: i.time_step_s,
             max_insertion: i.max_insertion_cm / 100.0,
+            imaging: file.imaging.as_ref().map(|m| PoseNoise {
+                position: m.position_sigma_mm / 1000.0,
+                orientation: m.heading_sigma_deg.to_radians(),
+            }),
+            seed: file.imaging.as_ref().map_or(0, |m| m.seed),
+            controller: ControllerConfig::for_radius(file.radius_cm / 100.0),
+            estimator: file.estimator,
         })
     }
 

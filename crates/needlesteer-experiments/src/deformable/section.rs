@@ -66,6 +66,7 @@ pub fn reproduce_section(
         let c = calibration::free_insertion(&setup)?;
         calibration.push((cells, c.fit.radius * 100.0, c.bevel_radius * 100.0));
     }
+    let imaging = imaging_pair(&dir)?;
     let mut figures = trial_figures(&scenes);
     let fig9 = if quick {
         None
@@ -84,8 +85,46 @@ pub fn reproduce_section(
         material: scenes[0].material,
         threads: rayon::current_num_threads(),
         fig9,
+        imaging: Some(imaging),
         figures,
     }))
+}
+
+/// Imaging seeds of the noisy Figure 8 study.
+pub const IMAGING_SEEDS: u64 = 8;
+
+/// The Figure 8 scene imaged with noise, closed loop, on the raw images and through the
+/// Kalman filter, for [`IMAGING_SEEDS`] imaging seeds; the first seed's trials are
+/// written under `dir`. Final errors in mm.
+fn imaging_pair(dir: &Path) -> Result<(Vec<f64>, Vec<f64>), ExperimentError> {
+    use needlesteer_control::EstimatorKind;
+    use rayon::prelude::*;
+    let base = Scene::builtin("fig8-imaging")?;
+    let jobs: Vec<(u64, EstimatorKind)> = (0..IMAGING_SEEDS)
+        .flat_map(|i| [(i, EstimatorKind::None), (i, EstimatorKind::Kalman)])
+        .collect();
+    let errors: Vec<f64> = jobs
+        .par_iter()
+        .map(|&(i, kind)| {
+            let mut scene = base.clone();
+            scene.estimator.kind = kind;
+            scene.seed = base.seed + i;
+            let r = if i == 0 {
+                let name = match kind {
+                    EstimatorKind::None => "fig8-imaging-closed-raw",
+                    EstimatorKind::Kalman => "fig8-imaging-closed-kalman",
+                };
+                write_trial(&scene, Mode::Closed, &dir.join(name), &mut Quiet)?
+            } else {
+                run_trial_fem(&scene, Mode::Closed, f64::INFINITY, &mut Quiet)?
+            };
+            Ok(r.final_error_mm)
+        })
+        .collect::<Result<_, ExperimentError>>()?;
+    Ok((
+        errors.iter().step_by(2).copied().collect(),
+        errors.iter().skip(1).step_by(2).copied().collect(),
+    ))
 }
 
 /// Closed- and open-loop trials of every scene on every mesh (hexes per side), run in

@@ -6,7 +6,7 @@ use super::plan::{plan_rigid, Plan};
 use super::scene::{cube_workspace, Mode, Scene};
 use crate::ExperimentError;
 use nalgebra::Point3;
-use needlesteer_control::{Controller, ControllerConfig, Termination};
+use needlesteer_control::{Controller, Termination};
 use needlesteer_fem::embedding::locate_rest;
 use needlesteer_fem::{Drive, FemPlant, Insertion, Tissue};
 use needlesteer_sim::{run_observed, trial_rng, Policy, TrialConfig};
@@ -95,7 +95,11 @@ fn fem_plant(scene: &Scene) -> Result<FemPlant, ExperimentError> {
         speed: scene.speed,
         time_step: scene.time_step,
     };
-    Ok(FemPlant::new(insertion, target, drive)?)
+    let plant = FemPlant::new(insertion, target, drive)?;
+    Ok(match scene.imaging {
+        Some(noise) => plant.with_imaging(noise),
+        None => plant,
+    })
 }
 
 /// A trial's policy, its open-loop plan if any, and the insertion it is expected to
@@ -106,8 +110,9 @@ type PolicyOf = (Box<dyn Policy>, Option<Plan>, f64);
 fn policy(scene: &Scene, mode: Mode) -> Result<PolicyOf, ExperimentError> {
     Ok(match mode {
         Mode::Closed => {
-            let controller = Controller::new(ControllerConfig::for_radius(scene.radius))?
-                .with_workspace(cube_workspace());
+            let controller = Controller::new(scene.controller.clone())?
+                .with_workspace(cube_workspace())
+                .with_estimator(scene.estimator)?;
             let expected = (scene.target - scene.entry).norm() * 1.15;
             (Box::new(controller), None, expected)
         }
@@ -152,12 +157,12 @@ pub fn run_trial_fem(
         max_insertion: scene.max_insertion,
         ..TrialConfig::for_radius(scene.radius)
     };
-    // The FEM plant draws no random numbers.
+    // Only the imaging noise draws random numbers.
     let r = run_observed(
         policy.as_mut(),
         &mut plant,
         &cfg,
-        &mut trial_rng(0, 0),
+        &mut trial_rng(scene.seed, 0),
         &mut recorder,
     )?;
     if let Some(e) = recorder.error.take() {
