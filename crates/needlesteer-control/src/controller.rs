@@ -28,14 +28,25 @@ use crate::stall::{StallState, StallWatch};
 use crate::step::{Command, Estimate, Selected, Step, StepReport, Termination};
 use crate::workspace::Truncation;
 use crate::{ControlError, Maneuver, ProposalSet, Workspace};
-use nalgebra::Point3;
+use nalgebra::{Point3, Quaternion, Translation3, UnitQuaternion, Vector3};
 use needlesteer_math::kinematics::advance;
-use needlesteer_math::{ClosestPoint, Helix, HelixQuery, LagState, Pose, SearchStats};
+use needlesteer_math::{
+    circle_closest, ClosestPoint, Helix, HelixQuery, LagState, Pose, SearchStats,
+};
 
 /// Golden-section iterations of the continuous twist refinement (the bracket shrinks by
 /// 0.618 per iteration: 24 iterations take the paper's 100-helix spacing to ~1e-6 rad).
 const REFINE_ITERATIONS: usize = 24;
 use std::time::Instant;
+
+/// What every proposal's lagged prediction shares within one iteration: the lag state,
+/// the band rate and the untwisted circle's closest point.
+#[derive(Debug, Clone, Copy)]
+struct LagFrame {
+    state: LagState,
+    eta: f64,
+    circle: ClosestPoint,
+}
 
 /// The model-predictive helical controller. Holds the proposal set and the state that
 /// carries over between iterations (previous selection, maneuver phase).
@@ -223,8 +234,13 @@ impl Controller {
         };
         let mut selected = Selected::None;
         let phase = self.phase.unwrap_or(0.0);
+        let lag = self.lag_model().map(|(state, eta)| LagFrame {
+            state,
+            eta,
+            circle: circle_closest(self.radius, p, f64::INFINITY),
+        });
         let search_helix = |h: &Helix, best: &mut ClosestPoint, st: &mut SearchStats| {
-            self.search_helix(tip, p, h, horizon, best, st)
+            self.search_helix(tip, p, h, lag.as_ref(), horizon, best, st)
         };
         let search_maneuver = |best: &mut ClosestPoint, st: &mut SearchStats| {
             self.search_maneuver(tip, p, horizon, best, st)
@@ -290,29 +306,60 @@ impl Controller {
     /// itself, or under compensated twist lag the frozen arc and then the following
     /// helix it actually produces. Replaces `best` and returns `true` only if it beats
     /// `best` by more than the tolerance.
+    #[allow(clippy::too_many_arguments)]
     fn search_helix(
         &self,
         tip: &Pose,
         p: &Point3<f64>,
         h: &Helix,
+        lag: Option<&LagFrame>,
         horizon: f64,
         best: &mut ClosestPoint,
         st: &mut SearchStats,
     ) -> bool {
-        let Some((state, eta)) = self.lag_model() else {
+        let Some(lag) = lag else {
             return self.search_plain(tip, p, h, horizon, best, st);
         };
         let r = self.radius;
-        let m = state.motion(eta, h.twist());
+        let m = lag.state.motion(lag.eta, h.twist());
         let arc = m.frozen.min(horizon);
         let mut found = false;
         let mut admitted = arc;
+        // The arc's end: the circle point at `arc` and the frame there (a rotation about
+        // the tip x axis by arc / r).
+        let (sh, ch) = (0.5 * arc / r).sin_cos();
+        let (sa, ca) = (2.0 * sh * ch, ch * ch - sh * sh);
         if arc > 0.0 {
-            let Ok(h0) = Helix::new(r, 0.0) else {
-                return false;
-            };
-            found |= self.search_plain(tip, p, &h0, arc, best, st);
-            if !self.workspace.is_unbounded() {
+            if self.workspace.is_unbounded() {
+                // The untwisted arc is a circle: its closest point is in closed form, the
+                // circle's minimum if the arc reaches it, else an end.
+                st.searched += 1;
+                let c = if lag.circle.insertion <= arc {
+                    lag.circle
+                } else {
+                    let end = Vector3::new(0.0, -r + r * ca, r * sa);
+                    let (d0, d1) = (p.coords.norm(), (end - p.coords).norm());
+                    if d1 < d0 {
+                        ClosestPoint {
+                            distance: d1,
+                            insertion: arc,
+                        }
+                    } else {
+                        ClosestPoint {
+                            distance: d0,
+                            insertion: 0.0,
+                        }
+                    }
+                };
+                if c.distance < best.distance - self.config.tolerance {
+                    *best = c;
+                    found = true;
+                }
+            } else {
+                let Ok(h0) = Helix::new(r, 0.0) else {
+                    return false;
+                };
+                found |= self.search_plain(tip, p, &h0, arc, best, st);
                 admitted =
                     self.workspace
                         .truncate(tip, &h0, 0.0..arc, &self.truncation(), &mut st.boxes);
@@ -322,13 +369,21 @@ impl Controller {
             let Ok(h1) = Helix::new(r, m.tip_twist) else {
                 return found;
             };
-            let start = advance(&Pose::identity(), r, 0.0, arc);
+            let start = Pose::from_parts(
+                Translation3::new(0.0, -r + r * ca, r * sa),
+                UnitQuaternion::from_quaternion(Quaternion::new(ch, sh, 0.0, 0.0)),
+            );
             let p1 = start.inverse_transform_point(p);
             let mut b1 = ClosestPoint {
                 distance: best.distance,
                 insertion: (best.insertion - arc).max(0.0),
             };
-            if self.search_plain(&(tip * start), &p1, &h1, horizon - arc, &mut b1, st) {
+            let start_world = if self.workspace.is_unbounded() {
+                *tip
+            } else {
+                tip * start
+            };
+            if self.search_plain(&start_world, &p1, &h1, horizon - arc, &mut b1, st) {
                 *best = ClosestPoint {
                     distance: b1.distance,
                     insertion: b1.insertion + arc,
@@ -420,15 +475,21 @@ impl Controller {
     /// A local minimum of the distance from `p` along the proposal with base rate
     /// `h.twist()` (lagged as in [`Controller::search_helix`]), by Newton iterations from
     /// insertion `d_start`.
-    fn local_min(&self, h: &Helix, p: &Point3<f64>, d_start: f64, horizon: f64) -> ClosestPoint {
-        let Some((state, eta)) = self.lag_model() else {
+    fn local_min(
+        &self,
+        h: &Helix,
+        p: &Point3<f64>,
+        lag: Option<&LagFrame>,
+        d_start: f64,
+        horizon: f64,
+    ) -> ClosestPoint {
+        let Some(lag) = lag else {
             return HelixQuery::new(h, p).local_min(d_start, 0.0, horizon, 9);
         };
         let r = self.radius;
-        let m = state.motion(eta, h.twist());
+        let m = lag.state.motion(lag.eta, h.twist());
         let arc = m.frozen.min(horizon);
-        let flat = Helix::new(r, 0.0).expect("radius validated");
-        let mut best = HelixQuery::new(&flat, p).local_min(d_start.min(arc), 0.0, arc, 9);
+        let mut best = circle_closest(r, p, arc);
         if arc < horizon {
             let Ok(h1) = Helix::new(r, m.tip_twist) else {
                 return best;
@@ -477,13 +538,18 @@ impl Controller {
         let mut found: Option<(f64, ClosestPoint)> = None;
         // Each evaluation is a local minimisation in d from the best insertion so far:
         // the closest point moves continuously with θ inside one bracket.
+        let lag = self.lag_model().map(|(state, eta)| LagFrame {
+            state,
+            eta,
+            circle: circle_closest(self.radius, p, f64::INFINITY),
+        });
         let mut d_start = best.insertion;
         let mut eval = |theta: f64, found: &mut Option<(f64, ClosestPoint)>| -> f64 {
             let Ok(h) = Helix::from_slope(self.radius, theta) else {
                 return f64::INFINITY;
             };
             stats.refinements += 1;
-            let c = self.local_min(&h, p, d_start, horizon);
+            let c = self.local_min(&h, p, lag.as_ref(), d_start, horizon);
             let current = found.map_or(best.distance, |f| f.1.distance);
             if c.distance < current {
                 *found = Some((h.twist(), c));

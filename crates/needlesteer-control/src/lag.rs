@@ -40,6 +40,8 @@ pub struct LagTracker {
     last: Option<Last>,
     /// Candidate band rates (rad per length unit), their open-loop states and scores.
     candidates: Vec<Candidate>,
+    /// Index of the best-scoring candidate (the smallest among ties).
+    best: usize,
 }
 
 /// The command in flight and the orientation it started from.
@@ -85,6 +87,7 @@ impl LagTracker {
                     score: 0.0,
                 })
                 .collect(),
+            best: 0,
         }
     }
 
@@ -109,6 +112,17 @@ impl LagTracker {
             c.state = next;
             c.score += (roll - predicted).powi(2);
         }
+        let min = self
+            .candidates
+            .iter()
+            .map(|c| c.score)
+            .fold(f64::INFINITY, f64::min);
+        let tie = min * (1.0 + 1e-9) + 1e-15;
+        self.best = self
+            .candidates
+            .iter()
+            .position(|c| c.score <= tie)
+            .unwrap_or(0);
     }
 
     /// Records the command about to run from the imaged pose `tip` (taken into account at
@@ -122,16 +136,7 @@ impl LagTracker {
     }
 
     fn best(&self) -> &Candidate {
-        let min = self
-            .candidates
-            .iter()
-            .map(|c| c.score)
-            .fold(f64::INFINITY, f64::min);
-        let tie = min * (1.0 + 1e-9) + 1e-15;
-        self.candidates
-            .iter()
-            .find(|c| c.score <= tie)
-            .unwrap_or(&self.candidates[0])
+        &self.candidates[self.best]
     }
 
     /// The band rate `η` in use: the given one, else the estimate (0 until the images

@@ -38,6 +38,47 @@ pub struct ClosestPoint {
     pub insertion: f64,
 }
 
+/// The closest point to `p` (tip frame) on the untwisted needle's path over insertions
+/// `[0, length]`, in closed form: with no twist the tip runs the circle
+/// `t(s) = (0, −r + r cos(s/r), r sin(s/r))` (it bends toward `−y`), so
+/// `‖t(s) − p‖² = ‖p‖² + 2 r p_y + 2r² − 2 r (A cos(s/r) + B sin(s/r))` with
+/// `A = p_y + r`, `B = p_z`. That is `C − 2 r R cos(s/r − c)`, `R = √(A² + B²)`,
+/// `c = atan2(B, A)`: one minimum per turn, at `s = r c` (mod `2π r`), so over a prefix
+/// the minimum is there if the prefix reaches it, else at an end. `length` may be
+/// `+∞`. Lengths in the unit of `radius`.
+pub fn circle_closest(radius: f64, p: &Point3<f64>, length: f64) -> ClosestPoint {
+    let r = radius;
+    let (a, b) = (p.y + r, p.z);
+    let dist = |s: f64| {
+        let th = s / r;
+        let t = nalgebra::Vector3::new(0.0, -r + r * th.cos(), r * th.sin());
+        (t - p.coords).norm()
+    };
+    let c = b.atan2(a).rem_euclid(std::f64::consts::TAU);
+    let s_min = r * c;
+    let length = length.max(0.0);
+    if s_min <= length {
+        return ClosestPoint {
+            distance: dist(s_min),
+            insertion: s_min,
+        };
+    }
+    // Within the first turn, short of the minimum: the distance falls from 0 up to the
+    // minimum only if the minimum comes before the maximum (c ≤ π), so compare the ends.
+    let (d0, d1) = (dist(0.0), dist(length));
+    if d1 < d0 {
+        ClosestPoint {
+            distance: d1,
+            insertion: length,
+        }
+    } else {
+        ClosestPoint {
+            distance: d0,
+            insertion: 0.0,
+        }
+    }
+}
+
 /// Counters of the branch-and-bound search, accumulated across calls.
 #[derive(Debug, Clone, Copy, Default, PartialEq, Eq)]
 pub struct SearchStats {
@@ -529,5 +570,31 @@ mod tests {
             .unwrap();
         assert!(got.insertion.abs() < 1e-9);
         assert!((got.distance - 1.0).abs() < 1e-9);
+    }
+
+    /// The closed-form circle minimum against dense sampling, for prefixes shorter and
+    /// longer than a turn, targets in and out of the circle's plane.
+    #[test]
+    fn circle_closest_matches_dense_sampling() {
+        let h = crate::Helix::new(1.5, 0.0).unwrap();
+        for p in [
+            Point3::new(0.0, -1.0, 2.0),
+            Point3::new(0.3, 0.5, -0.4),
+            Point3::new(-0.2, -4.0, 0.1),
+            Point3::new(1.0, 0.0, 0.0),
+        ] {
+            for len in [0.3, 2.0, 5.0, 12.0, f64::INFINITY] {
+                let c = circle_closest(1.5, &p, len);
+                let top = len.min(3.0 * std::f64::consts::TAU);
+                let mut best = f64::INFINITY;
+                for k in 0..=200_000 {
+                    let d = top * k as f64 / 200_000.0;
+                    best = best.min((h.position(d) - p.coords).norm());
+                }
+                assert!((c.distance - best).abs() < 1e-6, "{p} {len}: {} vs {best}", c.distance);
+                assert!(c.insertion <= len);
+                assert!(((h.position(c.insertion) - p.coords).norm() - c.distance).abs() < 1e-12);
+            }
+        }
     }
 }

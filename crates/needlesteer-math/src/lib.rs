@@ -31,7 +31,7 @@ pub mod kinematics;
 pub mod twist_lag;
 pub mod validate;
 
-pub use closest_point::{ClosestPoint, HelixQuery, SearchStats};
+pub use closest_point::{circle_closest, ClosestPoint, HelixQuery, SearchStats};
 pub use error::MathError;
 pub use helix::Helix;
 pub use interval::Aabb;
