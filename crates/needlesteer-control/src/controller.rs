@@ -30,13 +30,20 @@ use crate::workspace::Truncation;
 use crate::{ControlError, Maneuver, ProposalSet, Workspace};
 use nalgebra::{Point3, Quaternion, Translation3, UnitQuaternion, Vector3};
 use needlesteer_math::kinematics::advance;
+use needlesteer_math::minimize::brent;
 use needlesteer_math::{
     circle_closest, ClosestPoint, Helix, HelixQuery, LagState, Pose, SearchStats,
 };
 
-/// Golden-section iterations of the continuous twist refinement (the bracket shrinks by
-/// 0.618 per iteration: 24 iterations take the paper's 100-helix spacing to ~1e-6 rad).
-const REFINE_ITERATIONS: usize = 24;
+/// Tolerance of the continuous twist refinement in the slope `θ = atan(r φ)`, rad (the
+/// paper's 100-helix spacing is 0.031 rad).
+const REFINE_TOLERANCE: f64 = 1e-9;
+/// Golden-section iterations before Brent's method takes over (the bracket shrinks to
+/// 0.618⁶ ≈ 6 % of the helix spacing).
+const REFINE_GOLDEN: usize = 6;
+/// Most evaluations of the refinement (Brent's method needs about 10 on a smooth
+/// minimum; golden section alone would need 26 for the same tolerance).
+const REFINE_MAX_EVALS: usize = 30;
 use std::time::Instant;
 
 /// What every proposal's lagged prediction shares within one iteration: the lag state,
@@ -513,7 +520,8 @@ impl Controller {
     }
 
     /// Continuous refinement of the twist rate between the neighbours of helix `index`
-    /// (golden-section search on `g(θ) = min_d ‖t_θ(d) − p‖` over `[θ_{i−1}, θ_{i+1}]`).
+    /// (Brent's method, [`needlesteer_math::minimize::brent`], on
+    /// `g(θ) = min_d ‖t_θ(d) − p‖` over `[θ_{i−1}, θ_{i+1}]`).
     /// Each `g` is a local minimisation in `d` (Newton iterations from the best insertion
     /// so far, [`HelixQuery::local_min`]), not a global branch-and-bound search: inside
     /// one bracket the closest point moves continuously with `θ`. The evaluations are
@@ -557,13 +565,15 @@ impl Controller {
             }
             c.distance
         };
+        // Golden section first, which picks the basin as a plain golden search would,
+        // then Brent's method inside the last bracket.
         const INV_PHI: f64 = 0.618_033_988_749_894_8;
         let (mut a, mut b) = (lo, hi);
         let mut c = b - INV_PHI * (b - a);
         let mut d = a + INV_PHI * (b - a);
         let mut fc = eval(c, &mut found);
         let mut fd = eval(d, &mut found);
-        for _ in 0..REFINE_ITERATIONS {
+        for _ in 0..REFINE_GOLDEN {
             if fc < fd {
                 b = d;
                 d = c;
@@ -578,6 +588,13 @@ impl Controller {
                 fd = eval(d, &mut found);
             }
         }
+        brent(
+            |theta| eval(theta, &mut found),
+            a,
+            b,
+            REFINE_TOLERANCE,
+            REFINE_MAX_EVALS,
+        );
         let (twist, mut c) = found?;
         if !self.workspace.is_unbounded() {
             // One truncation of the final candidate (Section V-D); if it is cut short,

@@ -8,18 +8,18 @@ use needlesteer_experiments::{sweep, Scenario};
 
 /// (scenario file, trial index at grid 5, final error's bits).
 const RIGID: [(&str, usize, u64); 12] = [
-    ("table1-reference", 3, 0x3e20bb80c80993cb),
+    ("table1-reference", 3, 0x3e4d926f3a62db12),
     ("table1-reference-discrete", 7, 0x3f73510ebcc8113b),
-    ("table1-reduced-twist", 11, 0x3f7eae307e737850),
-    ("table1-no-maneuver", 16, 0x3f88fb3697fb04e2),
-    ("table1-bounded", 20, 0x3ed44714153803f4),
-    ("table2-target-noise-2", 2, 0x3f8a7fb19ff156bc),
-    ("table2-target-noise-4", 8, 0x3fa58f4f0942b5f8),
-    ("table2-pose-noise", 13, 0x3fa8d49ba4cdc996),
-    ("table2-deflections", 18, 0x3f8f0960c444db79),
-    ("table2-curvature-08", 6, 0x3f7d29f20123aec2),
-    ("table2-curvature-12", 22, 0x3f6ab94a88ae29c5), // was 0x3f443637728455aa before the stall rule
-    ("table2-twist-lag", 12, 0x3f1c3496ca530a9a), // was 0x3f89816642c3cc90 with the piecewise lag integrator
+    ("table1-reduced-twist", 11, 0x3f7eae322856b9a3),
+    ("table1-no-maneuver", 16, 0x3f88fb26d567a8a2),
+    ("table1-bounded", 20, 0x3ee8d95c9885f237),
+    ("table2-target-noise-2", 2, 0x3f8a7fa01bb9ec75),
+    ("table2-target-noise-4", 8, 0x3fa58f2141a45ed3),
+    ("table2-pose-noise", 13, 0x3fa8d4973b08911d),
+    ("table2-deflections", 18, 0x3f8f096000927067),
+    ("table2-curvature-08", 6, 0x3f7d29e26dfd6b07),
+    ("table2-curvature-12", 22, 0x3f6ab9ad52cba5ab),
+    ("table2-twist-lag", 12, 0x3f1c339f70477527),
 ];
 
 fn scenario(name: &str, grid: usize) -> Scenario {
@@ -45,13 +45,13 @@ fn table1_reference_row_at_grid_10_is_bit_identical() {
     let records = sweep::run_scenario(&s, None, &|| {}).unwrap();
     let summary = sweep::Summary::of(&records, s.controller.radius);
     assert_eq!(summary.trials, 100);
-    assert_eq!(summary.mean_pct_r.to_bits(), 0x3fafd2386f74feb8); // 0.0621507297569201 % r
-    assert_eq!(summary.std_pct_r.to_bits(), 0x3fcb339a96db9825); // 0.21251232496359865 % r
+    assert_eq!(summary.mean_pct_r.to_bits(), 0x3faf1801b02c6b6c); // 0.06073003078036873 % r
+    assert_eq!(summary.std_pct_r.to_bits(), 0x3fcb29e7dd87fa95); // 0.2122163612074998 % r
 }
 
 #[test]
 fn fig8_closed_loop_error_is_bit_identical() {
     let scene = Scene::builtin("fig8").unwrap();
     let r = run_trial_fem(&scene, Mode::Closed, f64::INFINITY, &mut Quiet).unwrap();
-    assert_eq!(r.final_error_mm, 0.005329439535886993);
+    assert_eq!(r.final_error_mm, 0.005331754397529873);
 }

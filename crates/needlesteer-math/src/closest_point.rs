@@ -591,7 +591,11 @@ mod tests {
                     let d = top * k as f64 / 200_000.0;
                     best = best.min((h.position(d) - p.coords).norm());
                 }
-                assert!((c.distance - best).abs() < 1e-6, "{p} {len}: {} vs {best}", c.distance);
+                assert!(
+                    (c.distance - best).abs() < 1e-6,
+                    "{p} {len}: {} vs {best}",
+                    c.distance
+                );
                 assert!(c.insertion <= len);
                 assert!(((h.position(c.insertion) - p.coords).norm() - c.distance).abs() < 1e-12);
             }

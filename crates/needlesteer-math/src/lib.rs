@@ -19,6 +19,7 @@
 //!   erratum: the angle argument is `(d/r) sec θ = q d`, and `a = r cos²θ = 1/(r q²)`).
 //! * [`closest_point`]: the branch-and-bound closest point of Section V-A to V-C.
 //! * [`interval`]: conservative bounding boxes of helix segments (Section V-D).
+//! * [`minimize`]: Brent's scalar minimisation on a bracket.
 //! * [`twist_lag`]: the twist-lag model of Section VI-B 5 in closed form.
 //! * [`validate`]: the range checks every layer uses on its scalar inputs.
 #![warn(missing_docs)]
@@ -28,6 +29,7 @@ pub mod error;
 pub mod helix;
 pub mod interval;
 pub mod kinematics;
+pub mod minimize;
 pub mod twist_lag;
 pub mod validate;
 
