@@ -275,7 +275,7 @@ pub fn report_markdown(r: &ReportInput) -> String {
         "# needlesteer: reproduction of Hauser et al., RSS 2009 (rigid tissue)\n\n"
     });
     s.push_str(&format!(
-        "- needlesteer {} (commit {})\n- machine: {}; {} worker threads\n- mode: {}; grid {} x {} cell centres; master seed {} (trial i draws from trial_rng(seed, i))\n- wall time: {:.1} s ({})\n\n",
+        "- needlesteer {} (commit {})\n- machine: {}; {} worker threads\n- mode: {}; grid {} x {} cell centres{}; master seed {} (trial i draws from trial_rng(seed, i))\n- wall time: {:.1} s ({})\n\n",
         env!("CARGO_PKG_VERSION"),
         git_commit(),
         cpu_description(),
@@ -283,6 +283,11 @@ pub fn report_markdown(r: &ReportInput) -> String {
         if r.quick { "quick (coarse grids)" } else { "full" },
         r.grid,
         r.grid,
+        if r.quick {
+            ""
+        } else {
+            " (the extension rows of Table II 25 x 25: see each row's trial count)"
+        },
         r.seed,
         r.wall_s,
         r.timings
@@ -296,7 +301,12 @@ pub fn report_markdown(r: &ReportInput) -> String {
          distances in % r over region R (x = 0, y in [-3r, 3r], z in [1.5r, 6r]). The \
          controller is needlesteer's default (100 helices, phi_max = 10 pi rad/r, refresh \
          2 % r, epsilon 0.2 % r, maneuver on, continuous twist refinement on, steps \
-         clamped to the predicted closest point) unless a row says otherwise; the row \
+         clamped to the predicted closest point, and the stall rule: a trial with no new \
+         closest approach by epsilon within 2 pi r switches to short-horizon recovery, and \
+         stops (stalled) after a second such window, so no trial runs to a limit) unless \
+         a row says otherwise; rows marked extension go beyond the paper and are judged \
+         against their own goal (Bar); the paper's rows against the paper's mean + 0.5 % r; \
+         the row \
          \"Reference, discrete selection\" is the paper's discrete selection. Where Table \
          II and the text disagree (docs/paper-errata.md), Table II's values are used; \
          each row's parameters say which.\n\n",

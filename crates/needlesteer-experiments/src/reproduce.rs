@@ -104,7 +104,10 @@ pub fn reproduce(
     };
     for (exp, title) in RIGID {
         let t0 = Instant::now();
-        let p = run_trials(exp, Some(grid), Some(options.seed), None, progress)?;
+        // Full mode runs each file's own grid: the paper's rows 50 x 50, the extension
+        // rows 25 x 25.
+        let grid = options.quick.then_some(grid);
+        let p = run_trials(exp, grid, Some(options.seed), None, progress)?;
         let done = paper::finish(exp, p.as_ref(), &out.join(exp.name()))?;
         if !done.rows.is_empty() {
             input.tables.push((title.to_string(), done.rows));
