@@ -73,6 +73,10 @@ pub struct ControllerConfig {
     /// which an iteration without a new closest approach sends the controller into
     /// recovery, and a second one stops it ([`crate::Termination::Stalled`]).
     pub stall_length: f64,
+    /// The stall rule's insertion budget factor `B` (default 10): a trial stops
+    /// (stalled) once it has inserted `B (d₀ + stall_length)`, `d₀` the first observed
+    /// distance.
+    pub stall_budget: f64,
     /// The first prediction horizon in recovery (default `1 r`; widened as `lead` is).
     pub recovery_lead: f64,
     /// In recovery, a horizon `H` is kept only if a proposal within it improves the
@@ -115,6 +119,7 @@ impl ControllerConfig {
             horizon: None,
             lead: None,
             stall_length: 2.0 * std::f64::consts::PI * radius,
+            stall_budget: 10.0,
             recovery_lead: radius,
             recovery_progress: 0.5,
             lag_compensation: false,
@@ -141,6 +146,7 @@ impl ControllerConfig {
         helix_count("helices", self.helices)?;
         positive("stall_length", self.stall_length)?;
         positive("recovery_lead", self.recovery_lead)?;
+        positive("stall_budget", self.stall_budget)?;
         if !(0.0..=1.0).contains(&self.recovery_progress) {
             return Err(ControlError::OutOfRange {
                 name: "recovery_progress",
@@ -197,6 +203,7 @@ mod serde_form {
         "horizon",
         "lead",
         "stall_length",
+        "stall_budget",
         "recovery_lead",
         "recovery_progress",
         "lag_compensation",
@@ -298,6 +305,10 @@ mod serde_form {
                     "stall_length" => {
                         let v = f64_of(&mut map, positive)?;
                         set.push(Box::new(move |c| c.stall_length = v));
+                    }
+                    "stall_budget" => {
+                        let v = f64_of(&mut map, positive)?;
+                        set.push(Box::new(move |c| c.stall_budget = v));
                     }
                     "recovery_lead" => {
                         let v = f64_of(&mut map, positive)?;

@@ -644,15 +644,17 @@ impl Controller {
         }
         let cfg = &self.config;
         let window_steps = (4.0 * cfg.stall_length / cfg.refresh).ceil().min(1e15) as usize;
-        let (lead, gain) =
-            match self
-                .stall
-                .observe(current, cfg.epsilon, cfg.stall_length, window_steps)
-            {
-                StallState::Stalled => return Ok(self.finish(Termination::Stalled, report, start)),
-                StallState::Recovering => (Some(cfg.recovery_lead), cfg.recovery_progress),
-                StallState::Progressing => (cfg.lead, 0.0),
-            };
+        let (lead, gain) = match self.stall.observe(
+            current,
+            cfg.epsilon,
+            cfg.stall_length,
+            window_steps,
+            cfg.stall_budget,
+        ) {
+            StallState::Stalled => return Ok(self.finish(Termination::Stalled, report, start)),
+            StallState::Recovering => (Some(cfg.recovery_lead), cfg.recovery_progress),
+            StallState::Progressing => (cfg.lead, 0.0),
+        };
         // Adaptive horizon: the shortest of lead, 2 lead, 4 lead, … (then the full
         // horizon) within which some proposal improves on the current distance by more
         // than ε (in recovery: by more than max(ε, gain · min(horizon, ‖p‖))).

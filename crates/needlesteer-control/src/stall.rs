@@ -13,14 +13,21 @@
 //! * after one window without a record the controller switches to **recovery** (short
 //!   prediction horizons first, [`ControllerConfig::recovery_lead`](crate::ControllerConfig::recovery_lead)) for
 //!   the rest of the trial; after a second window without a record it stops with
-//!   [`Termination::Stalled`](crate::Termination::Stalled).
+//!   [`Termination::Stalled`](crate::Termination::Stalled);
+//! * whatever the records, it also stops (stalled) once the trial has inserted
+//!   `B (d₀ + W)` in all, with `d₀` the first observed distance and the **budget**
+//!   `B` ([`ControllerConfig::stall_budget`](crate::ControllerConfig::stall_budget),
+//!   default 10): progress by a string of tiny records cannot go on for ever either.
+//!   No trial of the paper's tables needs more than 4.5 (`d₀ + 2πr`) (measured over
+//!   every row of `needlesteer reproduce`).
 //!
 //! **Termination argument.** Let `d₀` be the first observed distance. Every record lowers
 //! the best distance by more than `ε`, and distances are `≥ 0`, so there are at most
 //! `⌊d₀/ε⌋ + 1` records. Between two records there are at most two windows, so a trial
 //! ends after at most `2K (⌊d₀/ε⌋ + 1)` iterations and `2(W + refresh)(⌊d₀/ε⌋ + 1)` of
-//! insertion. The argument uses only the controller's own observations, so it holds for
-//! every plant, every perturbation and every noise sequence.
+//! insertion; the budget caps the insertion at `B (d₀ + W) + refresh` besides. The
+//! argument uses only the controller's own observations, so it holds for every plant,
+//! every perturbation and every noise sequence.
 
 /// The stall rule's state over one trial.
 #[derive(Debug, Clone, Copy, PartialEq)]
@@ -33,6 +40,9 @@ pub struct StallWatch {
     steps: usize,
     /// Whether the first window has run out.
     recovering: bool,
+    /// Insertion since the start, and the first observed distance.
+    total: f64,
+    first: Option<f64>,
 }
 
 /// What the stall rule says about the current iteration.
@@ -60,18 +70,26 @@ impl StallWatch {
             since: 0.0,
             steps: 0,
             recovering: false,
+            total: 0.0,
+            first: None,
         }
     }
 
     /// Takes the observed distance `current` of this iteration; `epsilon` is the record
-    /// margin, `window` the window length `W` and `max_steps` its iteration count `K`.
+    /// margin, `window` the window length `W`, `max_steps` its iteration count `K` and
+    /// `budget` the factor `B` of the insertion budget `B (d₀ + W)`.
     pub fn observe(
         &mut self,
         current: f64,
         epsilon: f64,
         window: f64,
         max_steps: usize,
+        budget: f64,
     ) -> StallState {
+        let d0 = *self.first.get_or_insert(current);
+        if self.total >= budget * (d0 + window) {
+            return StallState::Stalled;
+        }
         if current < self.record - epsilon {
             self.record = current;
             self.since = 0.0;
@@ -94,6 +112,7 @@ impl StallWatch {
     /// Counts an executed command of length `insertion`.
     pub fn inserted(&mut self, insertion: f64) {
         self.since += insertion;
+        self.total += insertion;
         self.steps += 1;
     }
 
@@ -126,7 +145,7 @@ mod tests {
                 // plant can do.
                 let (f, ins) = seq[i % seq.len()];
                 let current = if i == 0 { d0 } else { d0 * f };
-                if w.observe(current, eps, window, k) == StallState::Stalled {
+                if w.observe(current, eps, window, k, f64::INFINITY) == StallState::Stalled {
                     stopped = Some(i);
                     break;
                 }
@@ -136,13 +155,40 @@ mod tests {
         }
     }
 
+    /// A string of tiny records (ε and a little more per window) would take
+    /// `2 W d₀ / ε` of insertion; the budget stops it at `B (d₀ + W)`.
+    #[test]
+    fn the_budget_caps_slow_progress() {
+        let (eps, window, budget) = (0.002, std::f64::consts::TAU, 6.0);
+        let mut w = StallWatch::new();
+        let (mut d, mut inserted) = (3.0, 0.0);
+        loop {
+            match w.observe(d, eps, window, usize::MAX, budget) {
+                StallState::Stalled => break,
+                _ => {
+                    w.inserted(0.02);
+                    inserted += 0.02;
+                    d -= 1.01 * eps / 300.0; // a record about every 300 steps
+                }
+            }
+        }
+        assert!(
+            inserted <= budget * (3.0 + window) + 0.02 + 1e-9,
+            "{inserted}"
+        );
+        assert!(
+            inserted >= budget * (3.0 + window) - 0.02 - 1e-9,
+            "{inserted}"
+        );
+    }
+
     #[test]
     fn steady_progress_never_stalls() {
         let mut w = StallWatch::new();
         for i in 0..100_000 {
             let d = 1000.0 - 0.003 * i as f64;
             assert_eq!(
-                w.observe(d, 0.002, std::f64::consts::TAU, 1000),
+                w.observe(d, 0.002, std::f64::consts::TAU, 1000, f64::INFINITY),
                 StallState::Progressing
             );
             w.inserted(0.02);

@@ -39,12 +39,31 @@ pub fn run_trials(
     shard: Option<Shard>,
     progress: &dyn Progress,
 ) -> Result<Option<Partial>, ExperimentError> {
+    run_trials_memo(
+        experiment,
+        grid,
+        seed,
+        shard,
+        progress,
+        &mut paper::Memo::default(),
+    )
+}
+
+/// [`run_trials`], reusing and filling `memo`.
+pub fn run_trials_memo(
+    experiment: Experiment,
+    grid: Option<usize>,
+    seed: Option<u64>,
+    shard: Option<Shard>,
+    progress: &dyn Progress,
+    memo: &mut paper::Memo,
+) -> Result<Option<Partial>, ExperimentError> {
     if experiment.files().is_empty() {
         return Ok(None);
     }
     let sc = paper::scenarios(experiment, grid, seed)?;
     progress.begin(experiment.name(), paper::trial_count(&sc, shard), "trials");
-    let p = paper::run_experiment(experiment, grid, seed, shard, &|| progress.tick())?;
+    let p = paper::run_experiment_memo(experiment, grid, seed, shard, &|| progress.tick(), memo)?;
     progress.end("");
     Ok(Some(p))
 }
@@ -102,12 +121,13 @@ pub fn reproduce(
         timings: Vec::new(),
         threads: rayon::current_num_threads(),
     };
+    let mut memo = paper::Memo::default();
     for (exp, title) in RIGID {
         let t0 = Instant::now();
         // Full mode runs each file's own grid: the paper's rows 50 x 50, the extension
         // rows 25 x 25.
         let grid = options.quick.then_some(grid);
-        let p = run_trials(exp, grid, Some(options.seed), None, progress)?;
+        let p = run_trials_memo(exp, grid, Some(options.seed), None, progress, &mut memo)?;
         let done = paper::finish(exp, p.as_ref(), &out.join(exp.name()))?;
         if !done.rows.is_empty() {
             input.tables.push((title.to_string(), done.rows));

@@ -39,7 +39,7 @@ pub struct TrialRecord {
 
 /// A deterministic slice `index / count` of a sweep: trials `i` with
 /// `i % count == index`.
-#[derive(Debug, Clone, Copy, PartialEq, Eq, Serialize, Deserialize)]
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Hash, Serialize, Deserialize)]
 #[serde(try_from = "ShardFields")]
 pub struct Shard {
     /// This shard, `0 ≤ index < count`.

@@ -54,7 +54,10 @@ proptest! {
         // The bound of the argument, with the first observed distance at most ‖target‖
         // plus the largest imaging error these models make (well under 1 r).
         let records = ((target.coords.norm() + 1.0) / config.epsilon).floor() + 1.0;
-        let bound = 2.0 * (config.stall_length + config.refresh) * records;
+        let by_records = 2.0 * (config.stall_length + config.refresh) * records;
+        let by_budget = config.stall_budget * (target.coords.norm() + 1.0 + config.stall_length)
+            + config.refresh;
+        let bound = by_records.min(by_budget);
         let r = Trial::new(1.0)
             .perturbations(perturbations(kind, strength))
             .true_radius(true_radius)

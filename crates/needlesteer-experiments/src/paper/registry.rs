@@ -1,7 +1,7 @@
 //! The registry of the paper's experiments: which scenario files make each table and
 //! figure, compiled in from `scenarios/`.
 
-use super::run::{run, Partial, RunHeader, Study};
+use super::run::{run_memo, Memo, Partial, RunHeader, Study};
 use crate::{ExperimentError, Scenario, Shard};
 use serde::{Deserialize, Serialize};
 
@@ -129,9 +129,29 @@ pub fn run_experiment(
     shard: Option<Shard>,
     progress: &(dyn Fn() + Sync),
 ) -> Result<Partial, ExperimentError> {
+    run_experiment_memo(
+        experiment,
+        grid,
+        seed,
+        shard,
+        progress,
+        &mut Memo::default(),
+    )
+}
+
+/// [`run_experiment`], reusing and filling `memo` (rows shared between experiments run
+/// once).
+pub fn run_experiment_memo(
+    experiment: Experiment,
+    grid: Option<usize>,
+    seed: Option<u64>,
+    shard: Option<Shard>,
+    progress: &(dyn Fn() + Sync),
+    memo: &mut Memo,
+) -> Result<Partial, ExperimentError> {
     let sc = scenarios(experiment, grid, seed)?;
     let files = experiment.files();
-    run(
+    run_memo(
         RunHeader {
             experiment: Study::Experiment(experiment),
             grid,
@@ -145,5 +165,6 @@ pub fn run_experiment(
             .map(|(f, _)| format!("scenarios/{f}"))
             .collect(),
         progress,
+        memo,
     )
 }

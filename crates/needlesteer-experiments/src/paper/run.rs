@@ -85,10 +85,49 @@ pub fn run(
     sources: Vec<String>,
     progress: &(dyn Fn() + Sync),
 ) -> Result<Partial, ExperimentError> {
-    let records = scenarios
-        .iter()
-        .map(|s| run_scenario(s, header.shard, progress))
-        .collect::<Result<Vec<_>, _>>()?;
+    run_memo(
+        header,
+        scenarios,
+        texts,
+        sources,
+        progress,
+        &mut Memo::default(),
+    )
+}
+
+/// Records already run in this process, by scenario text, grid, seed and shard: a
+/// scenario that two experiments share (Table I's and Table II's reference row) runs
+/// once. Trials are deterministic in these, so a memoised row is the row.
+pub type Memo =
+    std::collections::HashMap<(String, Option<usize>, u64, Option<Shard>), Vec<TrialRecord>>;
+
+/// [`run`], reusing and filling `memo`.
+pub fn run_memo(
+    header: RunHeader,
+    scenarios: &[Scenario],
+    texts: Vec<String>,
+    sources: Vec<String>,
+    progress: &(dyn Fn() + Sync),
+    memo: &mut Memo,
+) -> Result<Partial, ExperimentError> {
+    let mut records = Vec::with_capacity(scenarios.len());
+    for (s, text) in scenarios.iter().zip(&texts) {
+        let key = (text.clone(), header.grid, s.file.seed, header.shard);
+        let recs = match memo.get(&key) {
+            Some(r) => {
+                for _ in r {
+                    progress();
+                }
+                r.clone()
+            }
+            None => {
+                let r = run_scenario(s, header.shard, progress)?;
+                memo.insert(key, r.clone());
+                r
+            }
+        };
+        records.push(recs);
+    }
     Ok(Partial {
         experiment: header.experiment,
         grid: header.grid,
