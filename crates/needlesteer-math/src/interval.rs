@@ -166,11 +166,14 @@ mod tests {
             }
         }
 
+        /// Samples strictly inside `[u0, u1]`: the test once sampled at `u0 + (500 w)/500`,
+        /// which rounds past `u1` (the case in proptest-regressions/interval.txt).
         #[test]
         fn sin_range_contains_samples(u0 in -20.0f64..20.0, w in 0.0f64..7.0) {
-            let (lo, hi) = sin_range(u0, u0 + w);
+            let u1 = u0 + w;
+            let (lo, hi) = sin_range(u0, u1);
             for i in 0..=500 {
-                let v = (u0 + w * i as f64 / 500.0).sin();
+                let v = (u0 + w * (i as f64 / 500.0)).clamp(u0, u1).sin();
                 prop_assert!(v >= lo - 1e-15 && v <= hi + 1e-15);
             }
         }
