@@ -66,7 +66,7 @@ pub fn reproduce_section(
         let c = calibration::free_insertion(&setup)?;
         calibration.push((cells, c.fit.radius * 100.0, c.bevel_radius * 100.0));
     }
-    let imaging = imaging_pair(&dir)?;
+    let imaging = imaging_pair(&dir, if quick { 2 } else { IMAGING_SEEDS })?;
     let mut figures = trial_figures(&scenes);
     let fig9 = if quick {
         None
@@ -90,17 +90,17 @@ pub fn reproduce_section(
     }))
 }
 
-/// Imaging seeds of the noisy Figure 8 study.
+/// Imaging seeds of the noisy Figure 8 study (full mode; quick mode runs 2).
 pub const IMAGING_SEEDS: u64 = 8;
 
 /// The Figure 8 scene imaged with noise, closed loop, on the raw images and through the
-/// Kalman filter, for [`IMAGING_SEEDS`] imaging seeds; the first seed's trials are
-/// written under `dir`. Final errors in mm.
-fn imaging_pair(dir: &Path) -> Result<(Vec<f64>, Vec<f64>), ExperimentError> {
+/// Kalman filter, for `seeds` imaging seeds; the first seed's trials are written under
+/// `dir`. Final errors in mm.
+fn imaging_pair(dir: &Path, seeds: u64) -> Result<(Vec<f64>, Vec<f64>), ExperimentError> {
     use needlesteer_control::EstimatorKind;
     use rayon::prelude::*;
     let base = Scene::builtin("fig8-imaging")?;
-    let jobs: Vec<(u64, EstimatorKind)> = (0..IMAGING_SEEDS)
+    let jobs: Vec<(u64, EstimatorKind)> = (0..seeds)
         .flat_map(|i| [(i, EstimatorKind::None), (i, EstimatorKind::Kalman)])
         .collect();
     let errors: Vec<f64> = jobs
