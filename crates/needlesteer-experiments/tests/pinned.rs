@@ -7,7 +7,7 @@ use needlesteer_experiments::deformable::{run_trial_fem, Mode, Quiet, Scene};
 use needlesteer_experiments::{sweep, Scenario};
 
 /// (scenario file, trial index at grid 5, final error's bits).
-const RIGID: [(&str, usize, u64); 12] = [
+const RIGID: [(&str, usize, u64); 13] = [
     ("table1-reference", 3, 0x3e4d926f3a62db12),
     ("table1-reference-discrete", 7, 0x3f73510ebcc8113b),
     ("table1-reduced-twist", 11, 0x3f7eae322856b9a3),
@@ -16,7 +16,8 @@ const RIGID: [(&str, usize, u64); 12] = [
     ("table2-target-noise-2", 2, 0x3f8a7fa01bb9ec75),
     ("table2-target-noise-4", 8, 0x3fa58f2141a45ed3),
     ("table2-pose-noise", 13, 0x3fa8d4973b08911d),
-    ("table2-deflections", 18, 0x3f8f096000927067),
+    ("table2-deflections", 18, 0x3f8c623098b83ce8),
+    ("table2-deflections-axes", 18, 0x3f8f096000927067),
     ("table2-curvature-08", 6, 0x3f7d29e26dfd6b07),
     ("table2-curvature-12", 22, 0x3f6ab9ad52cba5ab),
     ("table2-twist-lag", 12, 0x3f1c339f70477527),

@@ -123,7 +123,7 @@ fn shipped_scenarios_parse_with_paper_rows() {
         ]
     );
     let t2 = paper::scenarios(Experiment::Table2, Some(2), None).unwrap();
-    assert_eq!(t2.len(), 17);
+    assert_eq!(t2.len(), 18);
     let names: Vec<&str> = t2.iter().map(|s| s.file.name.as_str()).collect();
     assert_eq!(
         &names[..8],

@@ -35,7 +35,7 @@ pub mod trial;
 pub use builder::Trial;
 pub use error::SimError;
 pub use perturbation::{
-    Deflection, DeflectionScaling, Perturbations, PoseNoise, TargetNoise, TwistLag,
+    Deflection, DeflectionScaling, Perturbations, PoseNoise, PositionSpread, TargetNoise, TwistLag,
 };
 pub use plant::{Executed, Plant, Truth};
 pub use policy::{Policy, Replay};

@@ -90,15 +90,33 @@ pub enum DeflectionScaling {
     PerRefreshLinear,
 }
 
+/// How a deflection's position displacement is drawn. Serde form: `"axes"` or
+/// `"direction"`.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Default)]
+#[cfg_attr(
+    feature = "serde",
+    derive(serde::Serialize, serde::Deserialize),
+    serde(rename_all = "lowercase")
+)]
+pub enum PositionSpread {
+    /// Each coordinate `N(0, σ²)` (the default; `E‖δ‖² = 3σ²`).
+    #[default]
+    Axes,
+    /// Along a uniformly random direction by a length `N(0, σ²)` (`E‖δ‖² = σ²`): the
+    /// position counterpart of the paper's orientation model, a rotation about a random
+    /// axis by an angle of standard deviation `σ_o`.
+    Direction,
+}
+
 /// Random deflections of the true tip (Section VI-B 3). With the default
 /// [`DeflectionScaling::Wiener`], a Wiener process on the tip pose: over an insertion `ds`
 /// the position moves by an isotropic Gaussian with standard deviation
 /// `position · sqrt(ds / unit)` and the orientation turns about a uniformly random axis
 /// by a Gaussian angle with standard deviation `orientation · sqrt(ds / unit)`.
 ///
-/// Serde form: `{ position, orientation_deg, scaling = "wiener" | "linear" }` (scaling
-/// optional, Wiener by default); `unit` is not written: it is `r`, set by
-/// [`Perturbations::per_radius`].
+/// Serde form: `{ position, orientation_deg, scaling = "wiener" | "linear",
+/// position_spread = "axes" | "direction" }` (scaling and spread optional: Wiener, axes
+/// by default); `unit` is not written: it is `r`, set by [`Perturbations::per_radius`].
 #[derive(Debug, Clone, Copy, PartialEq)]
 #[cfg_attr(
     feature = "serde",
@@ -124,6 +142,9 @@ pub struct Deflection {
     /// How the deviations scale with the inserted length.
     #[cfg_attr(feature = "serde", serde(default))]
     pub scaling: DeflectionScaling,
+    /// How the position displacement is spread over the axes.
+    #[cfg_attr(feature = "serde", serde(default))]
+    pub position_spread: PositionSpread,
 }
 
 impl Deflection {
@@ -134,6 +155,7 @@ impl Deflection {
             orientation: 25f64.to_radians(),
             unit: radius,
             scaling: DeflectionScaling::Wiener,
+            position_spread: PositionSpread::Axes,
         }
     }
     /// Section VI-B text: σp = 0.4 r and σo = 5° per r inserted.
@@ -143,6 +165,7 @@ impl Deflection {
             orientation: 5f64.to_radians(),
             unit: radius,
             scaling: DeflectionScaling::Wiener,
+            position_spread: PositionSpread::Axes,
         }
     }
 }
@@ -299,7 +322,19 @@ impl Deflection {
     /// Deflects the true `pose` with deviations `σ · k` (`k = sqrt(ds / unit)` for a
     /// Wiener increment over `ds`, `Δ / unit` per refresh for the linear reading).
     pub fn apply_scaled(&self, pose: &Pose, k: f64, rng: &mut impl Rng) -> Pose {
-        let dp = gaussian_vector(rng, self.position * k);
+        let dp = match self.position_spread {
+            PositionSpread::Axes => gaussian_vector(rng, self.position * k),
+            PositionSpread::Direction => {
+                let length: f64 = StandardNormal.sample(rng);
+                let dir = loop {
+                    let v = gaussian_vector(rng, 1.0);
+                    if v.norm() > 1e-9 {
+                        break v.normalize();
+                    }
+                };
+                dir * (length * self.position * k)
+            }
+        };
         let dr = random_rotation(rng, self.orientation * k);
         Pose::from_parts((pose.translation.vector + dp).into(), dr * pose.rotation)
     }
@@ -380,6 +415,32 @@ mod tests {
         let v = var(&x);
         // n = 4000: relative s.e. 2.2 %; allow 10 %.
         assert!((v / 0.16 - 1.0).abs() < 0.10, "{v}");
+    }
+
+    /// The direction spread: `E‖δ‖² = σ²` (a third of the axes spread's), and the
+    /// direction uniform (`E[δ_z²] = σ²/3`). n = 20 000: relative s.e. about 1.6 %.
+    #[test]
+    fn direction_spread_statistics() {
+        let d = Deflection {
+            scaling: DeflectionScaling::PerRefreshLinear,
+            position_spread: PositionSpread::Direction,
+            ..Deflection::table_ii(1.0)
+        };
+        let mut rng = trial_rng(4, 0);
+        let (mut m2, mut z2) = (0.0, 0.0);
+        let n = 20_000;
+        for _ in 0..n {
+            let p = d.apply_scaled(&Pose::identity(), 0.02, &mut rng);
+            m2 += p.translation.vector.norm_squared();
+            z2 += p.translation.vector.z.powi(2);
+        }
+        let s2 = (0.4f64 * 0.02).powi(2);
+        assert!(
+            (m2 / n as f64 / s2 - 1.0).abs() < 0.05,
+            "{}",
+            m2 / n as f64 / s2
+        );
+        assert!((z2 / n as f64 / (s2 / 3.0) - 1.0).abs() < 0.08);
     }
 
     #[test]

@@ -4,7 +4,7 @@
 
 pub use crate::builder::Trial;
 pub use crate::perturbation::{
-    Deflection, DeflectionScaling, Perturbations, PoseNoise, TargetNoise, TwistLag,
+    Deflection, DeflectionScaling, Perturbations, PoseNoise, PositionSpread, TargetNoise, TwistLag,
 };
 pub use crate::plant::{Executed, Plant, Truth};
 pub use crate::policy::{Policy, Replay};

@@ -74,8 +74,8 @@ pub const TABLE1: &[(&str, &str)] = scenario_files!(
     "table1-reference-discrete.toml",
 );
 
-/// Table II rows: the paper's eight, then the extensions (the true Wiener reading of
-/// the deflections, the estimator, curvature estimation and lag compensation).
+/// Table II rows: the paper's eight, then the extensions (the true Wiener reading and
+/// the per-axis reading of the deflections, the estimator, curvature estimation and lag compensation).
 pub const TABLE2: &[(&str, &str)] = scenario_files!(
     "table1-reference.toml",
     "table2-target-noise-2.toml",
@@ -86,6 +86,7 @@ pub const TABLE2: &[(&str, &str)] = scenario_files!(
     "table2-curvature-12.toml",
     "table2-twist-lag.toml",
     "table2-deflections-wiener.toml",
+    "table2-deflections-axes.toml",
     "table2-target-noise-2-kalman.toml",
     "table2-target-noise-4-kalman.toml",
     "table2-pose-noise-kalman.toml",
