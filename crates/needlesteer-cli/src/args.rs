@@ -341,6 +341,10 @@ pub struct BenchArgs {
     /// Repeat the suite this many times (more samples for the tail).
     #[arg(long, default_value_t = 1, value_parser = clap::value_parser!(u32).range(1..=1000))]
     pub repeat: u32,
+    /// The controller's extensions to time (the suite's images are exact: the filters
+    /// run their full arithmetic all the same).
+    #[command(flatten)]
+    pub overrides: OverrideArgs,
 }
 
 /// A float that must be finite (rejects NaN and infinities by name).

@@ -84,7 +84,15 @@ pub fn bench(a: &BenchArgs) -> Result<()> {
     if matches!(a.suite, Suite::Tissue) {
         return bench_tissue(a);
     }
-    let cfg = ControllerConfig::default();
+    let o = crate::study::overrides(&a.overrides);
+    let mut cfg = ControllerConfig::default();
+    cfg.lag_compensation = o.lag_compensation;
+    cfg.lag_eta_deg_per_r = o.lag_eta_deg_per_r;
+    let estimator = needlesteer_control::EstimatorConfig {
+        kind: o.estimator.unwrap_or_default(),
+        curvature: o.estimate_curvature,
+        ..Default::default()
+    };
     let (ws, name) = match a.suite {
         Suite::Unbounded => (
             Workspace::unbounded(),
@@ -105,7 +113,9 @@ pub fn bench(a: &BenchArgs) -> Result<()> {
         .filter(|t| ws.admits(t))
         .collect();
     let mut policy = Fastest {
-        controller: Controller::new(cfg)?.with_workspace(ws.clone()),
+        controller: Controller::new(cfg)?
+            .with_workspace(ws.clone())
+            .with_estimator(estimator)?,
         samples: a.samples.max(1) as usize,
         times: Vec::new(),
     };
