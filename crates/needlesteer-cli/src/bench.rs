@@ -85,9 +85,11 @@ pub fn bench(a: &BenchArgs) -> Result<()> {
         return bench_tissue(a);
     }
     let o = crate::study::overrides(&a.overrides);
-    let mut cfg = ControllerConfig::default();
-    cfg.lag_compensation = o.lag_compensation;
-    cfg.lag_eta_deg_per_r = o.lag_eta_deg_per_r;
+    let cfg = ControllerConfig {
+        lag_compensation: o.lag_compensation,
+        lag_eta_deg_per_r: o.lag_eta_deg_per_r,
+        ..Default::default()
+    };
     let estimator = needlesteer_control::EstimatorConfig {
         kind: o.estimator.unwrap_or_default(),
         curvature: o.estimate_curvature,
