@@ -135,7 +135,7 @@ impl Controller {
     /// Rebuilds the proposals and the maneuver for curvature radius `radius`.
     fn rebuild(&mut self, radius: f64) -> Result<(), ControlError> {
         let cfg = &self.config;
-        self.proposals = ProposalSet::new(radius, cfg.max_twist, cfg.helices)?;
+        self.proposals.rebuild(radius, cfg.max_twist)?;
         if let Some(m) = &mut self.maneuver {
             *m = Maneuver::new(radius, cfg.max_twist)?;
         }

@@ -91,9 +91,17 @@ impl LagTracker {
         }
     }
 
-    /// Forgets the trial.
+    /// Forgets the trial (in place: the candidates' storage is kept).
     pub fn reset(&mut self) {
-        *self = Self::new(self.radius, self.given);
+        self.base = 0.0;
+        self.tip = 0.0;
+        self.inserted = 0.0;
+        self.last = None;
+        self.best = 0;
+        for c in &mut self.candidates {
+            c.state = LagState::default();
+            c.score = 0.0;
+        }
     }
 
     /// Takes the imaged tip pose of this iteration: runs the candidates over the command

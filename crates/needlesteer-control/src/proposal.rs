@@ -20,23 +20,36 @@ impl ProposalSet {
     pub fn new(radius: f64, max_twist: f64, n: usize) -> Result<Self, ControlError> {
         crate::config::helix_count("helices", n)?;
         needlesteer_math::non_negative("max_twist", max_twist)?;
-        let theta_max = (radius * max_twist).atan();
         let helices = (0..n)
-            .map(|i| {
-                if n == 1 {
-                    return Helix::new(radius, 0.0);
-                }
-                if i == 0 {
-                    return Helix::new(radius, -max_twist);
-                }
-                if i == n - 1 {
-                    return Helix::new(radius, max_twist);
-                }
-                let t = -theta_max + 2.0 * theta_max * i as f64 / (n - 1) as f64;
-                Helix::from_slope(radius, t)
-            })
+            .map(|i| Self::helix(i, n, radius, max_twist))
             .collect::<Result<Vec<_>, _>>()?;
         Ok(Self { helices })
+    }
+
+    /// The same set for curvature radius `radius`, in place (no allocation).
+    pub fn rebuild(&mut self, radius: f64, max_twist: f64) -> Result<(), ControlError> {
+        needlesteer_math::non_negative("max_twist", max_twist)?;
+        let n = self.helices.len();
+        for i in 0..n {
+            self.helices[i] = Self::helix(i, n, radius, max_twist)?;
+        }
+        Ok(())
+    }
+
+    /// Helix `i` of `n`: twist rates evenly spaced in `θ = atan(r φ)` over
+    /// `[−atan(r φ_max), atan(r φ_max)]`, the ends exactly `±φ_max`.
+    fn helix(i: usize, n: usize, radius: f64, max_twist: f64) -> Result<Helix, ControlError> {
+        let theta_max = (radius * max_twist).atan();
+        Ok(if n == 1 {
+            Helix::new(radius, 0.0)?
+        } else if i == 0 {
+            Helix::new(radius, -max_twist)?
+        } else if i == n - 1 {
+            Helix::new(radius, max_twist)?
+        } else {
+            let t = -theta_max + 2.0 * theta_max * i as f64 / (n - 1) as f64;
+            Helix::from_slope(radius, t)?
+        })
     }
 
     /// The helices, in increasing twist rate.
