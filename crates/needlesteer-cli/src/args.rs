@@ -279,6 +279,10 @@ pub struct ControllerArgs {
     /// Clearance to keep from obstacles, length units [default: 0].
     #[arg(long, value_name = "M", allow_hyphen_values = true, value_parser = finite)]
     pub margin: Option<f64>,
+    /// Deadline of each controller step, µs: once spent, no new proposal search starts
+    /// and the best found so far is commanded (not bit-reproducible across machines).
+    #[arg(long, value_name = "N", allow_hyphen_values = true, value_parser = finite)]
+    pub deadline_us: Option<f64>,
 }
 
 #[derive(Debug, Args)]
@@ -345,6 +349,9 @@ pub struct BenchArgs {
     /// run their full arithmetic all the same).
     #[command(flatten)]
     pub overrides: OverrideArgs,
+    /// Deadline of each controller step, µs (the deadline mode).
+    #[arg(long, value_name = "N", allow_hyphen_values = true, value_parser = finite)]
+    pub deadline_us: Option<f64>,
 }
 
 /// A float that must be finite (rejects NaN and infinities by name).

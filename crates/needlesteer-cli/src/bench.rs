@@ -88,8 +88,10 @@ pub fn bench(a: &BenchArgs) -> Result<()> {
     let cfg = ControllerConfig {
         lag_compensation: o.lag_compensation,
         lag_eta_deg_per_r: o.lag_eta_deg_per_r,
+        deadline_us: a.deadline_us,
         ..Default::default()
     };
+    cfg.validate()?;
     let estimator = needlesteer_control::EstimatorConfig {
         kind: o.estimator.unwrap_or_default(),
         curvature: o.estimate_curvature,

@@ -31,6 +31,7 @@ pub fn controller_config(a: &ControllerArgs) -> Result<ControllerConfig> {
     }
     c.maneuver = !a.no_maneuver;
     c.refine = !a.no_refine;
+    c.deadline_us = a.deadline_us;
     if a.full_refresh {
         c.step_policy = StepPolicy::FullRefresh;
     }

@@ -83,6 +83,15 @@ pub struct ControllerConfig {
     /// distance by more than `max(ε, recovery_progress · min(H, ‖p‖))` (default 0.5):
     /// short plans must make real progress, not creep.
     pub recovery_progress: f64,
+    /// The deadline of one step, µs ([`crate::budget`]): once spent, no new proposal
+    /// search starts and the best found so far is commanded. `None` (default):
+    /// unlimited. Runs with a deadline depend on the machine's speed and are not
+    /// bit-reproducible.
+    #[cfg_attr(feature = "serde", serde(skip_serializing_if = "Option::is_none"))]
+    pub deadline_us: Option<f64>,
+    /// The same with a deterministic budget: branch-and-bound nodes per step.
+    #[cfg_attr(feature = "serde", serde(skip_serializing_if = "Option::is_none"))]
+    pub node_budget: Option<u64>,
     /// Predict each proposal under twist lag ([`crate::lag`]; an extension of the
     /// paper). Off by default.
     pub lag_compensation: bool,
@@ -122,6 +131,8 @@ impl ControllerConfig {
             stall_budget: 10.0,
             recovery_lead: radius,
             recovery_progress: 0.5,
+            deadline_us: None,
+            node_budget: None,
             lag_compensation: false,
             lag_eta_deg_per_r: None,
             refine: true,
@@ -161,6 +172,23 @@ impl ControllerConfig {
             positive("horizon", h)?;
         }
         non_negative("margin", self.margin)?;
+        if let Some(d) = self.deadline_us {
+            positive("deadline_us", d)?;
+            if d > 1e9 {
+                return Err(ControlError::OutOfRange {
+                    name: "deadline_us",
+                    value: d,
+                    limit: "at most 1e9 µs",
+                });
+            }
+        }
+        if self.node_budget == Some(0) {
+            return Err(ControlError::OutOfRange {
+                name: "node_budget",
+                value: 0.0,
+                limit: "at least 1 node",
+            });
+        }
         if let Some(eta) = self.lag_eta_deg_per_r {
             non_negative("lag_eta_deg_per_r", eta)?;
         }
@@ -206,6 +234,8 @@ mod serde_form {
         "stall_budget",
         "recovery_lead",
         "recovery_progress",
+        "deadline_us",
+        "node_budget",
         "lag_compensation",
         "lag_eta_deg_per_r",
         "refine",
@@ -317,6 +347,19 @@ mod serde_form {
                     "recovery_progress" => {
                         let v = f64_of(&mut map, non_negative)?;
                         set.push(Box::new(move |c| c.recovery_progress = v));
+                    }
+                    "deadline_us" => {
+                        let v = f64_of(&mut map, positive)?;
+                        set.push(Box::new(move |c| c.deadline_us = Some(v)));
+                    }
+                    "node_budget" => {
+                        let v: u64 = map.next_value()?;
+                        if v == 0 {
+                            return Err(de::Error::custom(
+                                "invalid node_budget = 0: expected at least 1 node",
+                            ));
+                        }
+                        set.push(Box::new(move |c| c.node_budget = Some(v)));
                     }
                     "lag_compensation" => {
                         let v: bool = map.next_value()?;

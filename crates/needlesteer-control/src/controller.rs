@@ -20,6 +20,7 @@
 //!   first, then the helices nearest it in twist, so its closest point becomes the
 //!   initial upper bound that prunes the rest.
 
+use crate::budget::Budget;
 use crate::config::{ControllerConfig, StepPolicy, MAX_COORDINATE};
 use crate::estimator::{Estimator, EstimatorConfig};
 use crate::lag::LagTracker;
@@ -234,6 +235,20 @@ impl Controller {
         horizon: f64,
         stats: &mut SearchStats,
     ) -> (Selected, ClosestPoint) {
+        let mut unlimited = Budget::new(Instant::now(), None, None);
+        self.search(tip, p, horizon, &mut unlimited, stats)
+    }
+
+    /// [`Controller::select_within`] under `budget`: no proposal search starts once it
+    /// is spent ([`crate::budget`]).
+    fn search(
+        &self,
+        tip: &Pose,
+        p: &Point3<f64>,
+        horizon: f64,
+        budget: &mut Budget,
+        stats: &mut SearchStats,
+    ) -> (Selected, ClosestPoint) {
         let cfg = &self.config;
         let mut best = ClosestPoint {
             distance: p.coords.norm(),
@@ -288,6 +303,9 @@ impl Controller {
             if index >= n {
                 continue;
             }
+            if !budget.allows(stats.nodes) {
+                break;
+            }
             let h = &helices[index];
             if search_helix(h, &mut best, stats) {
                 selected = Selected::Helix {
@@ -296,11 +314,15 @@ impl Controller {
                 };
             }
         }
-        if !matches!(self.previous, Selected::Maneuver { .. }) && search_maneuver(&mut best, stats)
+        if !matches!(self.previous, Selected::Maneuver { .. })
+            && budget.allows(stats.nodes)
+            && search_maneuver(&mut best, stats)
         {
             selected = Selected::Maneuver { phase };
         }
-        if let (true, Selected::Helix { index, .. }) = (cfg.refine, selected) {
+        if let (true, Selected::Helix { index, .. }) =
+            (cfg.refine && budget.allows(stats.nodes), selected)
+        {
             if let Some((twist, c)) = self.refine(index, tip, p, horizon, &best, stats) {
                 best = c;
                 selected = Selected::Helix { index, twist };
@@ -637,6 +659,7 @@ impl Controller {
             selected: Selected::None,
             stats,
             elapsed_s: 0.0,
+            cut_short: false,
         };
         let ws = &self.workspace;
         if !ws.admits(&Point3::from(tip.translation.vector)) {
@@ -660,8 +683,21 @@ impl Controller {
         // than ε (in recovery: by more than max(ε, gain · min(horizon, ‖p‖))).
         let full = self.horizon();
         let mut horizon = lead.map_or(full, |l| l.min(full));
+        let mut budget = Budget::new(
+            start,
+            self.config
+                .deadline_us
+                .map(|us| std::time::Duration::from_secs_f64(us * 1e-6)),
+            self.config.node_budget,
+        );
         let (selected, best) = loop {
-            let (selected, best) = self.select_within(&tip, &p, horizon, &mut stats);
+            let (mut selected, mut best) = self.search(&tip, &p, horizon, &mut budget, &mut stats);
+            if budget.spent() && current - best.distance <= self.config.epsilon {
+                // A cut search does not decide convergence: finish it.
+                budget.lift();
+                (selected, best) = self.search(&tip, &p, horizon, &mut budget, &mut stats);
+                report.cut_short = true;
+            }
             let want = self.config.epsilon.max(gain * horizon.min(current));
             if horizon >= full || current - best.distance > want {
                 break (selected, best);
@@ -675,6 +711,7 @@ impl Controller {
                 horizon = full;
             }
         };
+        report.cut_short |= budget.spent();
         report.predicted_distance = best.distance;
         report.predicted_insertion = best.insertion;
         report.selected = selected;

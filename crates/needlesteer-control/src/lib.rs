@@ -33,6 +33,7 @@
 //! ```
 #![warn(missing_docs)]
 
+pub mod budget;
 pub mod config;
 pub mod controller;
 pub mod error;

@@ -110,6 +110,9 @@ pub struct StepReport {
     pub stats: SearchStats,
     /// Wall-clock time of this iteration, in seconds.
     pub elapsed_s: f64,
+    /// Whether the deadline or node budget cut the search short (some proposals were
+    /// not searched).
+    pub cut_short: bool,
 }
 
 /// The outcome of one iteration.

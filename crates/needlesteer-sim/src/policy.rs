@@ -66,6 +66,7 @@ impl Policy for Replay {
             selected: Selected::None,
             stats: SearchStats::default(),
             elapsed_s: 0.0,
+            cut_short: false,
         };
         let step = match self.commands.get(self.next) {
             Some(&command) => {
