@@ -352,6 +352,12 @@ pub struct BenchArgs {
     /// Deadline of each controller step, µs (the deadline mode).
     #[arg(long, value_name = "N", allow_hyphen_values = true, value_parser = finite)]
     pub deadline_us: Option<f64>,
+    /// Time four selectors on the same suite in one run: the default controller, the
+    /// paper's discrete selection, dense sampling (1000 samples per helix, same polish
+    /// and refinement) and the deadline mode at 20 µs. JSON: {"selectors":[{"name",
+    /// "p50_us","p99_us","max_us","mean_error_pct_r","speedup_vs_dense"}]}.
+    #[arg(long)]
+    pub compare: bool,
 }
 
 /// A float that must be finite (rejects NaN and infinities by name).

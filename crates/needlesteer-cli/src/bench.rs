@@ -116,40 +116,14 @@ pub fn bench(a: &BenchArgs) -> Result<()> {
         .into_iter()
         .filter(|t| ws.admits(t))
         .collect();
-    let mut policy = Fastest {
-        controller: Controller::new(cfg)?
-            .with_workspace(ws.clone())
-            .with_estimator(estimator)?,
-        samples: a.samples.max(1) as usize,
-        times: Vec::new(),
-    };
-    let limits = TrialConfig {
-        max_iterations: 100_000,
-        max_insertion: f64::INFINITY,
-        trace_spacing: 1.0,
-        record_trace: false,
-    };
-    // One untimed warm-up trial (page faults, caches), then the timed suite.
-    for pass in 0..=a.repeat {
-        for (i, t) in targets.iter().enumerate() {
-            if pass == 0 && i > 0 {
-                break;
-            }
-            let mut tissue =
-                RigidTissue::new(Pose::identity(), *t, 1.0)?.with_workspace(ws.clone());
-            let before = policy.times.len();
-            run_trial(
-                &mut policy,
-                &mut tissue,
-                &limits,
-                &mut trial_rng(0, i as u64),
-            )?;
-            if pass == 0 {
-                policy.times.truncate(before);
-            }
-        }
+    if a.compare {
+        return compare(a, &ws, &targets, name);
     }
-    let mut times = policy.times;
+    let controller = Controller::new(cfg)?
+        .with_workspace(ws.clone())
+        .with_estimator(estimator)?;
+    let (times, _) = run_suite(controller, &ws, &targets, a.samples, a.repeat)?;
+    let mut times = times;
     let l = latency(&mut times);
     if a.json {
         outln!("{}", serde_json::to_string(&l)?);
@@ -166,6 +140,137 @@ pub fn bench(a: &BenchArgs) -> Result<()> {
             l.p99_us,
             l.max_us
         );
+    }
+    Ok(())
+}
+
+/// Runs the suite's `targets` through `controller` in `ws`: one untimed warm-up trial,
+/// then `repeat` timed passes. The fastest-of-`samples` time of every iteration (s), and
+/// every trial's final error (units of r).
+fn run_suite(
+    controller: Controller,
+    ws: &Workspace,
+    targets: &[Point3<f64>],
+    samples: u32,
+    repeat: u32,
+) -> Result<(Vec<f64>, Vec<f64>)> {
+    let mut policy = Fastest {
+        controller,
+        samples: samples.max(1) as usize,
+        times: Vec::new(),
+    };
+    let limits = TrialConfig {
+        max_iterations: 100_000,
+        max_insertion: f64::INFINITY,
+        trace_spacing: 1.0,
+        record_trace: false,
+    };
+    let mut errors = Vec::new();
+    for pass in 0..=repeat {
+        for (i, t) in targets.iter().enumerate() {
+            if pass == 0 && i > 0 {
+                break;
+            }
+            let mut tissue =
+                RigidTissue::new(Pose::identity(), *t, 1.0)?.with_workspace(ws.clone());
+            let before = policy.times.len();
+            let r = run_trial(
+                &mut policy,
+                &mut tissue,
+                &limits,
+                &mut trial_rng(0, i as u64),
+            )?;
+            if pass == 0 {
+                policy.times.truncate(before);
+            } else if pass == 1 {
+                errors.push(r.final_error);
+            }
+        }
+    }
+    Ok((policy.times, errors))
+}
+
+/// One selector of `bench --compare`.
+#[derive(Debug, Serialize)]
+struct Selector {
+    name: &'static str,
+    p50_us: f64,
+    p99_us: f64,
+    max_us: f64,
+    mean_error_pct_r: f64,
+    speedup_vs_dense: f64,
+}
+
+/// `bench --compare`: the default, the paper's discrete selection, dense sampling and
+/// the deadline mode at 20 µs, on the same suite.
+fn compare(a: &BenchArgs, ws: &Workspace, targets: &[Point3<f64>], name: &str) -> Result<()> {
+    let base = ControllerConfig::default();
+    let configs: [(&'static str, ControllerConfig); 4] = [
+        ("default", base.clone()),
+        (
+            "paper-discrete",
+            ControllerConfig {
+                refine: false,
+                ..base.clone()
+            },
+        ),
+        (
+            "dense",
+            ControllerConfig {
+                dense_samples: Some(1000),
+                ..base.clone()
+            },
+        ),
+        (
+            "deadline-20us",
+            ControllerConfig {
+                deadline_us: Some(20.0),
+                ..base
+            },
+        ),
+    ];
+    let mut rows = Vec::new();
+    for (sel, cfg) in configs {
+        let c = Controller::new(cfg)?.with_workspace(ws.clone());
+        let (mut times, errors) = run_suite(c, ws, targets, a.samples, a.repeat)?;
+        let l = latency(&mut times);
+        let mean = 100.0 * errors.iter().sum::<f64>() / errors.len().max(1) as f64;
+        rows.push(Selector {
+            name: sel,
+            p50_us: l.p50_us,
+            p99_us: l.p99_us,
+            max_us: l.max_us,
+            mean_error_pct_r: mean,
+            speedup_vs_dense: 0.0,
+        });
+    }
+    let dense = rows[2].p50_us;
+    for r in &mut rows {
+        r.speedup_vs_dense = dense / r.p50_us;
+    }
+    if a.json {
+        outln!(
+            "{}",
+            serde_json::json!({ "suite": name, "selectors": rows })
+        );
+    } else {
+        outln!(
+            "suite {name}; fastest of {} timings per iteration",
+            a.samples
+        );
+        outln!("| selector | p50 us | p99 us | max us | mean error % r | speed-up vs dense |");
+        outln!("|---|---|---|---|---|---|");
+        for r in &rows {
+            outln!(
+                "| {} | {:.2} | {:.2} | {:.2} | {:.3} | {:.1} |",
+                r.name,
+                r.p50_us,
+                r.p99_us,
+                r.max_us,
+                r.mean_error_pct_r,
+                r.speedup_vs_dense
+            );
+        }
     }
     Ok(())
 }

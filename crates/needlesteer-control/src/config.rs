@@ -92,6 +92,12 @@ pub struct ControllerConfig {
     /// The same with a deterministic budget: branch-and-bound nodes per step.
     #[cfg_attr(feature = "serde", serde(skip_serializing_if = "Option::is_none"))]
     pub node_budget: Option<u64>,
+    /// Select by dense sampling instead of branch and bound: this many evenly spaced
+    /// samples of each helix's initial interval (Section V-B), then the same local
+    /// polish and the same twist refinement. The baseline of `bench --compare`; not a
+    /// scenario key. `None` (default): branch and bound.
+    #[cfg_attr(feature = "serde", serde(skip))]
+    pub dense_samples: Option<usize>,
     /// Predict each proposal under twist lag ([`crate::lag`]; an extension of the
     /// paper). Off by default.
     pub lag_compensation: bool,
@@ -132,6 +138,7 @@ impl ControllerConfig {
             recovery_lead: radius,
             recovery_progress: 0.5,
             deadline_us: None,
+            dense_samples: None,
             node_budget: None,
             lag_compensation: false,
             lag_eta_deg_per_r: None,
@@ -179,6 +186,15 @@ impl ControllerConfig {
                     name: "deadline_us",
                     value: d,
                     limit: "at most 1e9 µs",
+                });
+            }
+        }
+        if let Some(n) = self.dense_samples {
+            if !(1..=1_000_000).contains(&n) {
+                return Err(ControlError::OutOfRange {
+                    name: "dense_samples",
+                    value: n as f64,
+                    limit: "1 to 10^6 samples",
                 });
             }
         }

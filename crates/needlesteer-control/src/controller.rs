@@ -436,6 +436,10 @@ impl Controller {
         st: &mut SearchStats,
     ) -> bool {
         let tol = self.config.tolerance;
+        if let (Some(n), true) = (self.config.dense_samples, self.workspace.is_unbounded()) {
+            // The baseline samples every helix: no bound prunes any.
+            return Self::dense(&HelixQuery::new(h, p), horizon, n, p, best, tol, st);
+        }
         let Some(q) = HelixQuery::within(h, p, best.distance - tol) else {
             st.pruned += 1;
             return false;
@@ -451,12 +455,54 @@ impl Controller {
             self.workspace
                 .truncate(tip, h, 0.0..d_bar, &self.truncation(), &mut st.boxes)
         };
+        if let Some(n) = self.config.dense_samples {
+            return Self::dense(&q, hi, n, p, best, tol, st);
+        }
         match q.closest(0.0, hi, best.distance, tol, st) {
             Some(c) => {
                 *best = c;
                 true
             }
             None => false,
+        }
+    }
+
+    /// Dense sampling of helix query `q` (target `p`) over its initial interval within
+    /// `[0, hi]` (Section V-B, with the current distance `‖p‖` as the bound, not the best
+    /// so far): `n` evenly spaced samples, then the local polish from the best. Replaces
+    /// `best` only if it beats it by more than `tol`. Counts the samples as nodes.
+    #[allow(clippy::too_many_arguments)]
+    fn dense(
+        q: &HelixQuery,
+        hi: f64,
+        n: usize,
+        p: &Point3<f64>,
+        best: &mut ClosestPoint,
+        tol: f64,
+        st: &mut SearchStats,
+    ) -> bool {
+        let Some((a, b)) = q.candidate_interval(0.0, hi, p.coords.norm(), tol) else {
+            st.pruned += 1;
+            return false;
+        };
+        // The initial interval is finite but for degenerate helices; cap it at 100 r.
+        let b = if b.is_finite() { b } else { a + 100.0 };
+        st.searched += 1;
+        st.nodes += n as u64;
+        let mut at = (a, q.distance_sq(a));
+        for k in 1..n {
+            let d = a + (b - a) * k as f64 / (n - 1).max(1) as f64;
+            let v = q.distance_sq(d);
+            if v < at.1 {
+                at = (d, v);
+            }
+        }
+        let c = q.local_min(at.0, a, b, 9);
+        if c.distance < best.distance - tol {
+            *best = c;
+            true
+        } else {
+            false
         }
     }
 
@@ -902,6 +948,40 @@ mod tests {
                 best.distance <= dense + 1e-6,
                 "{} vs {dense}",
                 best.distance
+            );
+        }
+    }
+
+    /// The dense-sampling baseline and branch and bound agree on the best closest
+    /// distance (to the polish's precision), since both search every helix's initial
+    /// interval; branch and bound is never worse.
+    #[test]
+    fn dense_baseline_agrees_with_branch_and_bound() {
+        let bb = Controller::new(ControllerConfig::default()).unwrap();
+        let dense = Controller::new(ControllerConfig {
+            dense_samples: Some(1000),
+            ..Default::default()
+        })
+        .unwrap();
+        for p in [
+            Point3::new(0.0, -1.0, 2.0),
+            Point3::new(1.0, 0.5, 3.0),
+            Point3::new(-0.2, 2.0, 4.0),
+            Point3::new(0.0, -2.5, 1.6),
+        ] {
+            let (_, a) = bb.select(&Pose::identity(), &p, &mut SearchStats::default());
+            let (_, b) = dense.select(&Pose::identity(), &p, &mut SearchStats::default());
+            assert!(
+                a.distance <= b.distance + 1e-6,
+                "{p}: {} vs {}",
+                a.distance,
+                b.distance
+            );
+            assert!(
+                b.distance - a.distance < 1e-3,
+                "{p}: {} vs {}",
+                a.distance,
+                b.distance
             );
         }
     }
