@@ -358,6 +358,10 @@ pub struct BenchArgs {
     /// "p50_us","p99_us","max_us","mean_error_pct_r","speedup_vs_dense"}]}.
     #[arg(long)]
     pub compare: bool,
+    /// With --compare: write the latency histogram (latency.png) and the selectors'
+    /// JSON (compare.json) into DIR.
+    #[arg(long, value_name = "DIR", requires = "compare")]
+    pub out: Option<std::path::PathBuf>,
 }
 
 /// A float that must be finite (rejects NaN and infinities by name).

@@ -230,10 +230,12 @@ fn compare(a: &BenchArgs, ws: &Workspace, targets: &[Point3<f64>], name: &str) -
         ),
     ];
     let mut rows = Vec::new();
+    let mut histograms = Vec::new();
     for (sel, cfg) in configs {
         let c = Controller::new(cfg)?.with_workspace(ws.clone());
         let (mut times, errors) = run_suite(c, ws, targets, a.samples, a.repeat)?;
         let l = latency(&mut times);
+        histograms.push((sel, times.iter().map(|t| t * 1e6).collect::<Vec<f64>>()));
         let mean = 100.0 * errors.iter().sum::<f64>() / errors.len().max(1) as f64;
         rows.push(Selector {
             name: sel,
@@ -248,11 +250,17 @@ fn compare(a: &BenchArgs, ws: &Workspace, targets: &[Point3<f64>], name: &str) -
     for r in &mut rows {
         r.speedup_vs_dense = dense / r.p50_us;
     }
+    let json = serde_json::json!({ "suite": name, "selectors": rows });
+    if let Some(dir) = &a.out {
+        needlesteer_experiments::paper::create_dir(dir)?;
+        needlesteer_experiments::figures::latency_histogram(&dir.join("latency.png"), &histograms)?;
+        needlesteer_experiments::paper::write_text(
+            &dir.join("compare.json"),
+            &format!("{json}\n"),
+        )?;
+    }
     if a.json {
-        outln!(
-            "{}",
-            serde_json::json!({ "suite": name, "selectors": rows })
-        );
+        outln!("{json}");
     } else {
         outln!(
             "suite {name}; fastest of {} timings per iteration",

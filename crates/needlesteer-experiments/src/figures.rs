@@ -491,3 +491,68 @@ pub fn accuracy_images(
     root.present().map_err(|e| fig_err(path, e))?;
     Ok(())
 }
+
+/// Controller-iteration latency histograms (`bench --compare --out`): the fraction of
+/// iterations per logarithmic bin of wall time, one line per selector. `series` holds
+/// each selector's name and its per-iteration times in µs.
+pub fn latency_histogram(path: &Path, series: &[(&str, Vec<f64>)]) -> Result<(), ExperimentError> {
+    register_font();
+    let (lo, hi) = (0.0f64, 4.0f64); // log10 µs: 1 µs to 10 ms
+    let bins = 80;
+    let width = (hi - lo) / bins as f64;
+    let hist: Vec<(&str, Vec<(f64, f64)>)> = series
+        .iter()
+        .map(|(name, times)| {
+            let mut counts = vec![0usize; bins];
+            for t in times {
+                let b = ((t.max(1e-3).log10() - lo) / width).floor();
+                counts[(b.max(0.0) as usize).min(bins - 1)] += 1;
+            }
+            let n = times.len().max(1) as f64;
+            let pts = counts
+                .iter()
+                .enumerate()
+                .map(|(k, c)| (lo + width * (k as f64 + 0.5), *c as f64 / n))
+                .collect();
+            (*name, pts)
+        })
+        .collect();
+    let top = hist
+        .iter()
+        .flat_map(|(_, p)| p.iter().map(|q| q.1))
+        .fold(0.0, f64::max)
+        .max(1e-3)
+        * 1.1;
+    let root = BitMapBackend::new(path, (900, 520)).into_drawing_area();
+    root.fill(&WHITE).map_err(|e| fig_err(path, e))?;
+    let mut chart = ChartBuilder::on(&root)
+        .caption(
+            "Controller iteration latency (fastest of k per iteration)",
+            ("sans-serif", 20),
+        )
+        .margin(12)
+        .x_label_area_size(44)
+        .y_label_area_size(60)
+        .build_cartesian_2d(lo..hi, 0.0..top)
+        .map_err(|e| fig_err(path, e))?;
+    chart
+        .configure_mesh()
+        .x_desc("time per iteration (µs, log scale)")
+        .y_desc("fraction of iterations")
+        .x_label_formatter(&|v| format!("{:.0}", 10f64.powf(*v)))
+        .label_style(("sans-serif", 13))
+        .draw()
+        .map_err(|e| fig_err(path, e))?;
+    let palette = [BLUE, RED, GREEN, MAGENTA, CYAN, BLACK];
+    for (k, (name, pts)) in hist.iter().enumerate() {
+        let color = palette[k % palette.len()];
+        chart
+            .draw_series(LineSeries::new(pts.iter().copied(), color.stroke_width(2)))
+            .map_err(|e| fig_err(path, e))?
+            .label(name.to_string())
+            .legend(move |(x, y)| PathElement::new([(x, y), (x + 18, y)], color));
+    }
+    draw_legend(&mut chart, path, 13)?;
+    root.present().map_err(|e| fig_err(path, e))?;
+    Ok(())
+}
