@@ -206,6 +206,16 @@ impl Controller {
         self.lag.as_ref().map(LagTracker::state)
     }
 
+    /// What the lagged predictions of one iteration share, for target `p` (tip frame):
+    /// `None` without compensated lag.
+    fn lag_frame(&self, p: &Point3<f64>) -> Option<LagFrame> {
+        self.lag_model().map(|(state, eta)| LagFrame {
+            state,
+            eta,
+            circle: circle_closest(self.radius, p, f64::INFINITY),
+        })
+    }
+
     /// The lag state and band rate the predictions use, when compensating a known or
     /// estimated (non-zero) twist lag.
     fn lag_model(&self) -> Option<(LagState, f64)> {
@@ -256,11 +266,7 @@ impl Controller {
         };
         let mut selected = Selected::None;
         let phase = self.phase.unwrap_or(0.0);
-        let lag = self.lag_model().map(|(state, eta)| LagFrame {
-            state,
-            eta,
-            circle: circle_closest(self.radius, p, f64::INFINITY),
-        });
+        let lag = self.lag_frame(p);
         let search_helix = |h: &Helix, best: &mut ClosestPoint, st: &mut SearchStats| {
             self.search_helix(tip, p, h, lag.as_ref(), horizon, best, st)
         };
@@ -323,7 +329,9 @@ impl Controller {
         if let (true, Selected::Helix { index, .. }) =
             (cfg.refine && budget.allows(stats.nodes), selected)
         {
-            if let Some((twist, c)) = self.refine(index, tip, p, horizon, &best, stats) {
+            if let Some((twist, c)) =
+                self.refine(index, tip, p, lag.as_ref(), horizon, &best, stats)
+            {
                 best = c;
                 selected = Selected::Helix { index, twist };
             }
@@ -596,11 +604,13 @@ impl Controller {
     /// counted in [`SearchStats::refinements`]. Returns a twist and closest point only if
     /// it beats `best`, so the result is never worse than the discrete selection, whose
     /// closest point is global.
+    #[allow(clippy::too_many_arguments)]
     fn refine(
         &self,
         index: usize,
         tip: &Pose,
         p: &Point3<f64>,
+        lag: Option<&LagFrame>,
         horizon: f64,
         best: &ClosestPoint,
         stats: &mut SearchStats,
@@ -614,18 +624,13 @@ impl Controller {
         let mut found: Option<(f64, ClosestPoint)> = None;
         // Each evaluation is a local minimisation in d from the best insertion so far:
         // the closest point moves continuously with θ inside one bracket.
-        let lag = self.lag_model().map(|(state, eta)| LagFrame {
-            state,
-            eta,
-            circle: circle_closest(self.radius, p, f64::INFINITY),
-        });
         let mut d_start = best.insertion;
         let mut eval = |theta: f64, found: &mut Option<(f64, ClosestPoint)>| -> f64 {
             let Ok(h) = Helix::from_slope(self.radius, theta) else {
                 return f64::INFINITY;
             };
             stats.refinements += 1;
-            let c = self.local_min(&h, p, lag.as_ref(), d_start, horizon);
+            let c = self.local_min(&h, p, lag, d_start, horizon);
             let current = found.map_or(best.distance, |f| f.1.distance);
             if c.distance < current {
                 *found = Some((h.twist(), c));
