@@ -293,13 +293,18 @@ pub fn gaussian_vector(rng: &mut impl Rng, sigma: f64) -> Vector3<f64> {
 /// A rotation about a uniformly random axis by an angle `N(0, σ²)`.
 pub fn random_rotation(rng: &mut impl Rng, sigma: f64) -> UnitQuaternion<f64> {
     let angle: f64 = StandardNormal.sample(rng);
-    let axis = loop {
+    let axis = random_direction(rng);
+    UnitQuaternion::from_axis_angle(&axis, angle * sigma)
+}
+
+/// A direction uniform on the unit sphere (a normalised isotropic Gaussian).
+pub fn random_direction(rng: &mut impl Rng) -> Unit<Vector3<f64>> {
+    loop {
         let v = gaussian_vector(rng, 1.0);
         if v.norm() > 1e-9 {
             break Unit::new_normalize(v);
         }
-    };
-    UnitQuaternion::from_axis_angle(&axis, angle * sigma)
+    }
 }
 
 impl TargetNoise {
@@ -326,13 +331,7 @@ impl Deflection {
             PositionSpread::Axes => gaussian_vector(rng, self.position * k),
             PositionSpread::Direction => {
                 let length: f64 = StandardNormal.sample(rng);
-                let dir = loop {
-                    let v = gaussian_vector(rng, 1.0);
-                    if v.norm() > 1e-9 {
-                        break v.normalize();
-                    }
-                };
-                dir * (length * self.position * k)
+                random_direction(rng).into_inner() * (length * self.position * k)
             }
         };
         let dr = random_rotation(rng, self.orientation * k);
