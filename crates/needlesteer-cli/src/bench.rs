@@ -84,19 +84,13 @@ pub fn bench(a: &BenchArgs) -> Result<()> {
     if matches!(a.suite, Suite::Tissue) {
         return bench_tissue(a);
     }
-    let o = crate::study::overrides(&a.overrides);
-    let cfg = ControllerConfig {
-        lag_compensation: o.lag_compensation,
-        lag_eta_deg_per_r: o.lag_eta_deg_per_r,
+    let mut cfg = ControllerConfig {
         deadline_us: a.deadline_us,
         ..Default::default()
     };
+    let mut estimator = needlesteer_control::EstimatorConfig::default();
+    crate::study::overrides(&a.overrides).apply_to(&mut cfg, &mut estimator);
     cfg.validate()?;
-    let estimator = needlesteer_control::EstimatorConfig {
-        kind: o.estimator.unwrap_or_default(),
-        curvature: o.estimate_curvature,
-        ..Default::default()
-    };
     let (ws, name) = match a.suite {
         Suite::Unbounded => (
             Workspace::unbounded(),

@@ -62,15 +62,7 @@ impl Observer for Watch {
 /// `needlesteer tissue`.
 pub fn tissue(a: &TissueArgs) -> Result<()> {
     let mut scene = load_scene(&a.scenario)?;
-    let o = crate::study::overrides(&a.overrides);
-    scene.controller.lag_compensation |= o.lag_compensation;
-    if o.lag_eta_deg_per_r.is_some() {
-        scene.controller.lag_eta_deg_per_r = o.lag_eta_deg_per_r;
-    }
-    if let Some(kind) = o.estimator {
-        scene.estimator.kind = kind;
-    }
-    scene.estimator.curvature |= o.estimate_curvature;
+    crate::study::overrides(&a.overrides).apply_to(&mut scene.controller, &mut scene.estimator);
     scene.controller.validate()?;
     if let Some(c) = a.cells {
         scene.cells = c as usize;

@@ -3,7 +3,7 @@
 //! ran.
 
 use crate::ExperimentError;
-use needlesteer_control::EstimatorKind;
+use needlesteer_control::{ControllerConfig, EstimatorConfig, EstimatorKind};
 
 /// What the command line may change in a scenario (everything optional; `false` and
 /// `None` leave the file's value).
@@ -23,6 +23,19 @@ impl Overrides {
     /// Whether anything is overridden.
     pub fn is_empty(&self) -> bool {
         *self == Self::default()
+    }
+
+    /// The overrides applied to configurations already in memory (a scene, a bench):
+    /// the same settings [`Overrides::apply`] writes into a scenario's text.
+    pub fn apply_to(&self, controller: &mut ControllerConfig, estimator: &mut EstimatorConfig) {
+        controller.lag_compensation |= self.lag_compensation;
+        if self.lag_eta_deg_per_r.is_some() {
+            controller.lag_eta_deg_per_r = self.lag_eta_deg_per_r;
+        }
+        if let Some(kind) = self.estimator {
+            estimator.kind = kind;
+        }
+        estimator.curvature |= self.estimate_curvature;
     }
 
     /// Scenario `text` with the overrides written into it, and its `parameters` line
@@ -108,5 +121,10 @@ mod tests {
             s.file.parameters
         );
         assert_eq!(Overrides::default().apply(text, "t").unwrap(), text);
+        // The in-memory form sets the same values.
+        let (mut c, mut e) = (ControllerConfig::default(), EstimatorConfig::default());
+        o.apply_to(&mut c, &mut e);
+        assert_eq!(c, s.controller);
+        assert_eq!(e, s.file.estimator);
     }
 }
