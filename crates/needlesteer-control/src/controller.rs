@@ -33,10 +33,13 @@ use nalgebra::{Point3, Quaternion, Translation3, UnitQuaternion, Vector3};
 use needlesteer_math::kinematics::advance;
 use needlesteer_math::minimize::brent;
 use needlesteer_math::{
-    circle_closest, ClosestPoint, Helix, HelixQuery, LagState, Pose, SearchStats,
+    circle_closest, refine_twist, ClosestPoint, Helix, HelixQuery, LagState, Pose, SearchStats,
+    TwistProblem, MAX_REFINE_ITERATIONS,
 };
 
-/// Tolerance of the continuous twist refinement in the slope `θ = atan(r φ)`, rad (the
+/// Newton iterations of the refinement's probes from the ends of the bracket.
+const REFINE_END_PROBE: u32 = 4;
+/// Tolerance of the lagged twist refinement in the slope `θ = atan(r φ)`, rad (the
 /// paper's 100-helix spacing is 0.031 rad).
 const REFINE_TOLERANCE: f64 = 1e-9;
 /// Golden-section iterations before Brent's method takes over (the bracket shrinks to
@@ -595,15 +598,15 @@ impl Controller {
         best
     }
 
-    /// Continuous refinement of the twist rate between the neighbours of helix `index`
-    /// (Brent's method, [`needlesteer_math::minimize::brent`], on
-    /// `g(θ) = min_d ‖t_θ(d) − p‖` over `[θ_{i−1}, θ_{i+1}]`).
-    /// Each `g` is a local minimisation in `d` (Newton iterations from the best insertion
-    /// so far, [`HelixQuery::local_min`]), not a global branch-and-bound search: inside
-    /// one bracket the closest point moves continuously with `θ`. The evaluations are
-    /// counted in [`SearchStats::refinements`]. Returns a twist and closest point only if
-    /// it beats `best`, so the result is never worse than the discrete selection, whose
-    /// closest point is global.
+    /// Continuous refinement of the twist rate between the neighbours of helix `index`:
+    /// the local minimum of `‖t_φ(d) − p‖` over `φ ∈ [φ_{i−1}, φ_{i+1}]` and
+    /// `d ∈ [0, horizon]`, by Newton's method on both from the discrete selection's
+    /// closest point ([`needlesteer_math::refine_twist`]); under compensated twist lag by
+    /// [`Controller::refine_lagged`]. Local, not a global branch-and-bound search: inside
+    /// one bracket the closest point moves continuously with `φ`. The helix evaluations
+    /// are counted in [`SearchStats::refinements`]. Returns a twist and closest point
+    /// only if it beats `best`, so the result is never worse than the discrete
+    /// selection, whose closest point is global.
     #[allow(clippy::too_many_arguments)]
     fn refine(
         &self,
@@ -616,11 +619,88 @@ impl Controller {
         stats: &mut SearchStats,
     ) -> Option<(f64, ClosestPoint)> {
         let helices = self.proposals.helices();
-        let lo = helices[index.saturating_sub(1)].slope();
-        let hi = helices[(index + 1).min(helices.len() - 1)].slope();
-        if hi <= lo {
+        let (below, above) = (
+            &helices[index.saturating_sub(1)],
+            &helices[(index + 1).min(helices.len() - 1)],
+        );
+        if above.twist() <= below.twist() {
             return None;
         }
+        let found = match lag {
+            None => {
+                let problem = TwistProblem {
+                    radius: self.radius,
+                    twist_lo: below.twist(),
+                    twist_hi: above.twist(),
+                    horizon,
+                    twist: helices[index].twist(),
+                    insertion: best.insertion,
+                    tolerance: self.config.tolerance,
+                    iterations: MAX_REFINE_ITERATIONS,
+                };
+                // Newton from the discrete selection and from both ends of the bracket
+                // (a local method: the ends catch a better basin at the bracket's edge,
+                // such as the near-straight fastest twist on a final approach).
+                let mut out: Option<(f64, ClosestPoint)> = None;
+                for (twist, iterations) in [
+                    (problem.twist, problem.iterations),
+                    (problem.twist_lo, REFINE_END_PROBE),
+                    (problem.twist_hi, REFINE_END_PROBE),
+                ] {
+                    let start = TwistProblem {
+                        twist,
+                        iterations,
+                        ..problem
+                    };
+                    let Some(r) = refine_twist(&start, p) else {
+                        continue;
+                    };
+                    stats.refinements += u64::from(r.evaluations);
+                    if out.is_none_or(|(_, c)| r.closest.distance < c.distance) {
+                        out = Some((r.twist, r.closest));
+                    }
+                }
+                out
+            }
+            Some(_) => {
+                self.refine_lagged(below.slope(), above.slope(), p, lag, horizon, best, stats)
+            }
+        };
+        let (twist, mut c) = found?;
+        if !self.workspace.is_unbounded() {
+            // One truncation of the final candidate (Section V-D); if it is cut short,
+            // keep its best point within the admitted length.
+            let h = Helix::new(self.radius, twist).ok()?;
+            let d = self.workspace.truncate(
+                tip,
+                &h,
+                0.0..c.insertion,
+                &self.truncation(),
+                &mut stats.boxes,
+            );
+            if d < c.insertion {
+                c = HelixQuery::new(&h, p).local_min(d, 0.0, d, 0);
+            }
+        }
+        (c.distance < best.distance).then_some((twist, c))
+    }
+
+    /// The refinement under compensated twist lag, where a proposal is a frozen arc and
+    /// then a helix (no closed-form Jacobian): golden section, then Brent's method
+    /// ([`needlesteer_math::minimize::brent`]) on `g(θ) = min_d ‖t_θ(d) − p‖` over the
+    /// slopes `[lo, hi]`, each `g` a local minimisation in `d` from the best insertion so
+    /// far ([`Controller::local_min`]).
+    #[allow(clippy::too_many_arguments)]
+    fn refine_lagged(
+        &self,
+        lo: f64,
+        hi: f64,
+        p: &Point3<f64>,
+        lag: Option<&LagFrame>,
+        horizon: f64,
+        best: &ClosestPoint,
+        stats: &mut SearchStats,
+    ) -> Option<(f64, ClosestPoint)> {
         let mut found: Option<(f64, ClosestPoint)> = None;
         // Each evaluation is a local minimisation in d from the best insertion so far:
         // the closest point moves continuously with θ inside one bracket.
@@ -668,23 +748,7 @@ impl Controller {
             REFINE_TOLERANCE,
             REFINE_MAX_EVALS,
         );
-        let (twist, mut c) = found?;
-        if !self.workspace.is_unbounded() {
-            // One truncation of the final candidate (Section V-D); if it is cut short,
-            // keep its best point within the admitted length.
-            let h = Helix::new(self.radius, twist).ok()?;
-            let d = self.workspace.truncate(
-                tip,
-                &h,
-                0.0..c.insertion,
-                &self.truncation(),
-                &mut stats.boxes,
-            );
-            if d < c.insertion {
-                c = HelixQuery::new(&h, p).local_min(d, 0.0, d, 0);
-            }
-        }
-        (c.distance < best.distance).then_some((twist, c))
+        found
     }
 
     /// One controller iteration from the imaged `estimate` (Section IV-A).

@@ -35,6 +35,24 @@ pub struct Cylindrical {
     pub z: f64,
 }
 
+/// The tip position on a helix and its first derivatives ([`Helix::jet`]), in the start
+/// tip frame.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct HelixJet {
+    /// `t_φ(d)`.
+    pub position: Vector3<f64>,
+    /// `∂t/∂d`: the unit tangent, the tip's `z` axis.
+    pub tangent: Vector3<f64>,
+    /// `∂t/∂φ`: how the point moves with the twist rate at fixed insertion.
+    pub twist: Vector3<f64>,
+    /// `∂²t/∂d²`: the curvature vector, of length `1/r`.
+    pub tangent_rate: Vector3<f64>,
+    /// `∂²t/∂d∂φ`: how the tangent turns with the twist rate.
+    pub tangent_twist: Vector3<f64>,
+    /// `∂²t/∂φ²`.
+    pub twist_twist: Vector3<f64>,
+}
+
 /// The tip trajectory `t_φ(d)` under a constant twist rate `φ`, relative to the tip frame
 /// at `d = 0` (Section IV-B).
 #[derive(Debug, Clone, Copy, PartialEq)]
@@ -128,6 +146,81 @@ impl Helix {
         )
     }
 
+    /// The tip position `t_φ(d)` and its partial derivatives in the insertion `d` and
+    /// the twist rate `φ`, from one `sin_cos(u/2)`, `u = q d`.
+    ///
+    /// With `S = sin u`, `C = cos u`, `H = sin(u/2)` and the rates `dq/dφ = sin θ`,
+    /// `d(sin θ)/dφ = cos²θ / q`, `d(cos θ)/dφ = −sin θ cos θ / q`,
+    /// `da/dφ = −2 a sin θ / q`, `du/dφ = d sin θ`, differentiating eq. (5) gives
+    ///
+    /// ```text
+    /// ∂t/∂d = [ sinθ cosθ (1 − C),  −cosθ S,  cos²θ C + sin²θ ]
+    /// ∂t/∂φ = [ (a/q)(2 sin²θ − cos²θ) S − a d sin²θ C + (d cosθ / q)(cos²θ − sin²θ),
+    ///           (4 a sinθ / q) H² − a d sinθ S,
+    ///           −(3 a sinθ cosθ / q) S + a d sinθ cosθ C + 2 d sinθ cos²θ / q ]
+    /// ```
+    ///
+    /// (`∂t/∂d` is the tip's `z` axis, a unit vector), and the second derivatives
+    ///
+    /// ```text
+    /// ∂²t/∂d²  = q cosθ [ sinθ S, −C, −cosθ S ]
+    /// ∂²t/∂d∂φ = [ (cosθ (cos²θ − sin²θ)/q)(1 − C) + d sin²θ cosθ S,
+    ///              (sinθ cosθ / q) S − d sinθ cosθ C,
+    ///              2 sinθ cos²θ (1 − C)/q − d sinθ cos²θ S ]
+    /// ```
+    ///
+    /// and `∂²t/∂φ²` by differentiating `∂t/∂φ` once more with the same rates (see the
+    /// source; it is checked against central differences). Lengths in the unit of the radius,
+    /// `φ` in rad per unit length.
+    pub fn jet(&self, d: f64) -> HelixJet {
+        let (s, c, a, q) = (self.sin_t, self.cos_t, self.a, self.q);
+        let (h, hc) = (0.5 * q * d).sin_cos();
+        let su = 2.0 * h * hc;
+        let cu = 1.0 - 2.0 * h * h;
+        let position = Vector3::new(
+            -a * s * su + d * s * c,
+            -2.0 * a * h * h,
+            a * c * su + d * s * s,
+        );
+        let tangent = Vector3::new(s * c * (1.0 - cu), -c * su, c * c * cu + s * s);
+        let twist = Vector3::new(
+            (a / q) * (2.0 * s * s - c * c) * su - a * d * s * s * cu
+                + (d * c / q) * (c * c - s * s),
+            (4.0 * a * s / q) * h * h - a * d * s * su,
+            -(3.0 * a * s * c / q) * su + a * d * s * c * cu + 2.0 * d * s * c * c / q,
+        );
+        // Second derivatives: ∂²t/∂d² is the curvature vector, ∂²t/∂d∂φ the tangent's rate.
+        let tangent_rate = Vector3::new(s * c * q * su, -c * q * cu, -c * c * q * su);
+        let tangent_twist = Vector3::new(
+            (c * (c * c - s * s) / q) * (1.0 - cu) + s * s * c * d * su,
+            (s * c / q) * su - s * c * d * cu,
+            2.0 * s * c * c * (1.0 - cu) / q - s * c * c * d * su,
+        );
+        let (q2, d2) = (q * q, d * d);
+        let twist_twist = Vector3::new(
+            (a * s / q2) * (9.0 * c * c - 6.0 * s * s) * su
+                + (a * d * s / q) * (2.0 * s * s - c * c) * cu
+                - (2.0 * a * d * s / q) * (c * c - s * s) * cu
+                + a * d2 * s * s * s * su
+                - (d * s * c / q2) * (6.0 * c * c - 2.0 * s * s),
+            (4.0 * a / q2) * (c * c - 3.0 * s * s) * h * h + (2.0 * a * d * s * s / q) * su
+                - (a * d / q) * (c * c - 2.0 * s * s) * su
+                - a * d2 * s * s * cu,
+            -(3.0 * a * c / q2) * (c * c - 4.0 * s * s) * su - (3.0 * a * d * s * s * c / q) * cu
+                + (a * d * c / q) * (c * c - 3.0 * s * s) * cu
+                - a * d2 * s * s * c * su
+                + 2.0 * d * (c * c / q2) * (c * c - 3.0 * s * s),
+        );
+        HelixJet {
+            position,
+            tangent,
+            twist,
+            tangent_rate,
+            tangent_twist,
+            twist_twist,
+        }
+    }
+
     /// Tip orientation after inserting `d`: the rotation about `ω/q` by `q d`.
     pub fn rotation(&self, d: f64) -> UnitQuaternion<f64> {
         let axis = angular_velocity(self.radius, self.twist) / self.q;
@@ -212,6 +305,37 @@ mod tests {
             prop_assert!((c.z - d * h.axial_rate()).abs() < 1e-9 * r);
             let dang = (c.angle - h.angular_rate() * d).rem_euclid(std::f64::consts::TAU);
             prop_assert!(dang.min(std::f64::consts::TAU - dang) < 1e-6);
+        }
+    }
+
+    proptest! {
+        #![proptest_config(ProptestConfig::with_cases(256))]
+
+        /// The jet's position is eq. (5), and its derivatives match central differences
+        /// of eq. (5) in `d` and in `φ`.
+        #[test]
+        fn jet_matches_finite_differences(phi in -40.0f64..40.0, d in 0.0f64..8.0, r in 0.3f64..3.0) {
+            let h = Helix::new(r, phi).unwrap();
+            let j = h.jet(d);
+            prop_assert!((j.position - h.position(d)).norm() < 1e-12 * r.max(1.0));
+            prop_assert!((j.tangent.norm() - 1.0).abs() < 1e-12);
+            let e = 1e-6;
+            let fd = (h.position(d + e) - h.position((d - e).max(0.0))) / (d + e - (d - e).max(0.0));
+            prop_assert!((fd - j.tangent).norm() < 1e-5, "d: {fd} vs {}", j.tangent);
+            let ep = 1e-6 * (1.0 + phi.abs());
+            let hp = Helix::new(r, phi + ep).unwrap();
+            let hm = Helix::new(r, phi - ep).unwrap();
+            let fp = (hp.position(d) - hm.position(d)) / (2.0 * ep);
+            let scale = 1.0 + j.twist.norm();
+            prop_assert!((fp - j.twist).norm() < 1e-5 * scale, "phi: {fp} vs {}", j.twist);
+            let (jp, jm) = (h.jet(d + e), h.jet((d - e).max(0.0)));
+            let fdd = (jp.tangent - jm.tangent) / (d + e - (d - e).max(0.0));
+            prop_assert!((fdd - j.tangent_rate).norm() < 1e-5 * (1.0 + fdd.norm()), "dd: {fdd} vs {}", j.tangent_rate);
+            prop_assert!((j.tangent_rate.norm() - 1.0 / r).abs() < 1e-9 / r);
+            let fpd = (hp.jet(d).tangent - hm.jet(d).tangent) / (2.0 * ep);
+            prop_assert!((fpd - j.tangent_twist).norm() < 1e-5 * (1.0 + fpd.norm()), "pd: {fpd} vs {}", j.tangent_twist);
+            let fpp = (hp.jet(d).twist - hm.jet(d).twist) / (2.0 * ep);
+            prop_assert!((fpp - j.twist_twist).norm() < 1e-5 * (1.0 + fpp.norm()), "pp: {fpp} vs {}", j.twist_twist);
         }
     }
 

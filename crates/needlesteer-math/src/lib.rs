@@ -21,6 +21,8 @@
 //! * [`interval`]: conservative bounding boxes of helix segments (Section V-D).
 //! * [`minimize`]: Brent's scalar minimisation on a bracket.
 //! * [`twist_lag`]: the twist-lag model of Section VI-B 5 in closed form.
+//! * [`twist_refinement`]: the closest point over a continuous range of twist rates
+//!   (Levenberg–Marquardt on the helix family, closed-form Jacobian).
 //! * [`validate`]: the range checks every layer uses on its scalar inputs.
 #![warn(missing_docs)]
 
@@ -31,14 +33,16 @@ pub mod interval;
 pub mod kinematics;
 pub mod minimize;
 pub mod twist_lag;
+pub mod twist_refinement;
 pub mod validate;
 
 pub use closest_point::{circle_closest, ClosestPoint, HelixQuery, SearchStats};
 pub use error::MathError;
-pub use helix::Helix;
+pub use helix::{Helix, HelixJet};
 pub use interval::Aabb;
 pub use kinematics::{screw_exp, Pose};
 pub use twist_lag::{LagState, LaggedMotion};
+pub use twist_refinement::{refine_twist, Refined, TwistProblem, MAX_REFINE_ITERATIONS};
 #[cfg(feature = "serde")]
 pub use validate::de;
 pub use validate::{finite, non_negative, positive, InvalidValue};
