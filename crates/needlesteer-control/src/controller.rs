@@ -298,24 +298,31 @@ impl Controller {
             Selected::Helix { index, .. } => index.min(n - 1),
             _ => n / 2,
         };
+        // Without lag each proposal is its helix, and its cylinder bound (no point of the
+        // helix is nearer than |r_p − a|) is checked here, before any call (the dense
+        // baseline prunes nothing).
+        let quick = lag.is_none() && cfg.dense_samples.is_none();
+        let tol = cfg.tolerance;
         // Visit helices outward from the previous selection: start, start+1, start-1, …
-        for k in 0..2 * n {
-            let offset = k.div_ceil(2);
-            let index = if k % 2 == 1 {
-                start + offset
+        let (mut up, mut below, mut take_up) = (start, start, true);
+        while up < n || below > 0 {
+            let index = if (take_up && up < n) || below == 0 {
+                up += 1;
+                up - 1
             } else {
-                match start.checked_sub(offset) {
-                    Some(i) => i,
-                    None => continue,
-                }
+                below -= 1;
+                below
             };
-            if index >= n {
+            // The first visit is `start` itself; then upward and downward in turn.
+            take_up = index < start || index == start;
+            let h = &helices[index];
+            if quick && HelixQuery::radial_gap(h, p) >= best.distance - tol {
+                stats.pruned += 1;
                 continue;
             }
             if !budget.allows(stats.nodes) {
                 break;
             }
-            let h = &helices[index];
             if search_helix(h, &mut best, stats) {
                 selected = Selected::Helix {
                     index,

@@ -108,11 +108,72 @@ impl SearchStats {
     }
 }
 
+/// `(sin(α/2), cos(α/2))` of an angle `α`: the trigonometry of the search, carried from
+/// node to node by the angle-addition and half-angle identities instead of recomputed.
+/// Half angles keep `1 − cos α = 2 sin²(α/2)` exact for small `α`.
+#[derive(Debug, Clone, Copy, PartialEq)]
+struct Half {
+    s: f64,
+    c: f64,
+}
+
+impl Half {
+    /// `Half` of `alpha`, by one `sin_cos`.
+    #[inline]
+    fn of(alpha: f64) -> Self {
+        let (s, c) = (0.5 * alpha).sin_cos();
+        Self { s, c }
+    }
+
+    /// `Half` of `α + β`.
+    #[inline]
+    fn plus(self, o: Half) -> Half {
+        Half {
+            s: self.s * o.c + self.c * o.s,
+            c: self.c * o.c - self.s * o.s,
+        }
+    }
+
+    /// `Half` of `α − β`.
+    #[inline]
+    fn minus(self, o: Half) -> Half {
+        Half {
+            s: self.s * o.c - self.c * o.s,
+            c: self.c * o.c + self.s * o.s,
+        }
+    }
+
+    /// `Half` of `α / 2`, for `α ∈ [−π, π]` (so `cos(α/2) ≥ 0`): `cos(α/4) =
+    /// √((1 + cos(α/2))/2)` (no cancellation for `cos(α/2) ≥ 0`), `sin(α/4) =
+    /// sin(α/2) / (2 cos(α/4))`.
+    #[inline]
+    fn halved(self) -> Half {
+        let c = (0.5 * (1.0 + self.c)).sqrt();
+        Half {
+            s: self.s / (2.0 * c),
+            c,
+        }
+    }
+
+    /// `sin α`.
+    #[inline]
+    fn sin(self) -> f64 {
+        2.0 * self.s * self.c
+    }
+
+    /// `cos α`.
+    #[inline]
+    fn cos(self) -> f64 {
+        1.0 - 2.0 * self.s * self.s
+    }
+}
+
 /// A point expressed relative to one helix: the data every bound and evaluation needs.
 #[derive(Debug, Clone, Copy, PartialEq)]
 pub struct HelixQuery {
     rho: f64,
-    angle: f64,
+    /// `Half` of the point's angle `θ_p` about the helix axis.
+    angle: Half,
     z: f64,
     a: f64,
     q: f64,
@@ -146,46 +207,113 @@ pub const MAX_NODES: u64 = 1 << 18;
 /// to the initial interval (2⁻⁶⁰), so the search always terminates, even with `tol = 0`.
 const MAX_DEPTH: u32 = 60;
 
+/// Below this half-width angle `w` (rad) a node's half-width trigonometry comes from its
+/// parent's by the half-angle identity; above it, from `sin_cos` (the identity needs
+/// `w ≤ π`).
+const HALVING_LIMIT: f64 = 2.0;
+
+/// A branch-and-bound node: the insertion interval `[d0, d1]`, the lower bound on `f²`
+/// over it, its depth, and `Half` of the angle `x = q m − θ_p` at its midpoint `m`.
+#[derive(Debug, Clone, Copy)]
+struct Node {
+    d0: f64,
+    d1: f64,
+    lb: f64,
+    depth: u32,
+    x: Half,
+}
+
+/// What [`HelixQuery::eval`] finds on a node: the lower bound on `f²`, the midpoint
+/// and `f²` there.
+#[derive(Debug, Clone, Copy)]
+struct NodeValue {
+    lb: f64,
+    m: f64,
+    fm: f64,
+}
+
 impl HelixQuery {
     /// Prepares the query of point `p` (in the helix's start tip frame) against `helix`.
     pub fn new(helix: &Helix, p: &Point3<f64>) -> Self {
         Self::within(helix, p, f64::INFINITY).expect("an infinite bound admits every helix")
     }
 
-    /// Like [`HelixQuery::new`], but returns `None` without computing the angle when no
-    /// point of the helix can be closer than `upper`: every helix point is at distance
-    /// `a` from the axis, so the distance is at least `|r_p − a|`.
+    /// Like [`HelixQuery::new`], but returns `None` when no point of the helix can be
+    /// closer than `upper`: every helix point is at distance `a` from the axis, so the
+    /// distance is at least `|r_p − a|`.
+    ///
+    /// The angle `θ_p = atan2(Y, X)` is kept as `(sin(θ_p/2), cos(θ_p/2))`, from
+    /// `1 ± cos θ_p = (ρ ± X)/ρ` (written as `Y²/(ρ ∓ X)/ρ` where the sum would cancel).
     #[inline]
     pub fn within(helix: &Helix, p: &Point3<f64>, upper: f64) -> Option<Self> {
+        let (x, y, z, rho) = Self::axial(helix, p);
         let a = helix.helix_radius();
-        let (s, c) = (helix.axial_rate(), helix.cos_slope());
-        // p − h_o projected on h_x, h_y, h_z (see `Helix::cylindrical`).
-        let x = p.y + a;
-        let y = -s * p.x + c * p.z;
-        let z = c * p.x + s * p.z;
-        let rho = (x * x + y * y).sqrt();
         let radial = (rho - a).abs();
         if radial >= upper {
             return None;
         }
+        let angle = if rho > 0.0 {
+            let (plus, minus) = if x >= 0.0 {
+                (rho + x, y * y / (rho + x))
+            } else {
+                (y * y / (rho - x), rho - x)
+            };
+            Half {
+                s: (0.5 * minus / rho).sqrt().copysign(y),
+                c: (0.5 * plus / rho).sqrt(),
+            }
+        } else {
+            Half { s: 0.0, c: 1.0 }
+        };
         Some(Self {
             rho,
-            angle: y.atan2(x),
+            angle,
             z,
             a,
             q: helix.angular_rate(),
-            s,
+            s: helix.axial_rate(),
             radial_sq: radial * radial,
             k: 4.0 * a * rho,
         })
     }
 
+    /// `|r_p − a|`: the distance from `p` (start tip frame) to the helix's cylinder, a
+    /// lower bound on its distance to every point of the helix. Lengths in the unit of
+    /// the helix radius.
+    #[inline]
+    pub fn radial_gap(helix: &Helix, p: &Point3<f64>) -> f64 {
+        (Self::axial(helix, p).3 - helix.helix_radius()).abs()
+    }
+
+    /// `p − h_o` in the helix frame's `h_x, h_y, h_z` (see `Helix::cylindrical`), and
+    /// its distance `r_p` from the axis.
+    #[inline]
+    fn axial(helix: &Helix, p: &Point3<f64>) -> (f64, f64, f64, f64) {
+        let a = helix.helix_radius();
+        let (s, c) = (helix.axial_rate(), helix.cos_slope());
+        let x = p.y + a;
+        let y = -s * p.x + c * p.z;
+        let z = c * p.x + s * p.z;
+        (x, y, z, (x * x + y * y).sqrt())
+    }
+
+    /// `Half` of the angle `q d − θ_p` at insertion `d`.
+    #[inline]
+    fn angle_at(&self, d: f64) -> Half {
+        Half::of(self.q * d).minus(self.angle)
+    }
+
+    /// `f²` at insertion `d`, given `Half` of its angle `q d − θ_p`.
+    #[inline]
+    fn value(&self, d: f64, x: Half) -> f64 {
+        let dz = d * self.s - self.z;
+        self.radial_sq + self.k * x.s * x.s + dz * dz
+    }
+
     /// `f²(d)`: the squared distance from the helix point at insertion `d` to the point.
     #[inline]
     pub fn distance_sq(&self, d: f64) -> f64 {
-        let h = (0.5 * (self.q * d - self.angle)).sin();
-        let dz = d * self.s - self.z;
-        self.radial_sq + self.k * h * h + dz * dz
+        self.value(d, self.angle_at(d))
     }
 
     /// `f(d)`.
@@ -195,20 +323,27 @@ impl HelixQuery {
     }
 
     /// The eq. (6) lower bound on `f²` over `d ∈ [d0, d1]`.
-    #[inline]
     pub fn lower_bound_sq(&self, d0: f64, d1: f64) -> f64 {
-        let len = self.q * (d1 - d0);
-        let ang = if len >= TAU {
+        let m = midpoint(d0, d1);
+        let w = 0.5 * self.q * (d1 - d0);
+        self.patch(d0, d1, w, self.angle_at(m), Half::of(w))
+    }
+
+    /// The eq. (6) patch bound over `[d0, d1]` whose midpoint has angle `x` and whose
+    /// half-width angle is `w` (`hw = Half` of it). The angular part is the distance from
+    /// `θ_p` to the arc `[x − w, x + w]` (mod 2π): zero if the arc holds a multiple of 2π
+    /// (`w ≥ π`, or `sin²(x/2) ≤ sin²(w/2)`, i.e. `cos x ≥ cos w`), else the nearer end,
+    /// `min(sin²((x − w)/2), sin²((x + w)/2))`, since `sin²(·/2)` has no interior minimum
+    /// between consecutive multiples of 2π.
+    #[inline]
+    fn patch(&self, d0: f64, d1: f64, w: f64, x: Half, hw: Half) -> f64 {
+        let ang = if w >= PI || x.s * x.s <= hw.s * hw.s {
             0.0
         } else {
-            let delta = (self.angle - self.q * d0).rem_euclid(TAU);
-            if delta <= len {
-                0.0
-            } else {
-                (delta - len).min(TAU - delta)
-            }
+            let lo = x.minus(hw).s;
+            let hi = x.plus(hw).s;
+            (lo * lo).min(hi * hi)
         };
-        let h = (0.5 * ang).sin();
         let (z0, z1) = if self.s >= 0.0 {
             (d0 * self.s, d1 * self.s)
         } else {
@@ -221,7 +356,7 @@ impl HelixQuery {
         } else {
             0.0
         };
-        self.radial_sq + self.k * h * h + dz * dz
+        self.radial_sq + self.k * ang + dz * dz
     }
 
     /// The Section V-B initial interval within `[lo, hi]` that must contain every point
@@ -262,34 +397,34 @@ impl HelixQuery {
         (d0 <= d1).then_some((d0, d1))
     }
 
-    /// Evaluates the node `[d0, d1]`: returns `(lower bound on f², m, f²(m))` with
-    /// `m` the midpoint. The bound is the larger of the eq. (6) patch bound and a
-    /// second-order Taylor bound about `m`: with `g = (f²)'(m)` and `L` a lower bound of
-    /// `(f²)''` over the node (`(f²)'' = (k/2) q² cos(q d − θ_p) + 2 sin²θ`, with the
-    /// cosine minimised over the node's angle range), `f²(m + t) ≥ f²(m) + g t + L t²/2`
-    /// for `|t| ≤ h = (d1 − d0)/2` by Taylor's theorem. The patch bound converges
-    /// linearly in the node width, the Taylor bound quadratically; together they keep
-    /// the node count logarithmic in `1/tol` even at flat minima.
+    /// Evaluates the node `[d0, d1]` with midpoint angle `x` and half-width angle
+    /// `w = q (d1 − d0)/2` (`hw = Half` of it): the lower bound on `f²`, the midpoint `m`
+    /// and `f²(m)`. The bound is the larger of the eq. (6) patch bound and a second-order
+    /// Taylor bound about `m`: with `g = (f²)'(m)` and `L` a lower bound of `(f²)''` over
+    /// the node (`(f²)'' = (k/2) q² cos(q d − θ_p) + 2 sin²θ`, with the cosine minimised
+    /// over the node's angle range: `−1` if the range holds an odd multiple of π, i.e.
+    /// `cos x ≤ −cos w`, else `cos x cos w − |sin x| sin w`),
+    /// `f²(m + t) ≥ f²(m) + g t + L t²/2` for `|t| ≤ h = (d1 − d0)/2` by Taylor's
+    /// theorem. The patch bound converges linearly in the node width, the Taylor bound
+    /// quadratically; together they keep the node count logarithmic in `1/tol` even at
+    /// flat minima. No trigonometric call: `x` and `hw` come from the parent.
     #[inline]
-    fn node(&self, d0: f64, d1: f64) -> (f64, f64, f64) {
-        let patch = self.lower_bound_sq(d0, d1);
+    fn eval(&self, d0: f64, d1: f64, x: Half, hw: Half) -> NodeValue {
         let m = midpoint(d0, d1);
         let h = 0.5 * (d1 - d0);
-        let x = self.q * m - self.angle;
-        let (sx, cx) = x.sin_cos();
+        let w = self.q * h;
+        let patch = self.patch(d0, d1, w, x, hw);
         let dz = m * self.s - self.z;
-        let fm = self.radial_sq + 0.5 * self.k * (1.0 - cx) + dz * dz;
-        let qh = self.q * h;
-        if qh > 1.0 {
-            return (patch, m, fm);
+        let fm = self.radial_sq + self.k * x.s * x.s + dz * dz;
+        if w > 1.0 {
+            return NodeValue { lb: patch, m, fm };
         }
-        // min cos over [x - qh, x + qh] (qh ≤ 1 < π): -1 if it contains an odd multiple
-        // of π, else the smaller endpoint value.
-        let xr = (x + PI).rem_euclid(TAU) - PI; // in [-π, π)
-        let cmin = if xr.abs() + qh >= PI {
+        let (sx, cx) = (x.sin(), x.cos());
+        let (sw, cw) = (hw.sin(), hw.cos());
+        let cmin = if cx <= -cw {
             -1.0
         } else {
-            (xr - qh).cos().min((xr + qh).cos())
+            cx * cw - sx.abs() * sw
         };
         let g = 0.5 * self.k * self.q * sx + 2.0 * self.s * dz;
         let l = 0.5 * self.k * self.q * self.q * cmin + 2.0 * self.s * self.s;
@@ -298,7 +433,19 @@ impl HelixQuery {
         } else {
             -g.abs() * h + 0.5 * l * h * h
         };
-        (patch.max(fm + drop), m, fm)
+        NodeValue {
+            lb: patch.max(fm + drop),
+            m,
+            fm,
+        }
+    }
+
+    /// [`HelixQuery::eval`] of `[d0, d1]` from scratch (two `sin_cos`).
+    fn node(&self, d0: f64, d1: f64) -> (NodeValue, Half, Half) {
+        let w = 0.5 * self.q * (d1 - d0);
+        let x = self.angle_at(midpoint(d0, d1));
+        let hw = Half::of(w);
+        (self.eval(d0, d1, x, hw), x, hw)
     }
 
     /// The initial interval within `[lo, hi]` (Section V-B) if its lower bound can beat
@@ -306,17 +453,17 @@ impl HelixQuery {
     /// as workspace truncation) for helices that would be pruned anyway.
     pub fn candidate_interval(&self, lo: f64, hi: f64, upper: f64, tol: f64) -> Option<(f64, f64)> {
         let (d0, d1) = self.initial_interval(lo, hi, upper)?;
-        let (lb, _, _) = self.node(d0, d1);
-        (lb.max(0.0).sqrt() < upper - tol).then_some((d0, d1))
+        let (v, _, _) = self.node(d0, d1);
+        (v.lb.max(0.0).sqrt() < upper - tol).then_some((d0, d1))
     }
 
-    /// Up to three safeguarded Newton steps on `f²` from `d`, kept inside `[d0, d1]`.
-    /// Returns the best (insertion, f²) seen, starting from `(d, f²(d))`.
-    fn polish(&self, mut d: f64, mut best_sq: f64, d0: f64, d1: f64) -> (f64, f64) {
+    /// Up to three safeguarded Newton steps on `f²` from `d` (with `f²(d) = best_sq` and
+    /// angle `x` there), kept inside `[d0, d1]`. One `sin_cos` per step. Returns the best
+    /// (insertion, f²) seen, starting from `(d, best_sq)`.
+    fn polish(&self, mut d: f64, mut best_sq: f64, mut x: Half, d0: f64, d1: f64) -> (f64, f64) {
         let mut best_d = d;
         for _ in 0..3 {
-            let x = self.q * d - self.angle;
-            let (sx, cx) = x.sin_cos();
+            let (sx, cx) = (x.sin(), x.cos());
             let dz = d * self.s - self.z;
             // d/dd f² and d²/dd² f².
             let g = 0.5 * self.k * self.q * sx + 2.0 * self.s * dz;
@@ -326,11 +473,13 @@ impl HelixQuery {
             }
             // max/min, not clamp: never a panic, whatever the interval's ends are.
             let next = (d - g / h).max(d0).min(d1);
-            let v = self.distance_sq(next);
+            let xn = self.angle_at(next);
+            let v = self.value(next, xn);
             if v < best_sq {
                 best_sq = v;
                 best_d = next;
                 d = next;
+                x = xn;
             } else {
                 break;
             }
@@ -343,9 +492,10 @@ impl HelixQuery {
     /// that); it never returns a point worse than `start`.
     pub fn local_min(&self, start: f64, lo: f64, hi: f64, iterations: usize) -> ClosestPoint {
         let d = start.max(lo).min(hi);
-        let mut best = (d, self.distance_sq(d));
+        let x = self.angle_at(d);
+        let mut best = (d, self.value(d, x));
         for _ in 0..iterations.div_ceil(3) {
-            let next = self.polish(best.0, best.1, lo, hi);
+            let next = self.polish(best.0, best.1, self.angle_at(best.0), lo, hi);
             if next.1 >= best.1 {
                 break;
             }
@@ -363,6 +513,12 @@ impl HelixQuery {
     /// Returns `Some` with a point whose distance is below `upper` and within `tol` of
     /// the true minimum over `[lo, hi]`, or `None` if no point is closer than
     /// `upper − tol`. Node counts are added to `stats`.
+    ///
+    /// Two `sin_cos` set up the root; every node below takes its trigonometry from its
+    /// parent: a child's midpoint angle is the parent's `∓` the child's half-width
+    /// (angle addition), and each level's half-width is half the one above (half-angle
+    /// identity), kept per depth. Each polish step costs one `sin_cos`. A distance taken
+    /// from carried trigonometry is recomputed from scratch at the insertion returned.
     pub fn closest(
         &self,
         lo: f64,
@@ -375,18 +531,21 @@ impl HelixQuery {
             stats.pruned += 1;
             return None;
         };
-        let (lb0, m0, f0) = self.node(d0, d1);
-        if lb0.max(0.0).sqrt() >= upper - tol {
+        let (root, x0, hw0) = self.node(d0, d1);
+        if root.lb.max(0.0).sqrt() >= upper - tol {
             stats.pruned += 1;
             return None;
         }
         stats.searched += 1;
         let mut best_sq = upper * upper;
         let mut best_d = f64::NAN;
+        // Whether best_sq came from a node's carried trigonometry (rounding accumulates
+        // with depth) rather than a fresh `sin_cos`.
+        let mut carried = false;
         for (d, v) in [
-            (d0, self.distance_sq(d0)),
-            (d1, self.distance_sq(d1)),
-            (m0, f0),
+            (d0, self.value(d0, x0.minus(hw0))),
+            (d1, self.value(d1, x0.plus(hw0))),
+            (root.m, root.fm),
         ] {
             if v < best_sq {
                 best_sq = v;
@@ -394,11 +553,27 @@ impl HelixQuery {
             }
         }
         let polish_width = 0.25 * TAU / self.q;
-        // Depth-first stack of (d0, d1, lower bound on f², depth).
-        let mut stack: [(f64, f64, f64, u32); MAX_DEPTH as usize + 2] =
-            [(0.0, 0.0, 0.0, 0); MAX_DEPTH as usize + 2];
+        // Half of the half-width angle at each depth, filled as the search descends.
+        let mut widths = [Half { s: 0.0, c: 1.0 }; MAX_DEPTH as usize + 2];
+        widths[0] = hw0;
+        let mut filled = 0usize;
+        let w0 = 0.5 * self.q * (d1 - d0);
+        // Depth-first stack.
+        let mut stack = [Node {
+            d0: 0.0,
+            d1: 0.0,
+            lb: 0.0,
+            depth: 0,
+            x: x0,
+        }; MAX_DEPTH as usize + 2];
         let mut top = 0usize;
-        stack[top] = (d0, d1, lb0, 0);
+        stack[top] = Node {
+            d0,
+            d1,
+            lb: root.lb,
+            depth: 0,
+            x: x0,
+        };
         top += 1;
         let mut budget = MAX_NODES;
         while top > 0 {
@@ -410,38 +585,70 @@ impl HelixQuery {
             }
             budget -= 1;
             top -= 1;
-            let (a, b, lb, depth) = stack[top];
+            let n = stack[top];
             stats.nodes += 1;
             let cut = best_sq.sqrt() - tol;
-            if lb.max(0.0).sqrt() >= cut || depth >= MAX_DEPTH {
+            if n.lb.max(0.0).sqrt() >= cut || n.depth >= MAX_DEPTH {
                 continue;
             }
+            let (a, b) = (n.d0, n.d1);
             let mid = midpoint(a, b);
             if b - a <= polish_width {
-                let (pd, pv) = self.polish(mid, self.distance_sq(mid), a, b);
+                let dz = mid * self.s - self.z;
+                let fm = self.radial_sq + self.k * n.x.s * n.x.s + dz * dz;
+                let (pd, pv) = self.polish(mid, fm, n.x, a, b);
                 if pv < best_sq {
                     best_sq = pv;
                     best_d = pd;
+                    carried = pd == mid;
                 }
             }
-            let (l1, m1, v1) = self.node(a, mid);
-            let (l2, m2, v2) = self.node(mid, b);
-            for (d, v) in [(m1, v1), (m2, v2)] {
-                if v < best_sq {
-                    best_sq = v;
-                    best_d = d;
+            // The children's half-width angle, w / 2.
+            let depth = n.depth as usize + 1;
+            if depth > filled {
+                let wc = w0 * 0.5f64.powi(depth as i32);
+                widths[depth] = if 2.0 * wc <= HALVING_LIMIT {
+                    widths[depth - 1].halved()
+                } else {
+                    Half::of(wc)
+                };
+                filled = depth;
+            }
+            let hw = widths[depth];
+            let (x1, x2) = (n.x.minus(hw), n.x.plus(hw));
+            let v1 = self.eval(a, mid, x1, hw);
+            let v2 = self.eval(mid, b, x2, hw);
+            for v in [v1, v2] {
+                if v.fm < best_sq {
+                    best_sq = v.fm;
+                    best_d = v.m;
+                    carried = true;
                 }
             }
             let cut = best_sq.sqrt() - tol;
-            // Push the farther child first so the nearer one is explored first.
-            let (first, second) = if l1 <= l2 {
-                ((mid, b, l2), (a, mid, l1))
-            } else {
-                ((a, mid, l1), (mid, b, l2))
+            let left = Node {
+                d0: a,
+                d1: mid,
+                lb: v1.lb,
+                depth: depth as u32,
+                x: x1,
             };
-            for (x0, x1, l) in [first, second] {
-                if l.max(0.0).sqrt() < cut {
-                    stack[top] = (x0, x1, l, depth + 1);
+            let right = Node {
+                d0: mid,
+                d1: b,
+                lb: v2.lb,
+                depth: depth as u32,
+                x: x2,
+            };
+            // Push the farther child first so the nearer one is explored first.
+            let (first, second) = if v1.lb <= v2.lb {
+                (right, left)
+            } else {
+                (left, right)
+            };
+            for c in [first, second] {
+                if c.lb.max(0.0).sqrt() < cut {
+                    stack[top] = c;
                     top += 1;
                 }
             }
@@ -449,6 +656,9 @@ impl HelixQuery {
         if best_d.is_nan() {
             None
         } else {
+            if carried {
+                best_sq = self.distance_sq(best_d);
+            }
             Some(ClosestPoint {
                 distance: best_sq.sqrt(),
                 insertion: best_d,
@@ -510,7 +720,8 @@ mod tests {
             let h = Helix::new(1.0, phi).unwrap();
             let q = HelixQuery::new(&h, &Point3::new(px, py, pz));
             let w = w / h.angular_rate();
-            let (lb, _, _) = q.node(d0, d0 + w);
+            let (v, _, _) = q.node(d0, d0 + w);
+            let lb = v.lb;
             for i in 0..=200 {
                 let d = d0 + w * i as f64 / 200.0;
                 prop_assert!(lb <= q.distance_sq(d) + 1e-12, "lb {} f2 {}", lb, q.distance_sq(d));
