@@ -45,6 +45,26 @@ pub struct Maneuver {
     turn: f64,
 }
 
+/// A lower bound on the distance from `p` to helix `h` over insertions `[0, len]` (both
+/// in the helix's start frame, lengths in the helix's unit): the helix point at `d` is
+/// at distance `a` from the axis point `h_o + d sin θ h_z`, so by the triangle inequality
+/// every point is at least (distance from `p` to the axis segment for `d ∈ [0, len]`)
+/// − `a` away. Tight for the maneuver's fast helices, whose radius `a` is tiny.
+fn segment_gap(h: &Helix, p: &Point3<f64>, len: f64) -> f64 {
+    let (s, c, a) = (h.axial_rate(), h.cos_slope(), h.helix_radius());
+    // p − h_o, and its coordinate along the axis h_z = (cos θ, 0, sin θ).
+    let v = Vector3::new(p.x, p.y + a, p.z);
+    let along = c * v.x + s * v.z;
+    // The axis segment runs over along-coordinates between 0 and len·sin θ.
+    let (lo, hi) = if s >= 0.0 {
+        (0.0, len * s)
+    } else {
+        (len * s, 0.0)
+    };
+    let t = along.max(lo).min(hi);
+    (v - Vector3::new(c * t, 0.0, s * t)).norm() - a
+}
+
 impl Maneuver {
     /// The maneuver for radius `r` and twist rate `twist > 0` (rad per unit length).
     pub fn new(radius: f64, twist: f64) -> Result<Self, ControlError> {
@@ -147,11 +167,20 @@ impl Maneuver {
         let mut best: Option<ClosestPoint> = None;
         let mut upper = upper;
         let want0 = len0.min(horizon);
-        let l0 = limit(&Pose::identity(), first, want0);
-        let q0 = HelixQuery::new(first, p);
-        if let Some(c) = q0.closest(0.0, l0, upper, tol, stats) {
-            upper = c.distance;
-            best = Some(c);
+        let l0 = if bounded {
+            limit(&Pose::identity(), first, want0)
+        } else {
+            want0
+        };
+        if segment_gap(first, p, l0) < upper - tol {
+            if let Some(c) = HelixQuery::within(first, p, upper - tol)
+                .and_then(|q| q.closest(0.0, l0, upper, tol, stats))
+            {
+                upper = c.distance;
+                best = Some(c);
+            }
+        } else {
+            stats.pruned += 1;
         }
         if l0 < want0 {
             return best;
@@ -177,10 +206,12 @@ impl Maneuver {
                 break;
             }
             let want = self.turn.min(horizon - start);
-            let seg_start = f1 * nalgebra::Translation3::from(offset);
-            let len = limit(&seg_start, helix, want);
-            // The segment lies in the ball of radius `turn` about its start.
-            if local.coords.norm() - self.turn < upper - tol {
+            let len = if bounded {
+                limit(&(f1 * nalgebra::Translation3::from(offset)), helix, want)
+            } else {
+                want
+            };
+            if segment_gap(helix, &local, len) < upper - tol {
                 let q = HelixQuery::new(helix, &local);
                 if let Some(c) = q.closest(0.0, len, upper, tol, stats) {
                     upper = c.distance;
@@ -280,6 +311,32 @@ impl Maneuver {
 #[cfg(test)]
 mod tests {
     use super::*;
+
+    /// The segment bound never exceeds the true distance to any sampled point of the
+    /// segment, for the maneuver's fast helices and slow ones.
+    #[test]
+    fn segment_gap_is_a_lower_bound() {
+        for twist in [31.4, -31.4, 2.0, -0.5, 0.0] {
+            let h = Helix::new(1.0, twist).unwrap();
+            for (i, p) in [
+                Point3::new(0.01, -0.02, 0.1),
+                Point3::new(0.5, 0.3, -0.2),
+                Point3::new(-0.1, 0.0, 0.25),
+                Point3::new(2.0, -1.0, 3.0),
+            ]
+            .iter()
+            .enumerate()
+            {
+                let len = 0.05 + 0.1 * i as f64;
+                let gap = segment_gap(&h, p, len);
+                for k in 0..=2000 {
+                    let d = len * k as f64 / 2000.0;
+                    let dist = (h.position(d) - p.coords).norm();
+                    assert!(gap <= dist + 1e-12, "{twist} {p}: gap {gap} > {dist}");
+                }
+            }
+        }
+    }
     use needlesteer_math::kinematics::advance;
 
     /// The maneuver trajectory agrees with integrating the screw exponential segment by

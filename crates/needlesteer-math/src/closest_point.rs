@@ -232,6 +232,104 @@ struct NodeValue {
     fm: f64,
 }
 
+/// The state of one branch-and-bound search: the best point so far, the node budget
+/// and the counters. The search is a depth-first recursion (depth at most
+/// [`MAX_DEPTH`]), nearer child first; its frames need no initialised stack array.
+struct Search<'a> {
+    q: &'a HelixQuery,
+    tol: f64,
+    polish_width: f64,
+    best_sq: f64,
+    best_d: f64,
+    carried: bool,
+    budget: u64,
+    exhausted: bool,
+    stats: &'a mut SearchStats,
+}
+
+impl Search<'_> {
+    /// Examines node `n`, whose half-width angle has `Half` `hw`: prunes it if its bound
+    /// cannot beat the best by `tol`, else polishes small nodes, splits it, and visits
+    /// the children that can still win, nearer first.
+    fn visit(&mut self, n: Node, hw: Half) {
+        if self.exhausted {
+            return;
+        }
+        if self.budget == 0 {
+            // A degenerate query (a near-planar helix whose turns the bounds cannot
+            // tell apart over a huge interval): keep the best point found.
+            self.exhausted = true;
+            return;
+        }
+        self.budget -= 1;
+        self.stats.nodes += 1;
+        let q = self.q;
+        let cut = self.best_sq.sqrt() - self.tol;
+        if n.lb.max(0.0).sqrt() >= cut || n.depth >= MAX_DEPTH {
+            return;
+        }
+        let (a, b) = (n.d0, n.d1);
+        let mid = midpoint(a, b);
+        if b - a <= self.polish_width {
+            let dz = mid * q.s - q.z;
+            let fm = q.radial_sq + q.k * n.x.s * n.x.s + dz * dz;
+            let (pd, pv) = q.polish(mid, fm, n.x, a, b);
+            if pv < self.best_sq {
+                self.best_sq = pv;
+                self.best_d = pd;
+                self.carried = pd == mid;
+            }
+        }
+        // The children's half-width angle is half of this node's.
+        let wc = 0.25 * q.q * (b - a);
+        let hc = if 2.0 * wc <= HALVING_LIMIT {
+            hw.halved()
+        } else {
+            Half::of(wc)
+        };
+        let (x1, x2) = (n.x.minus(hc), n.x.plus(hc));
+        let v1 = q.eval(a, mid, x1, hc);
+        let v2 = q.eval(mid, b, x2, hc);
+        for v in [v1, v2] {
+            if v.fm < self.best_sq {
+                self.best_sq = v.fm;
+                self.best_d = v.m;
+                self.carried = true;
+            }
+        }
+        let cut = self.best_sq.sqrt() - self.tol;
+        let depth = n.depth + 1;
+        let left = Node {
+            d0: a,
+            d1: mid,
+            lb: v1.lb,
+            depth,
+            x: x1,
+        };
+        let right = Node {
+            d0: mid,
+            d1: b,
+            lb: v2.lb,
+            depth,
+            x: x2,
+        };
+        let (near, far) = if v1.lb <= v2.lb {
+            (left, right)
+        } else {
+            (right, left)
+        };
+        // Both admitted against the bound after this split; each re-checked on entry
+        // against the best found by then.
+        let (go_near, go_far) = (near.lb.max(0.0).sqrt() < cut, far.lb.max(0.0).sqrt() < cut);
+        if go_near {
+            self.visit(near, hc);
+        }
+        if go_far {
+            self.visit(far, hc);
+        }
+    }
+}
+
 impl HelixQuery {
     /// Prepares the query of point `p` (in the helix's start tip frame) against `helix`.
     pub fn new(helix: &Helix, p: &Point3<f64>) -> Self {
@@ -516,8 +614,8 @@ impl HelixQuery {
     ///
     /// Two `sin_cos` set up the root; every node below takes its trigonometry from its
     /// parent: a child's midpoint angle is the parent's `∓` the child's half-width
-    /// (angle addition), and each level's half-width is half the one above (half-angle
-    /// identity), kept per depth. Each polish step costs one `sin_cos`. A distance taken
+    /// (angle addition), and the child's half-width is half the parent's (half-angle
+    /// identity). Each polish step costs one `sin_cos`. A distance taken
     /// from carried trigonometry is recomputed from scratch at the insertion returned.
     pub fn closest(
         &self,
@@ -552,107 +650,32 @@ impl HelixQuery {
                 best_d = d;
             }
         }
-        let polish_width = 0.25 * TAU / self.q;
-        // Half of the half-width angle at each depth, filled as the search descends.
-        let mut widths = [Half { s: 0.0, c: 1.0 }; MAX_DEPTH as usize + 2];
-        widths[0] = hw0;
-        let mut filled = 0usize;
-        let w0 = 0.5 * self.q * (d1 - d0);
-        // Depth-first stack.
-        let mut stack = [Node {
-            d0: 0.0,
-            d1: 0.0,
-            lb: 0.0,
-            depth: 0,
-            x: x0,
-        }; MAX_DEPTH as usize + 2];
-        let mut top = 0usize;
-        stack[top] = Node {
-            d0,
-            d1,
-            lb: root.lb,
-            depth: 0,
-            x: x0,
+        let mut search = Search {
+            q: self,
+            tol,
+            polish_width: 0.25 * TAU / self.q,
+            best_sq,
+            best_d,
+            carried: false,
+            budget: MAX_NODES,
+            exhausted: false,
+            stats,
         };
-        top += 1;
-        let mut budget = MAX_NODES;
-        while top > 0 {
-            if budget == 0 {
-                // A degenerate query (a near-planar helix whose turns the bounds cannot
-                // tell apart over a huge interval): keep the best point found.
-                stats.exhausted += 1;
-                break;
-            }
-            budget -= 1;
-            top -= 1;
-            let n = stack[top];
-            stats.nodes += 1;
-            let cut = best_sq.sqrt() - tol;
-            if n.lb.max(0.0).sqrt() >= cut || n.depth >= MAX_DEPTH {
-                continue;
-            }
-            let (a, b) = (n.d0, n.d1);
-            let mid = midpoint(a, b);
-            if b - a <= polish_width {
-                let dz = mid * self.s - self.z;
-                let fm = self.radial_sq + self.k * n.x.s * n.x.s + dz * dz;
-                let (pd, pv) = self.polish(mid, fm, n.x, a, b);
-                if pv < best_sq {
-                    best_sq = pv;
-                    best_d = pd;
-                    carried = pd == mid;
-                }
-            }
-            // The children's half-width angle, w / 2.
-            let depth = n.depth as usize + 1;
-            if depth > filled {
-                let wc = w0 * 0.5f64.powi(depth as i32);
-                widths[depth] = if 2.0 * wc <= HALVING_LIMIT {
-                    widths[depth - 1].halved()
-                } else {
-                    Half::of(wc)
-                };
-                filled = depth;
-            }
-            let hw = widths[depth];
-            let (x1, x2) = (n.x.minus(hw), n.x.plus(hw));
-            let v1 = self.eval(a, mid, x1, hw);
-            let v2 = self.eval(mid, b, x2, hw);
-            for v in [v1, v2] {
-                if v.fm < best_sq {
-                    best_sq = v.fm;
-                    best_d = v.m;
-                    carried = true;
-                }
-            }
-            let cut = best_sq.sqrt() - tol;
-            let left = Node {
-                d0: a,
-                d1: mid,
-                lb: v1.lb,
-                depth: depth as u32,
-                x: x1,
-            };
-            let right = Node {
-                d0: mid,
-                d1: b,
-                lb: v2.lb,
-                depth: depth as u32,
-                x: x2,
-            };
-            // Push the farther child first so the nearer one is explored first.
-            let (first, second) = if v1.lb <= v2.lb {
-                (right, left)
-            } else {
-                (left, right)
-            };
-            for c in [first, second] {
-                if c.lb.max(0.0).sqrt() < cut {
-                    stack[top] = c;
-                    top += 1;
-                }
-            }
+        search.visit(
+            Node {
+                d0,
+                d1,
+                lb: root.lb,
+                depth: 0,
+                x: x0,
+            },
+            hw0,
+        );
+        if search.exhausted {
+            search.stats.exhausted += 1;
         }
+        let (mut best_sq, best_d) = (search.best_sq, search.best_d);
+        carried |= search.carried;
         if best_d.is_nan() {
             None
         } else {

@@ -78,7 +78,12 @@ impl Helix {
             });
         }
         let k = 1.0 / radius;
-        let q = k.hypot(twist);
+        // hypot guards against overflow, which only inputs beyond 1e150 can reach.
+        let q = if k < 1e150 && twist.abs() < 1e150 {
+            (k * k + twist * twist).sqrt()
+        } else {
+            k.hypot(twist)
+        };
         Ok(Self {
             radius,
             twist,

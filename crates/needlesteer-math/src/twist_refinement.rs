@@ -115,7 +115,7 @@ pub fn refine_twist(problem: &TwistProblem, p: &Point3<f64>) -> Option<Refined> 
                 let (l1, l2) = (m + h, m - h);
                 let (vx, vy) = if a12 != 0.0 {
                     let (x, y) = (l1 - a22, a12);
-                    let n = x.hypot(y);
+                    let n = (x * x + y * y).sqrt();
                     (x / n, y / n)
                 } else if a11 >= a22 {
                     (1.0, 0.0)
