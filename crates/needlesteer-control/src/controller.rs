@@ -654,6 +654,10 @@ impl Controller {
                     (problem.twist_lo, REFINE_END_PROBE),
                     (problem.twist_hi, REFINE_END_PROBE),
                 ] {
+                    // A probe from the end where the main run stopped repeats it.
+                    if out.is_some_and(|(t, _)| t == twist) {
+                        continue;
+                    }
                     let start = TwistProblem {
                         twist,
                         iterations,

@@ -43,6 +43,9 @@ pub struct Maneuver {
     plus: Helix,
     minus: Helix,
     turn: f64,
+    /// The displacements of one full turn of `plus` and of `minus` (pure translations).
+    plus_turn: Vector3<f64>,
+    minus_turn: Vector3<f64>,
 }
 
 /// A lower bound on the distance from `p` to helix `h` over insertions `[0, len]` (both
@@ -71,10 +74,13 @@ impl Maneuver {
         needlesteer_math::positive("maneuver twist", twist)?;
         let plus = Helix::new(radius, twist)?;
         let minus = Helix::new(radius, -twist)?;
+        let turn = plus.turn_length();
         Ok(Self {
             plus,
             minus,
-            turn: plus.turn_length(),
+            turn,
+            plus_turn: plus.position(turn),
+            minus_turn: minus.position(turn),
         })
     }
 
@@ -85,7 +91,7 @@ impl Maneuver {
 
     /// Net displacement of one cycle in the tip frame, `(0, 0, 4π r sin²θ cos θ)`.
     pub fn cycle_displacement(&self) -> Vector3<f64> {
-        self.plus.position(self.turn) + self.minus.position(self.turn)
+        self.plus_turn + self.minus_turn
     }
 
     /// Wraps a phase into `[0, cycle_length)`.
@@ -107,6 +113,15 @@ impl Maneuver {
             (self.plus.twist(), self.turn - p)
         } else {
             (self.minus.twist(), self.cycle_length() - p)
+        }
+    }
+
+    /// The displacement of one full turn of `helix` (`plus` or `minus`).
+    fn turn_of(&self, helix: &Helix) -> Vector3<f64> {
+        if std::ptr::eq(helix, &self.plus) {
+            self.plus_turn
+        } else {
+            self.minus_turn
         }
     }
 
@@ -135,7 +150,7 @@ impl Maneuver {
         local += if within <= self.turn {
             second.position(within)
         } else {
-            second.position(self.turn) + first.position(within - self.turn)
+            self.turn_of(second) + first.position(within - self.turn)
         };
         f1 * Point3::from(local) - Point3::origin()
     }
@@ -226,7 +241,7 @@ impl Maneuver {
             if len < want {
                 break;
             }
-            offset += helix.position(self.turn);
+            offset += self.turn_of(helix);
             start += self.turn;
             helix = if std::ptr::eq(helix, &self.plus) {
                 &self.minus
@@ -297,7 +312,7 @@ impl Maneuver {
             if len < want || start >= horizon {
                 break;
             }
-            pose *= nalgebra::Translation3::from(helix.position(self.turn));
+            pose *= nalgebra::Translation3::from(self.turn_of(helix));
             helix = if std::ptr::eq(helix, &self.plus) {
                 &self.minus
             } else {
