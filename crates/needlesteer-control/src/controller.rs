@@ -37,8 +37,11 @@ use needlesteer_math::{
     TwistProblem, MAX_REFINE_ITERATIONS,
 };
 
+/// Helix sets up to this size have their cylinder gaps computed in one batch per
+/// iteration (the paper's set has 100).
+const GAP_BATCH: usize = 128;
 /// Newton iterations of the refinement's probes from the ends of the bracket.
-const REFINE_END_PROBE: u32 = 4;
+const REFINE_END_PROBE: u32 = 3;
 /// Tolerance of the lagged twist refinement in the slope `θ = atan(r φ)`, rad (the
 /// paper's 100-helix spacing is 0.031 rad).
 const REFINE_TOLERANCE: f64 = 1e-9;
@@ -303,8 +306,15 @@ impl Controller {
         // baseline prunes nothing).
         let quick = lag.is_none() && cfg.dense_samples.is_none();
         let tol = cfg.tolerance;
+        // The gaps of up to GAP_BATCH helices in one vectorised pass; beyond, one by one.
+        let mut gaps = [0.0f64; GAP_BATCH];
+        let batched = quick && n <= GAP_BATCH;
+        if batched {
+            self.proposals.radial_gaps(p, &mut gaps[..n]);
+        }
         // Visit helices outward from the previous selection: start, start+1, start-1, …
         let (mut up, mut below, mut take_up) = (start, start, true);
+        let mut pruned = 0u64;
         while up < n || below > 0 {
             let index = if (take_up && up < n) || below == 0 {
                 up += 1;
@@ -314,15 +324,22 @@ impl Controller {
                 below
             };
             // The first visit is `start` itself; then upward and downward in turn.
-            take_up = index < start || index == start;
-            let h = &helices[index];
-            if quick && HelixQuery::radial_gap(h, p) >= best.distance - tol {
-                stats.pruned += 1;
+            take_up = index <= start;
+            let gap = if batched {
+                gaps[index]
+            } else if quick {
+                HelixQuery::radial_gap(&helices[index], p)
+            } else {
+                f64::NEG_INFINITY
+            };
+            if gap >= best.distance - tol {
+                pruned += 1;
                 continue;
             }
             if !budget.allows(stats.nodes) {
                 break;
             }
+            let h = &helices[index];
             if search_helix(h, &mut best, stats) {
                 selected = Selected::Helix {
                     index,
@@ -330,6 +347,7 @@ impl Controller {
                 };
             }
         }
+        stats.pruned += pruned;
         if !matches!(self.previous, Selected::Maneuver { .. })
             && budget.allows(stats.nodes)
             && search_maneuver(&mut best, stats)

@@ -201,9 +201,22 @@ impl Maneuver {
             return best;
         }
         // Later segments are full turns: pure translations in the frame at the end of
-        // the first segment.
-        let f1: Pose = first.frame(len0);
-        let p1 = f1.inverse_transform_point(p);
+        // the first segment (itself a full turn, a translation, at the cycle's start).
+        let p1 = if len0 == self.turn {
+            p - self.turn_of(first)
+        } else {
+            first.frame(len0).inverse_transform_point(p)
+        };
+        let f1 = || -> Pose {
+            if len0 == self.turn {
+                Pose::from_parts(
+                    self.turn_of(first).into(),
+                    nalgebra::UnitQuaternion::identity(),
+                )
+            } else {
+                first.frame(len0)
+            }
+        };
         let mut offset = Vector3::zeros();
         let mut start = len0;
         let mut helix = second;
@@ -222,7 +235,7 @@ impl Maneuver {
             }
             let want = self.turn.min(horizon - start);
             let len = if bounded {
-                limit(&(f1 * nalgebra::Translation3::from(offset)), helix, want)
+                limit(&(f1() * nalgebra::Translation3::from(offset)), helix, want)
             } else {
                 want
             };

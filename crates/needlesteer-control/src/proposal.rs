@@ -5,12 +5,18 @@
 //! even spacing in `φ` (Section V-A). The endpoints are exactly `±φ_max`.
 
 use crate::ControlError;
+use nalgebra::Point3;
 use needlesteer_math::Helix;
 
 /// A fixed set of constant-twist helices, all relative to the current tip frame.
 #[derive(Debug, Clone)]
 pub struct ProposalSet {
     helices: Vec<Helix>,
+    /// Each helix's radius `a`, `sin θ` and `cos θ`, side by side for
+    /// [`ProposalSet::radial_gaps`].
+    a: Vec<f64>,
+    sin: Vec<f64>,
+    cos: Vec<f64>,
 }
 
 impl ProposalSet {
@@ -23,7 +29,40 @@ impl ProposalSet {
         let helices = (0..n)
             .map(|i| Self::helix(i, n, radius, max_twist))
             .collect::<Result<Vec<_>, _>>()?;
-        Ok(Self { helices })
+        let mut set = Self {
+            helices,
+            a: vec![0.0; n],
+            sin: vec![0.0; n],
+            cos: vec![0.0; n],
+        };
+        set.columns();
+        Ok(set)
+    }
+
+    /// Fills the side-by-side columns from the helices.
+    fn columns(&mut self) {
+        for (i, h) in self.helices.iter().enumerate() {
+            self.a[i] = h.helix_radius();
+            self.sin[i] = h.axial_rate();
+            self.cos[i] = h.cos_slope();
+        }
+    }
+
+    /// Writes into `out` (one entry per helix) each helix's cylinder gap `|r_p − a|` for
+    /// the point `p` (tip frame): a lower bound on the distance from `p` to every point of
+    /// that helix ([`needlesteer_math::HelixQuery::radial_gap`]). A branch-free loop over
+    /// the columns, which the compiler vectorises.
+    ///
+    /// # Panics
+    /// If `out.len()` is not the number of helices.
+    pub fn radial_gaps(&self, p: &Point3<f64>, out: &mut [f64]) {
+        assert_eq!(out.len(), self.helices.len(), "one gap per helix");
+        let (px, py, pz) = (p.x, p.y, p.z);
+        for (((g, &a), &s), &c) in out.iter_mut().zip(&self.a).zip(&self.sin).zip(&self.cos) {
+            let x = py + a;
+            let y = c * pz - s * px;
+            *g = ((x * x + y * y).sqrt() - a).abs();
+        }
     }
 
     /// The same set for curvature radius `radius`, in place (no allocation).
@@ -33,6 +72,7 @@ impl ProposalSet {
         for i in 0..n {
             self.helices[i] = Self::helix(i, n, radius, max_twist)?;
         }
+        self.columns();
         Ok(())
     }
 
@@ -88,5 +128,20 @@ mod tests {
             ProposalSet::new(1.0, 1.0, 1).unwrap().helices()[0].twist(),
             0.0
         );
+    }
+
+    /// The batched gaps are the per-helix cylinder gaps, before and after a rebuild.
+    #[test]
+    fn radial_gaps_match_each_helix() {
+        let mut set = ProposalSet::new(1.0, 10.0 * std::f64::consts::PI, 37).unwrap();
+        let p = Point3::new(0.3, -1.2, 2.5);
+        let mut out = vec![0.0; 37];
+        for radius in [1.0, 1.3] {
+            set.rebuild(radius, 10.0 * std::f64::consts::PI).unwrap();
+            set.radial_gaps(&p, &mut out);
+            for (g, h) in out.iter().zip(set.helices()) {
+                assert_eq!(*g, needlesteer_math::HelixQuery::radial_gap(h, &p));
+            }
+        }
     }
 }

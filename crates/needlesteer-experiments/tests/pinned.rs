@@ -8,19 +8,19 @@ use needlesteer_experiments::{sweep, Scenario};
 
 /// (scenario file, trial index at grid 5, final error's bits).
 const RIGID: [(&str, usize, u64); 13] = [
-    ("table1-reference", 3, 0x3e1b34f2c76ce939),
+    ("table1-reference", 3, 0x3e21416fae106137),
     ("table1-reference-discrete", 7, 0x3f73510ebcc8113b),
-    ("table1-reduced-twist", 11, 0x3f7eb2b39c594631),
-    ("table1-no-maneuver", 16, 0x3f6264e9c68b4b49),
-    ("table1-bounded", 20, 0x3e73a023f77abbe0),
-    ("table2-target-noise-2", 2, 0x3fa69901a95befca),
-    ("table2-target-noise-4", 8, 0x3f9320d58b39d90e),
-    ("table2-pose-noise", 13, 0x3fa90c8e51745e46),
-    ("table2-deflections", 18, 0x3fb5355cd192c8ec),
-    ("table2-deflections-axes", 18, 0x3fb67105ddb341e5),
-    ("table2-curvature-08", 6, 0x3f804be67696bd44),
-    ("table2-curvature-12", 22, 0x3f6c0d30019e4c8d),
-    ("table2-twist-lag", 12, 0x3f6408e16964a7ac),
+    ("table1-reduced-twist", 11, 0x3f7eb9cd75558124),
+    ("table1-no-maneuver", 16, 0x3f6268c92ac281d1),
+    ("table1-bounded", 20, 0x3f4249d1ac6bc874),
+    ("table2-target-noise-2", 2, 0x3f912704c5b9a377),
+    ("table2-target-noise-4", 8, 0x3fb0975b097819cd),
+    ("table2-pose-noise", 13, 0x3fb6d3df15551c22),
+    ("table2-deflections", 18, 0x3f928957e71b023a),
+    ("table2-deflections-axes", 18, 0x3fb3367a86d43c28),
+    ("table2-curvature-08", 6, 0x3f853510c31ebba0),
+    ("table2-curvature-12", 22, 0x3f6bc864a4175242),
+    ("table2-twist-lag", 12, 0x3f62fcbfb6d05c59),
 ];
 
 fn scenario(name: &str, grid: usize) -> Scenario {
@@ -46,13 +46,13 @@ fn table1_reference_row_at_grid_10_is_bit_identical() {
     let records = sweep::run_scenario(&s, None, &|| {}).unwrap();
     let summary = sweep::Summary::of(&records, s.controller.radius);
     assert_eq!(summary.trials, 100);
-    assert_eq!(summary.mean_pct_r.to_bits(), 0x3fb5b0c87d3bb928); // 0.08472874696210353 % r
-    assert_eq!(summary.std_pct_r.to_bits(), 0x3fc779b758b98a76); // 0.18340198356880294 % r
+    assert_eq!(summary.mean_pct_r.to_bits(), 0x3fb924d2cc38cc28); // 0.09821813093076115 % r
+    assert_eq!(summary.std_pct_r.to_bits(), 0x3fc5de03ea64d261); // 0.17083786911975365 % r
 }
 
 #[test]
 fn fig8_closed_loop_error_is_bit_identical() {
     let scene = Scene::builtin("fig8").unwrap();
     let r = run_trial_fem(&scene, Mode::Closed, f64::INFINITY, &mut Quiet).unwrap();
-    assert_eq!(r.final_error_mm, 0.009774508694005575);
+    assert_eq!(r.final_error_mm, 0.006821457001589418);
 }

@@ -121,7 +121,7 @@ impl Half {
     /// `Half` of `alpha`, by one `sin_cos`.
     #[inline]
     fn of(alpha: f64) -> Self {
-        let (s, c) = (0.5 * alpha).sin_cos();
+        let (s, c) = crate::trig::sin_cos(0.5 * alpha);
         Self { s, c }
     }
 

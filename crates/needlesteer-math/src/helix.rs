@@ -179,7 +179,7 @@ impl Helix {
     /// `φ` in rad per unit length.
     pub fn jet(&self, d: f64) -> HelixJet {
         let (s, c, a, q) = (self.sin_t, self.cos_t, self.a, self.q);
-        let (h, hc) = (0.5 * q * d).sin_cos();
+        let (h, hc) = crate::trig::sin_cos(0.5 * q * d);
         let su = 2.0 * h * hc;
         let cu = 1.0 - 2.0 * h * h;
         let position = Vector3::new(

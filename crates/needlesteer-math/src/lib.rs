@@ -20,6 +20,7 @@
 //! * [`closest_point`]: the branch-and-bound closest point of Section V-A to V-C.
 //! * [`interval`]: conservative bounding boxes of helix segments (Section V-D).
 //! * [`minimize`]: Brent's scalar minimisation on a bracket.
+//! * [`trig`]: sine and cosine in plain IEEE arithmetic (the same bits everywhere).
 //! * [`twist_lag`]: the twist-lag model of Section VI-B 5 in closed form.
 //! * [`twist_refinement`]: the closest point over a continuous range of twist rates
 //!   (Levenberg–Marquardt on the helix family, closed-form Jacobian).
@@ -32,6 +33,7 @@ pub mod helix;
 pub mod interval;
 pub mod kinematics;
 pub mod minimize;
+pub mod trig;
 pub mod twist_lag;
 pub mod twist_refinement;
 pub mod validate;
