@@ -165,6 +165,7 @@ fn run_suite(
             if pass == 0 && i > 0 {
                 break;
             }
+            needlesteer_experiments::interrupt::check()?;
             let mut tissue =
                 RigidTissue::new(Pose::identity(), *t, 1.0)?.with_workspace(ws.clone());
             let before = policy.times.len();

@@ -91,6 +91,14 @@ fn main() -> ExitCode {
             return ExitCode::from(2);
         }
     };
+    // Ctrl-C: long runs stop between units of work and write no result that looks
+    // complete (`needlesteer_experiments::interrupt`); a second Ctrl-C ends at once.
+    let _ = ctrlc::set_handler(|| {
+        if needlesteer_experiments::interrupt::requested() {
+            std::process::exit(130);
+        }
+        needlesteer_experiments::interrupt::request();
+    });
     let result = match cli.command {
         Command::Demo(a) => steer::demo(&a),
         Command::Helix(a) => steer::helix(&a),
@@ -103,8 +111,22 @@ fn main() -> ExitCode {
         Command::Tissue(a) => tissue::tissue(&a),
         Command::CalibrateNeedle(a) => tissue::calibrate(&a),
     };
+    let result = result.and_then(|()| {
+        // A run that finished its work regardless (such as a trial ended `interrupted`)
+        // still reports the interrupt.
+        needlesteer_experiments::interrupt::check().map_err(anyhow::Error::new)
+    });
     match result {
         Ok(()) => ExitCode::SUCCESS,
+        Err(e)
+            if matches!(
+                e.downcast_ref::<needlesteer_experiments::ExperimentError>(),
+                Some(needlesteer_experiments::ExperimentError::Interrupted)
+            ) =>
+        {
+            eprintln!("needlesteer: interrupted; no result was written for the unfinished work");
+            ExitCode::from(130)
+        }
         Err(e) => {
             // The outermost message: library errors already state their cause.
             let msg = format!("{e}").replace('\n', " ");

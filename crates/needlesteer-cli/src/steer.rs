@@ -5,10 +5,13 @@ use crate::input_error;
 use crate::outln;
 use anyhow::Result;
 use nalgebra::Point3;
-use needlesteer_control::{Controller, ControllerConfig, StepPolicy, Workspace};
+use needlesteer_control::{Controller, ControllerConfig, StepPolicy, Termination, Workspace};
 use needlesteer_experiments::targets::parse_targets;
+use needlesteer_experiments::ExperimentError;
 use needlesteer_math::{non_negative, positive, Helix, Pose};
-use needlesteer_sim::{region_r_grid, run_trial, trial_rng, RigidTissue, TrialConfig, TrialResult};
+use needlesteer_sim::{
+    region_r_grid, run_observed, trial_rng, Observer, Plant, RigidTissue, TrialConfig, TrialResult,
+};
 use serde::Serialize;
 use std::io::Write;
 use std::path::Path;
@@ -184,7 +187,20 @@ pub fn run_one(
     let mut cfg = TrialConfig::for_radius(radius);
     cfg.record_trace = trace;
     let mut rng = trial_rng(seed, index);
-    Ok(run_trial(controller, &mut tissue, &cfg, &mut rng)?)
+    let r = run_observed(controller, &mut tissue, &cfg, &mut rng, &mut Interruptible)?;
+    if r.termination == Termination::Interrupted {
+        return Err(ExperimentError::Interrupted.into());
+    }
+    Ok(r)
+}
+
+/// Ends a trial at the user's interrupt (Ctrl-C).
+struct Interruptible;
+
+impl<P: Plant> Observer<P> for Interruptible {
+    fn stop(&self) -> bool {
+        needlesteer_experiments::interrupt::requested()
+    }
 }
 
 /// `needlesteer helix`.

@@ -720,3 +720,38 @@ fn extreme_inputs_get_a_result_or_a_named_limit() {
     assert_eq!(v["termination"], "length_limit");
     assert!(t0.elapsed().as_secs() < 20, "{:?}", t0.elapsed());
 }
+
+/// Ctrl-C (SIGINT) ends a long sweep cleanly: exit code 130, one line on stderr, and no
+/// result file for the unfinished sweep (none that looks complete, none half-written).
+#[test]
+fn interrupt_ends_a_sweep_without_a_result_file() {
+    use std::process::Stdio;
+    let out = tmp_dir("interrupted");
+    let scenario = format!(
+        "{}/../../scenarios/table2-twist-lag.toml",
+        env!("CARGO_MANIFEST_DIR")
+    );
+    let child = Command::new(env!("CARGO_BIN_EXE_needlesteer"))
+        .args(["run", &scenario, "--grid", "200", "--out"])
+        .arg(&out)
+        .stdout(Stdio::piped())
+        .stderr(Stdio::piped())
+        .spawn()
+        .unwrap();
+    // 40 000 trials take minutes; interrupt after the sweep has started.
+    std::thread::sleep(std::time::Duration::from_millis(1500));
+    let killed = Command::new("kill")
+        .args(["-INT", &child.id().to_string()])
+        .status()
+        .unwrap();
+    assert!(killed.success());
+    let done = child.wait_with_output().unwrap();
+    let err = String::from_utf8_lossy(&done.stderr);
+    assert_eq!(done.status.code(), Some(130), "{err}");
+    assert!(err.contains("interrupted"), "{err}");
+    assert!(!err.contains("panicked"), "{err}");
+    let written: Vec<_> = std::fs::read_dir(&out)
+        .map(|d| d.filter_map(|e| e.ok()).map(|e| e.file_name()).collect())
+        .unwrap_or_default();
+    assert!(written.is_empty(), "files written: {written:?}");
+}

@@ -73,7 +73,7 @@ pub struct ControllerConfig {
     /// which an iteration without a new closest approach sends the controller into
     /// recovery, and a second one stops it ([`crate::Termination::Stalled`]).
     pub stall_length: f64,
-    /// The stall rule's insertion budget factor `B` (default 10): a trial stops
+    /// The stall rule's insertion budget factor `B` (default 6): a trial stops
     /// (stalled) once it has inserted `B (d₀ + stall_length)`, `d₀` the first observed
     /// distance.
     pub stall_budget: f64,
@@ -134,7 +134,7 @@ impl ControllerConfig {
             horizon: None,
             lead: None,
             stall_length: 2.0 * std::f64::consts::PI * radius,
-            stall_budget: 10.0,
+            stall_budget: 6.0,
             recovery_lead: radius,
             recovery_progress: 0.5,
             deadline_us: None,

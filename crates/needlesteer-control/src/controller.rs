@@ -825,7 +825,11 @@ impl Controller {
         // Adaptive horizon: the shortest of lead, 2 lead, 4 lead, … (then the full
         // horizon) within which some proposal improves on the current distance by more
         // than ε (in recovery: by more than max(ε, gain · min(horizon, ‖p‖))).
-        let full = self.horizon();
+        // No plan longer than the insertion the stall budget has left: the controller
+        // would give it up before it arrives.
+        let full = self
+            .horizon()
+            .min(self.stall.remaining(cfg.stall_length, cfg.stall_budget));
         let mut horizon = lead.map_or(full, |l| l.min(full));
         let mut budget = Budget::new(
             start,

@@ -17,8 +17,12 @@ use crate::ControlError;
 use nalgebra::{Point3, Vector3};
 use needlesteer_math::{ClosestPoint, Helix, HelixQuery, Pose, SearchStats};
 
-/// Safety cap on the number of maneuver segments examined in one search.
-const MAX_SEGMENTS: usize = 100_000;
+/// Safety cap on the number of maneuver segments examined in one search: with the
+/// default twist bound a segment is `0.2 r` long, so this is about 800 r of maneuver,
+/// and far targets skip whole cycles before it counts. It bounds one step's time (a
+/// step at a twist bound of 1e9 / r, whose segments are 6e-9 r long, once examined
+/// 100 000 segments, 1.5 ms, in every iteration).
+const MAX_SEGMENTS: usize = 4_096;
 
 /// What a maneuver closest-point search looks for (lengths in the controller's unit).
 #[derive(Debug, Clone, Copy, PartialEq)]
@@ -399,8 +403,9 @@ mod tests {
     fn skipping_cycles_finds_the_exhaustive_closest_point() {
         let m = Maneuver::new(1.0, 10.0 * std::f64::consts::PI).unwrap();
         for p in [
-            Point3::new(0.3, -0.2, 2.0e3),
-            Point3::new(-5.0, 4.0, 7.5e3),
+            // Within the exhaustive search's reach (MAX_SEGMENTS segments of 0.2 r).
+            Point3::new(0.3, -0.2, 300.0),
+            Point3::new(-5.0, 4.0, 650.0),
             Point3::new(0.0, 0.0, 40.0),
         ] {
             let search = |bounded| {

@@ -17,9 +17,13 @@
 //! * whatever the records, it also stops (stalled) once the trial has inserted
 //!   `B (d₀ + W)` in all, with `d₀` the first observed distance and the **budget**
 //!   `B` ([`ControllerConfig::stall_budget`](crate::ControllerConfig::stall_budget),
-//!   default 10): progress by a string of tiny records cannot go on for ever either.
-//!   No trial of the paper's tables needs more than 4.5 (`d₀ + 2πr`) (measured over
-//!   every row of `needlesteer reproduce`).
+//!   default 6): progress by a string of tiny records cannot go on for ever either.
+//!   No trial of the paper's tables needs more than 4.6 (`d₀ + 2πr`) (measured over
+//!   every row of Tables I and II with `needlesteer run --out`), and in region R the
+//!   budget, at most 6 (6.7 r + 2πr) ≈ 78 r, stays below a trial's 100 r length limit.
+//!   No proposal is predicted further than the budget has left
+//!   ([`StallWatch::remaining`]): a plan that would need longer is never begun (a
+//!   near-planar helix can promise the target after a dozen circles).
 //!
 //! **Termination argument.** Let `d₀` be the first observed distance. Every record lowers
 //! the best distance by more than `ε`, and distances are `≥ 0`, so there are at most
@@ -114,6 +118,15 @@ impl StallWatch {
         self.since += insertion;
         self.total += insertion;
         self.steps += 1;
+    }
+
+    /// The insertion left before the budget `B (d₀ + W)` stops the trial (`+∞` before
+    /// the first observation; `window` is `W`, `budget` is `B`).
+    pub fn remaining(&self, window: f64, budget: f64) -> f64 {
+        match self.first {
+            Some(d0) => (budget * (d0 + window) - self.total).max(0.0),
+            None => f64::INFINITY,
+        }
     }
 
     /// Whether recovery has begun.

@@ -60,6 +60,9 @@ pub enum ExperimentError {
         #[source]
         source: std::io::Error,
     },
+    /// The user interrupted the run (Ctrl-C, [`crate::interrupt`]).
+    #[error("interrupted")]
+    Interrupted,
     /// From the controller.
     #[error(transparent)]
     Control(#[from] ControlError),

@@ -14,6 +14,7 @@
 pub mod deformable;
 pub mod error;
 pub mod figures;
+pub mod interrupt;
 pub mod overrides;
 pub mod paper;
 pub mod progress;

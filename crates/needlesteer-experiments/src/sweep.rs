@@ -118,7 +118,8 @@ pub fn run_one(scenario: &Scenario, index: usize) -> Result<TrialRecord, Experim
 }
 
 /// Runs every trial of `scenario` (or of one shard) in parallel, calling `progress`
-/// after each. Records are returned in index order.
+/// after each. Records are returned in index order. Fails with
+/// [`ExperimentError::Interrupted`] once the user interrupts ([`crate::interrupt`]).
 pub fn run_scenario(
     scenario: &Scenario,
     shard: Option<Shard>,
@@ -128,6 +129,8 @@ pub fn run_scenario(
         .into_par_iter()
         .filter(|i| shard.is_none_or(|s| s.contains(*i)))
         .map(|i| {
+            // A user's interrupt stops the sweep between trials.
+            crate::interrupt::check()?;
             let r = run_one(scenario, i);
             progress();
             r

@@ -11,15 +11,15 @@ const RIGID: [(&str, usize, u64); 13] = [
     ("table1-reference", 3, 0x3e21416fae106137),
     ("table1-reference-discrete", 7, 0x3f73510ebcc8113b),
     ("table1-reduced-twist", 11, 0x3f7eb9cd75558124),
-    ("table1-no-maneuver", 16, 0x3f6268c92ac281d1),
+    ("table1-no-maneuver", 16, 0x3f8bb708f7da915e),
     ("table1-bounded", 20, 0x3f4249d1ac6bc874),
     ("table2-target-noise-2", 2, 0x3f912704c5b9a377),
     ("table2-target-noise-4", 8, 0x3fb0975b097819cd),
     ("table2-pose-noise", 13, 0x3fb6d3df15551c22),
-    ("table2-deflections", 18, 0x3f928957e71b023a),
-    ("table2-deflections-axes", 18, 0x3fb3367a86d43c28),
-    ("table2-curvature-08", 6, 0x3f853510c31ebba0),
-    ("table2-curvature-12", 22, 0x3f6bc864a4175242),
+    ("table2-deflections", 18, 0x3f92de7b20acc5fc),
+    ("table2-deflections-axes", 18, 0x3faf401933d09da2),
+    ("table2-curvature-08", 6, 0x3f7c6d6ec41ca511),
+    ("table2-curvature-12", 22, 0x3f7503bea23de01b),
     ("table2-twist-lag", 12, 0x3f62fcbfb6d05c59),
 ];
 
@@ -46,8 +46,8 @@ fn table1_reference_row_at_grid_10_is_bit_identical() {
     let records = sweep::run_scenario(&s, None, &|| {}).unwrap();
     let summary = sweep::Summary::of(&records, s.controller.radius);
     assert_eq!(summary.trials, 100);
-    assert_eq!(summary.mean_pct_r.to_bits(), 0x3fb924d2cc38cc28); // 0.09821813093076115 % r
-    assert_eq!(summary.std_pct_r.to_bits(), 0x3fc5de03ea64d261); // 0.17083786911975365 % r
+    assert_eq!(summary.mean_pct_r.to_bits(), 0x3fb6ed26c86a6a96); // 0.0895561446472278 % r
+    assert_eq!(summary.std_pct_r.to_bits(), 0x3fc5b1791aa0db98); // 0.16947854805195273 % r
 }
 
 #[test]

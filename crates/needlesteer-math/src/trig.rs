@@ -21,7 +21,6 @@
 // The constants are the published decimal expansions, kept as printed.
 #![allow(clippy::excessive_precision, clippy::unreadable_literal)]
 
-const FRAC_2_PI: f64 = 6.36619772367581382433e-01;
 /// `1.5 · 2⁵²`: adding and subtracting it rounds to the nearest integer.
 const TO_INT: f64 = 6_755_399_441_055_744.0;
 const PIO2_1: f64 = 1.57079632673412561417e+00; // first 33 bits of π/2
@@ -81,10 +80,11 @@ pub fn sin_cos(x: f64) -> (f64, f64) {
     if x.abs() <= std::f64::consts::FRAC_PI_4 {
         return (kernel_sin(x, 0.0), kernel_cos(x, 0.0));
     }
-    if !(x.abs() < MEDIUM) {
+    // Large or not finite (NaN fails every comparison).
+    if x.abs() >= MEDIUM || x.is_nan() {
         return x.sin_cos();
     }
-    let f = (x * FRAC_2_PI + TO_INT) - TO_INT;
+    let f = (x * std::f64::consts::FRAC_2_PI + TO_INT) - TO_INT;
     let n = f as i64;
     let mut r = x - f * PIO2_1;
     let mut w = f * PIO2_1T;

@@ -119,3 +119,31 @@ fn pose_filter_learns_the_imaging_noise() {
         "Q_p {q_p}: the exact model has no process noise"
     );
 }
+
+/// Regression: without the maneuver, toward (0, 0.42, 5.955) r the best proposal was a
+/// near-planar helix (φ ≈ 0.016 / r) that reaches the target after 14 precessing circles
+/// (a plan 144 r long). The controller followed it, each circle a new closest approach by
+/// more than ε, so the stall rule never fired and the trial ran into the 100 r length
+/// limit. Plans are now cut at the insertion the stall budget has left, and the budget
+/// (6 (d₀ + 2πr)) is below the length limit in region R.
+#[test]
+fn a_plan_longer_than_the_stall_budget_is_not_followed() {
+    let config = ControllerConfig {
+        maneuver: false,
+        ..ControllerConfig::default()
+    };
+    let target = Point3::new(0.0, 0.42, 5.955);
+    let r = Trial::new(1.0)
+        .controller(config.clone())
+        .run(target)
+        .unwrap();
+    assert!(
+        matches!(r.termination, Termination::Converged | Termination::Stalled),
+        "{:?} after {} r",
+        r.termination,
+        r.inserted_length
+    );
+    let budget = config.stall_budget * (target.coords.norm() + config.stall_length);
+    assert!(budget < TrialConfig::for_radius(1.0).max_insertion);
+    assert!(r.inserted_length <= budget + config.refresh);
+}

@@ -214,7 +214,7 @@ impl<'a> Recorder<'a> {
 
 impl needlesteer_sim::Observer<FemPlant> for Recorder<'_> {
     fn stop(&self) -> bool {
-        self.error.is_some()
+        self.error.is_some() || crate::interrupt::requested()
     }
 
     fn refresh(&mut self, plant: &FemPlant, estimate: &Estimate, step: &Step) {

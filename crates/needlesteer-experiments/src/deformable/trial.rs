@@ -168,6 +168,7 @@ pub fn run_trial_fem(
     if let Some(e) = recorder.error.take() {
         return Err(e);
     }
+    crate::interrupt::check()?;
     let ins = plant.insertion();
     let goal = plant.target();
     Ok(TrialOutcome {
