@@ -1,0 +1,21 @@
+#!/usr/bin/env bash
+# The whole test suite, Rust and Python, from one release build:
+#   1. every Rust target of the workspace (tests, examples, benches, the CLI and the
+#      Python extension) in one cargo invocation, so that nothing is built twice;
+#   2. the Rust tests;
+#   3. the Python bindings' tests (python/tests) with pytest, against the extension
+#      just built. numpy and pytest come from PyPI into target/pyenv (once).
+# Needs a Rust toolchain and Python >= 3.9 with venv and pip.
+set -euo pipefail
+cd "$(dirname "$0")"
+cargo build --workspace --release --all-targets
+cargo test --workspace --release
+python=${PYTHON:-python3}
+if [ ! -x target/pyenv/bin/python ]; then
+    "$python" -m venv target/pyenv
+    target/pyenv/bin/pip install --quiet --disable-pip-version-check numpy pytest
+fi
+mkdir -p target/python
+cp target/release/libneedlesteer_py.so target/python/needlesteer.abi3.so
+PYTHONPATH=target/python NEEDLESTEER_BIN=target/release/needlesteer \
+    target/pyenv/bin/python -m pytest -q -p no:cacheprovider python/tests
