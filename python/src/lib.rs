@@ -83,6 +83,34 @@ fn from_py<T: serde::de::DeserializeOwned>(
         .map_err(|e| PyValueError::new_err(format!("invalid {what}: {e}")))
 }
 
+/// Runs `work` without the GIL on a worker thread while this thread checks for Python
+/// signals every 20 ms. On Ctrl-C (`KeyboardInterrupt`) it raises the library's interrupt
+/// flag ([`needlesteer_experiments::interrupt`]), waits for the work to stop at its next
+/// unit (a trial of a sweep, a step of a trial), lowers the flag and raises.
+fn interruptible<T: Send>(py: Python<'_>, work: impl FnOnce() -> T + Send) -> PyResult<T> {
+    use needlesteer_experiments::interrupt;
+    std::thread::scope(|scope| {
+        let handle = scope.spawn(work);
+        loop {
+            let done = py.detach(|| {
+                std::thread::sleep(std::time::Duration::from_millis(20));
+                handle.is_finished()
+            });
+            if let Err(e) = py.check_signals() {
+                interrupt::request();
+                let _ = py.detach(|| handle.join());
+                interrupt::clear();
+                return Err(e);
+            }
+            if done {
+                break;
+            }
+        }
+        py.detach(|| handle.join())
+            .map_err(|_| pyo3::exceptions::PyRuntimeError::new_err("needlesteer: a worker failed"))
+    })
+}
+
 /// A tip frame as numpy arrays: the (3, 3) rotation and the (3,) position.
 type Frame<'py> = (Bound<'py, PyArray2<f64>>, Bound<'py, PyArray1<f64>>);
 
@@ -627,22 +655,21 @@ fn run_scenario<'py>(
             &|| {},
         )
     };
-    let partial = py
-        .detach(|| match threads {
-            Some(n) => rayon::ThreadPoolBuilder::new()
-                .num_threads(n)
-                .build()
-                .map_err(|e| e.to_string())
-                .and_then(|p| p.install(run).map_err(|e| e.to_string())),
-            None => run().map_err(|e| e.to_string()),
-        })
-        .map_err(|e| {
-            if e == "interrupted" {
-                PyKeyboardInterrupt::new_err(e)
-            } else {
-                PyValueError::new_err(e)
-            }
-        })?;
+    let partial = interruptible(py, || match threads {
+        Some(n) => rayon::ThreadPoolBuilder::new()
+            .num_threads(n)
+            .build()
+            .map_err(|e| e.to_string())
+            .and_then(|p| p.install(run).map_err(|e| e.to_string())),
+        None => run().map_err(|e| e.to_string()),
+    })?
+    .map_err(|e| {
+        if e == "interrupted" {
+            PyKeyboardInterrupt::new_err(e)
+        } else {
+            PyValueError::new_err(e)
+        }
+    })?;
     let rows = paper::rows(&partial).map_err(err)?;
     let row = to_py(py, &rows[0])?;
     let records = &partial.records[0];
@@ -703,9 +730,8 @@ fn tissue_trial<'py>(
             )))
         }
     };
-    let out = py
-        .detach(|| run_trial_fem(&s, mode, f64::INFINITY, &mut Quiet))
-        .map_err(err)?;
+    let out =
+        interruptible(py, || run_trial_fem(&s, mode, f64::INFINITY, &mut Quiet))?.map_err(err)?;
     let d = to_py(py, &out)?;
     let trace = PyDict::new(py);
     macro_rules! column {

@@ -193,3 +193,55 @@ def test_the_readme_example_runs(monkeypatch):
     assert scope["out"].termination == "converged"
     assert np.linalg.norm(scope["pose"][:3, 3] - scope["target"]) < 0.002
     assert scope["row"]["trials"]["final_error"].shape == (100,)
+
+
+def test_helix_matches_the_command_line_to_1e_12():
+    for twist, distance in [(1.0, 1.0), (-3.7, 2.5), (31.4, 0.3)]:
+        r, p = ns.helix(twist, distance)
+        line = cli("helix", f"--twist={twist}", f"--distance={distance}", "--json")
+        np.testing.assert_allclose(p, line["position"], rtol=0, atol=1e-12)
+        np.testing.assert_allclose(r, line["rotation"], rtol=0, atol=1e-12)
+
+
+def test_long_calls_release_the_gil():
+    """A sweep in one thread while another runs Python: the other makes progress."""
+    import threading
+    import time
+
+    ticks = []
+    stop = threading.Event()
+
+    def counter():
+        while not stop.is_set():
+            ticks.append(time.perf_counter())
+            time.sleep(0.001)
+
+    t = threading.Thread(target=counter)
+    t.start()
+    path = ROOT / "scenarios" / "table1-reference.toml"
+    start = time.perf_counter()
+    ns.run_scenario(str(path), grid=12, threads=1)
+    end = time.perf_counter()
+    stop.set()
+    t.join()
+    during = [x for x in ticks if start < x < end]
+    assert end - start > 0.2
+    # Held GIL: no tick at all during the call. Released: ticks all along (at least one
+    # per 20 ms on this 2-core machine, far below the 1 ms the loop asks for).
+    assert len(during) > (end - start) / 0.02, (len(during), end - start)
+
+
+def test_ctrl_c_interrupts_a_sweep_and_the_next_call_works():
+    import signal
+    import threading
+    import time
+
+    path = ROOT / "scenarios" / "table2-twist-lag.toml"
+    timer = threading.Timer(0.5, lambda: os.kill(os.getpid(), signal.SIGINT))
+    timer.start()
+    start = time.perf_counter()
+    with pytest.raises(KeyboardInterrupt):
+        ns.run_scenario(str(path), grid=200)
+    assert time.perf_counter() - start < 10.0
+    row = ns.run_scenario(str(ROOT / "scenarios" / "table1-reference.toml"), grid=2)
+    assert row["trials"]["final_error"].shape == (4,)

@@ -24,6 +24,12 @@ pub fn requested() -> bool {
     INTERRUPTED.load(Ordering::Relaxed)
 }
 
+/// Lowers the flag: for a host that keeps running after an interrupted call (the Python
+/// bindings, after raising `KeyboardInterrupt`).
+pub fn clear() {
+    INTERRUPTED.store(false, Ordering::SeqCst);
+}
+
 /// `Err(ExperimentError::Interrupted)` once an interrupt was requested.
 pub fn check() -> Result<(), ExperimentError> {
     if requested() {
