@@ -88,7 +88,10 @@ impl ProposalSet {
             Helix::new(radius, max_twist)?
         } else {
             let t = -theta_max + 2.0 * theta_max * i as f64 / (n - 1) as f64;
-            Helix::from_slope(radius, t)?
+            // Held to the bound: with a subnormal bound, r φ_max and its arctangent round
+            // up to the smallest subnormal, and tan(θ)/r came out above φ_max.
+            let phi = (t.tan() / radius).max(-max_twist).min(max_twist);
+            Helix::new(radius, phi)?
         })
     }
 
@@ -128,6 +131,28 @@ mod tests {
             ProposalSet::new(1.0, 1.0, 1).unwrap().helices()[0].twist(),
             0.0
         );
+    }
+
+    /// Regression (found by fuzzing `Controller::step`): with radius 0.01 and the
+    /// subnormal twist bound 2.9e-322, the interior helices' twist came out as 4.94e-322,
+    /// beyond the bound, and so did the command. Every helix stays within the bound.
+    #[test]
+    fn a_subnormal_twist_bound_bounds_every_helix() {
+        for (radius, max_twist) in [
+            (0.01, 2.9e-322),
+            (1.0, 5e-324),
+            (1e-6, 1e-310),
+            (3.0, 1e-300),
+        ] {
+            let set = ProposalSet::new(radius, max_twist, 75).unwrap();
+            for h in set.helices() {
+                assert!(
+                    h.twist().abs() <= max_twist,
+                    "{radius} {max_twist}: {}",
+                    h.twist()
+                );
+            }
+        }
     }
 
     /// The batched gaps are the per-helix cylinder gaps, before and after a rebuild.
