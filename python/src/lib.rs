@@ -207,7 +207,7 @@ fn p3(t: (f64, f64, f64)) -> Point3<f64> {
 /// space), `obstacles` a sequence of `Sphere`, `Box` and `Capsule`.
 fn workspace(
     bounds: Option<&Bound<'_, PyAny>>,
-    obstacles: &Bound<'_, PyAny>,
+    obstacles: &[Bound<'_, PyAny>],
 ) -> PyResult<Workspace> {
     let mut ws = match bounds.filter(|b| !b.is_none()) {
         None => Workspace::unbounded(),
@@ -218,8 +218,7 @@ fn workspace(
             Workspace::boxed(p3(b.min), p3(b.max)).map_err(err)?
         }
     };
-    for o in obstacles.try_iter()? {
-        let o = o?;
+    for o in obstacles {
         ws = if let Ok(s) = o.extract::<PySphere>() {
             ws.with_sphere(p3(s.center), s.radius).map_err(err)?
         } else if let Ok(b) = o.extract::<PyBox>() {
@@ -361,7 +360,6 @@ impl Controller {
         epsilon = None, maneuver = true, refine = true, full_refresh = false,
         workspace = None, obstacles = Vec::new(), margin = 0.0, deadline_us = None))]
     fn new(
-        py: Python<'_>,
         radius: f64,
         max_twist: Option<f64>,
         helices: usize,
@@ -387,12 +385,7 @@ impl Controller {
             margin,
             deadline_us,
         )?;
-        let ws = if obstacles.is_empty() {
-            workspace_empty(workspace.as_ref())?
-        } else {
-            let list = pyo3::types::PyList::new(py, &obstacles)?;
-            self::workspace(workspace.as_ref(), list.as_any())?
-        };
+        let ws = self::workspace(workspace.as_ref(), &obstacles)?;
         let inner = RustController::new(c).map_err(err)?.with_workspace(ws);
         Ok(Self { inner })
     }
@@ -455,18 +448,6 @@ impl Controller {
     #[getter]
     fn config<'py>(&self, py: Python<'py>) -> PyResult<Bound<'py, PyAny>> {
         to_py(py, self.inner.config())
-    }
-}
-
-fn workspace_empty(bounds: Option<&Bound<'_, PyAny>>) -> PyResult<Workspace> {
-    match bounds.filter(|b| !b.is_none()) {
-        None => Ok(Workspace::unbounded()),
-        Some(b) => {
-            let b: PyBox = b.extract().map_err(|_| {
-                PyValueError::new_err("workspace must be a needlesteer.Box or None")
-            })?;
-            Workspace::boxed(p3(b.min), p3(b.max)).map_err(err)
-        }
     }
 }
 
@@ -579,12 +560,7 @@ fn steer(
         margin,
         deadline_us,
     )?;
-    let ws = if obstacles.is_empty() {
-        workspace_empty(workspace.as_ref())?
-    } else {
-        let list = pyo3::types::PyList::new(py, &obstacles)?;
-        self::workspace(workspace.as_ref(), list.as_any())?
-    };
+    let ws = self::workspace(workspace.as_ref(), &obstacles)?;
     let perturbations: Perturbations =
         from_py(py, perturbations.as_ref(), "perturbations")?.unwrap_or_default();
     let target = point(&target, "target")?;
