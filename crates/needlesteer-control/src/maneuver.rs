@@ -13,6 +13,7 @@
 //! selecting the maneuver, so the executed path really alternates (if it restarted every
 //! refresh, the executed path would just be the `+φ` helix).
 
+use crate::workspace::point_segment_distance;
 use crate::ControlError;
 use nalgebra::{Point3, Vector3};
 use needlesteer_math::{ClosestPoint, Helix, HelixQuery, Pose, SearchStats};
@@ -59,17 +60,10 @@ pub struct Maneuver {
 /// − `a` away. Tight for the maneuver's fast helices, whose radius `a` is tiny.
 fn segment_gap(h: &Helix, p: &Point3<f64>, len: f64) -> f64 {
     let (s, c, a) = (h.axial_rate(), h.cos_slope(), h.helix_radius());
-    // p − h_o, and its coordinate along the axis h_z = (cos θ, 0, sin θ).
-    let v = Vector3::new(p.x, p.y + a, p.z);
-    let along = c * v.x + s * v.z;
-    // The axis segment runs over along-coordinates between 0 and len·sin θ.
-    let (lo, hi) = if s >= 0.0 {
-        (0.0, len * s)
-    } else {
-        (len * s, 0.0)
-    };
-    let t = along.max(lo).min(hi);
-    (v - Vector3::new(c * t, 0.0, s * t)).norm() - a
+    // The axis segment from h_o = (0, −a, 0) along h_z = (cos θ, 0, sin θ) by len·sin θ.
+    let start = Point3::new(0.0, -a, 0.0);
+    let end = start + Vector3::new(c, 0.0, s) * (len * s);
+    point_segment_distance(p, &start, &end) - a
 }
 
 impl Maneuver {
