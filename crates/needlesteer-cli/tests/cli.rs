@@ -614,7 +614,8 @@ fn reproduce_quick_writes_the_report() {
     }
     assert!(report.contains("Baselines"), "no baselines section");
     assert!(report.contains("Realistic sensing and shaft torsion"));
-    // The reproduction's folder is a viewer page too: its six deformable trials.
+    // The reproduction's folder is a viewer page too: its eight deformable trials
+    // (Figures 8 and 1 closed and open, the noisy and ultrasound scenes raw and filtered).
     let page = dir.join("view.html");
     let o = run(&[
         "view",
@@ -623,7 +624,7 @@ fn reproduce_quick_writes_the_report() {
         page.to_str().unwrap(),
     ]);
     assert!(o.status.success(), "{}", String::from_utf8_lossy(&o.stderr));
-    assert!(stdout(&o).contains("6 datasets"), "{}", stdout(&o));
+    assert!(stdout(&o).contains("8 datasets"), "{}", stdout(&o));
 }
 
 /// `steer --out` writes a trial folder, and `view` makes one self-contained page of it

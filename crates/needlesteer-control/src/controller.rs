@@ -40,6 +40,8 @@ use needlesteer_math::{
 /// Helix sets up to this size have their cylinder gaps computed in one batch per
 /// iteration (the paper's set has 100).
 const GAP_BATCH: usize = 128;
+// Batched candidate indices are stored as bytes.
+const _: () = assert!(GAP_BATCH <= 256);
 /// Newton iterations of the refinement's probes from the ends of the bracket.
 const REFINE_END_PROBE: u32 = 3;
 /// Tolerance of the lagged twist refinement in the slope `θ = atan(r φ)`, rad (the
@@ -52,6 +54,64 @@ const REFINE_GOLDEN: usize = 6;
 /// minimum; golden section alone would need 26 for the same tolerance).
 const REFINE_MAX_EVALS: usize = 30;
 use std::time::Instant;
+
+/// Candidate indices nearest a start index first, ties upward: `start`, `start + 1`,
+/// `start − 1`, `start + 2`, … among all of `0..len`, or among an ascending list.
+struct Outward<'a> {
+    live: Option<&'a [u8]>,
+    start: usize,
+    up: usize,
+    down: usize,
+    len: usize,
+}
+
+impl<'a> Outward<'a> {
+    /// Every index of `0..len` (`start < len`).
+    fn all(len: usize, start: usize) -> Self {
+        Self {
+            live: None,
+            start,
+            up: start,
+            down: start,
+            len,
+        }
+    }
+
+    /// The entries of `live` (ascending).
+    fn among(live: &'a [u8], start: usize) -> Self {
+        let split = live.partition_point(|&i| usize::from(i) < start);
+        Self {
+            live: Some(live),
+            start,
+            up: split,
+            down: split,
+            len: live.len(),
+        }
+    }
+
+    fn at(&self, k: usize) -> usize {
+        self.live.map_or(k, |l| usize::from(l[k]))
+    }
+}
+
+impl Iterator for Outward<'_> {
+    type Item = usize;
+
+    fn next(&mut self) -> Option<usize> {
+        let take_up = self.up < self.len
+            && (self.down == 0
+                || self.at(self.up) - self.start <= self.start - self.at(self.down - 1));
+        if take_up {
+            self.up += 1;
+            Some(self.at(self.up - 1))
+        } else if self.down > 0 {
+            self.down -= 1;
+            Some(self.at(self.down))
+        } else {
+            None
+        }
+    }
+}
 
 /// What every proposal's lagged prediction shares within one iteration: the lag state,
 /// the band rate and the untwisted circle's closest point.
@@ -72,6 +132,12 @@ pub struct Controller {
     workspace: Workspace,
     previous: Selected,
     phase: Option<f64>,
+    /// Iterations since the start of the trial: the refinement probes one end of its
+    /// bracket on even ones and the other on odd ones.
+    iterations: u64,
+    /// Insertion from the current tip to the previous selection's closest point, if the
+    /// needle followed its plan (the plan's remainder), length units.
+    ahead: Option<f64>,
     stall: StallWatch,
     lag: Option<LagTracker>,
     estimator: Estimator,
@@ -96,6 +162,8 @@ impl Controller {
             workspace: Workspace::unbounded(),
             previous: Selected::None,
             phase: None,
+            iterations: 0,
+            ahead: None,
             stall: StallWatch::new(),
             lag: config.lag_compensation.then(|| {
                 LagTracker::new(
@@ -175,6 +243,8 @@ impl Controller {
     /// Forgets the state of the previous trial.
     pub fn reset(&mut self) {
         self.previous = Selected::None;
+        self.iterations = 0;
+        self.ahead = None;
         self.phase = None;
         self.stall = StallWatch::new();
         if let Some(l) = &mut self.lag {
@@ -279,6 +349,8 @@ impl Controller {
         let search_maneuver = |best: &mut ClosestPoint, st: &mut SearchStats| {
             self.search_maneuver(tip, p, horizon, best, st)
         };
+        let seedable =
+            lag.is_none() && cfg.dense_samples.is_none() && self.workspace.is_unbounded();
         // Temporal coherence: the previous selection first, as the initial upper bound.
         match self.previous {
             Selected::Maneuver { .. } => {
@@ -288,6 +360,19 @@ impl Controller {
             }
             Selected::Helix { index, twist } => {
                 if let Ok(h) = Helix::new(self.radius, twist) {
+                    // The previous closest point, at the plan's remainder: a tight bound
+                    // for the search of its own helix (a point of a proposal, admissible
+                    // when the workspace is unbounded).
+                    if let (Some(d), true) = (self.ahead, seedable && self.ahead <= Some(horizon)) {
+                        let distance = (h.position(d) - p.coords).norm();
+                        if distance < best.distance {
+                            best = ClosestPoint {
+                                distance,
+                                insertion: d,
+                            };
+                            selected = Selected::Helix { index, twist };
+                        }
+                    }
                     if search_helix(&h, &mut best, stats) {
                         selected = Selected::Helix { index, twist };
                     }
@@ -312,19 +397,23 @@ impl Controller {
         if batched {
             self.proposals.radial_gaps(p, &mut gaps[..n]);
         }
-        // Visit helices outward from the previous selection: start, start+1, start-1, …
-        let (mut up, mut below, mut take_up) = (start, start, true);
+        // The helices the bound so far leaves (it only tightens, so no other could win),
+        // in index order; then every candidate, nearest the previous selection first.
+        let mut live = [0u8; GAP_BATCH];
         let mut pruned = 0u64;
-        while up < n || below > 0 {
-            let index = if (take_up && up < n) || below == 0 {
-                up += 1;
-                up - 1
-            } else {
-                below -= 1;
-                below
-            };
-            // The first visit is `start` itself; then upward and downward in turn.
-            take_up = index <= start;
+        let outward = if batched {
+            let cut = best.distance - tol;
+            let mut m = 0;
+            for (i, &g) in gaps[..n].iter().enumerate() {
+                live[m] = i as u8;
+                m += usize::from(g < cut);
+            }
+            pruned += (n - m) as u64;
+            Outward::among(&live[..m], start)
+        } else {
+            Outward::all(n, start)
+        };
+        for index in outward {
             let gap = if batched {
                 gaps[index]
             } else if quick {
@@ -354,11 +443,11 @@ impl Controller {
         {
             selected = Selected::Maneuver { phase };
         }
-        if let (true, Selected::Helix { index, .. }) =
+        if let (true, Selected::Helix { index, twist }) =
             (cfg.refine && budget.allows(stats.nodes), selected)
         {
             if let Some((twist, c)) =
-                self.refine(index, tip, p, lag.as_ref(), horizon, &best, stats)
+                self.refine(index, twist, tip, p, lag.as_ref(), horizon, &best, stats)
             {
                 best = c;
                 selected = Selected::Helix { index, twist };
@@ -625,8 +714,11 @@ impl Controller {
 
     /// Continuous refinement of the twist rate between the neighbours of helix `index`:
     /// the local minimum of `‖t_φ(d) − p‖` over `φ ∈ [φ_{i−1}, φ_{i+1}]` and
-    /// `d ∈ [0, horizon]`, by Newton's method on both from the discrete selection's
-    /// closest point ([`needlesteer_math::refine_twist`]); under compensated twist lag by
+    /// `d ∈ [0, horizon]`, by Newton's method on both from the selection's closest point
+    /// (at twist `twist`: the discrete helix `index`, or the previous iteration's refined
+    /// twist when that still wins, so the run continues where the last one converged),
+    /// then from one end of the bracket, the lower on even iterations and the upper on
+    /// odd ones ([`needlesteer_math::refine_twist`]); under compensated twist lag by
     /// [`Controller::refine_lagged`]. Local, not a global branch-and-bound search: inside
     /// one bracket the closest point moves continuously with `φ`. The helix evaluations
     /// are counted in [`SearchStats::refinements`]. Returns a twist and closest point
@@ -636,6 +728,7 @@ impl Controller {
     fn refine(
         &self,
         index: usize,
+        twist: f64,
         tip: &Pose,
         p: &Point3<f64>,
         lag: Option<&LagFrame>,
@@ -658,22 +751,29 @@ impl Controller {
                     twist_lo: below.twist(),
                     twist_hi: above.twist(),
                     horizon,
-                    twist: helices[index].twist(),
+                    twist,
                     insertion: best.insertion,
                     tolerance: self.config.tolerance,
                     iterations: MAX_REFINE_ITERATIONS,
                 };
-                // Newton from the discrete selection and from both ends of the bracket
-                // (a local method: the ends catch a better basin at the bracket's edge,
-                // such as the near-straight fastest twist on a final approach).
+                // Newton from the selection, then from one end of the bracket (a local
+                // method: the ends catch a better basin at the bracket's edge, such as
+                // the near-straight fastest twist on a final approach). The ends take
+                // turns: a basin found from one is kept by the next iteration's start
+                // from the selection, so probing both every time buys little (it cost
+                // a third of the iteration).
                 let mut out: Option<(f64, ClosestPoint)> = None;
-                for (twist, iterations) in [
-                    (problem.twist, problem.iterations),
-                    (problem.twist_lo, REFINE_END_PROBE),
-                    (problem.twist_hi, REFINE_END_PROBE),
-                ] {
-                    // A probe from the end where the main run stopped repeats it.
-                    if out.is_some_and(|(t, _)| t == twist) {
+                let end = if self.iterations % 2 == 0 {
+                    problem.twist_lo
+                } else {
+                    problem.twist_hi
+                };
+                for (twist, iterations) in
+                    [(problem.twist, problem.iterations), (end, REFINE_END_PROBE)]
+                {
+                    // A probe from the end where the main run stopped repeats it, and
+                    // none can beat a main run that reached the target.
+                    if out.is_some_and(|(t, c)| t == twist || c.distance <= problem.tolerance) {
                         continue;
                     }
                     let start = TwistProblem {
@@ -906,6 +1006,8 @@ impl Controller {
             return Ok(self.finish(Termination::Blocked, report, start));
         }
         self.previous = selected;
+        self.iterations += 1;
+        self.ahead = Some(best.insertion - insertion).filter(|d| *d >= 0.0);
         self.stall.inserted(insertion);
         let command = Command {
             twist_rate,
@@ -1086,6 +1188,22 @@ mod tests {
                 a.distance,
                 b.distance
             );
+        }
+    }
+
+    /// The candidate order is nearest the start first, ties upward, and a candidate list
+    /// keeps the order of the whole range.
+    #[test]
+    fn outward_order_is_nearest_first() {
+        let all: Vec<usize> = Outward::all(6, 2).collect();
+        assert_eq!(all, [2, 3, 1, 4, 0, 5]);
+        let every: Vec<u8> = (0..10).collect();
+        for start in 0..10 {
+            let whole: Vec<usize> = Outward::all(10, start).collect();
+            assert_eq!(whole, Outward::among(&every, start).collect::<Vec<_>>());
+            let live: Vec<u8> = every.iter().copied().filter(|i| i % 3 != 1).collect();
+            let kept: Vec<usize> = whole.into_iter().filter(|i| i % 3 != 1).collect();
+            assert_eq!(kept, Outward::among(&live, start).collect::<Vec<_>>());
         }
     }
 

@@ -51,6 +51,9 @@ pub struct Maneuver {
     /// The displacements of one full turn of `plus` and of `minus` (pure translations).
     plus_turn: Vector3<f64>,
     minus_turn: Vector3<f64>,
+    /// How far from the `z` axis of a segment's start frame the full turns from there
+    /// can reach: `2π r sin θ cos²θ + 2a` (see [`Maneuver::lateral_reach`]).
+    lateral_reach: f64,
 }
 
 /// A lower bound on the distance from `p` to helix `h` over insertions `[0, len]` (both
@@ -73,13 +76,31 @@ impl Maneuver {
         let plus = Helix::new(radius, twist)?;
         let minus = Helix::new(radius, -twist)?;
         let turn = plus.turn_length();
+        let (plus_turn, minus_turn) = (plus.position(turn), minus.position(turn));
+        let lateral = plus_turn.xy().norm().max(minus_turn.xy().norm());
         Ok(Self {
             plus,
             minus,
             turn,
-            plus_turn: plus.position(turn),
-            minus_turn: minus.position(turn),
+            plus_turn,
+            minus_turn,
+            // A relative 1e-9 of slack covers the rounding of the cycle's lateral
+            // displacement, zero in exact arithmetic, over any number of cycles the
+            // search examines.
+            lateral_reach: (lateral + 2.0 * plus.helix_radius()) * (1.0 + 1e-9) + 1e-9 * turn,
         })
+    }
+
+    /// A bound on the lateral reach of whole turns: every point of full turns
+    /// alternating between `±φ` from a frame `F` at the start of a turn is within
+    /// `2π r sin θ cos²θ + 2a` of `F`'s `z` axis (`a = r cos²θ`, the helix radius).
+    /// A point of a helix is at distance `a` from its axis point `(0, −a, 0) + d sin θ ĥ`,
+    /// `ĥ = (±cos θ, 0, sin θ)`, so its offset from the `z` axis is at most
+    /// `|x₀ ± d sin θ cos θ| + 2a` from a turn starting at lateral offset `x₀`; a `+φ`
+    /// turn moves `x` by `+2π r sin θ cos²θ` and a `−φ` turn back, so `x₀` and
+    /// `x₀ ± d sin θ cos θ` stay between 0 and that (in length units).
+    pub fn lateral_reach(&self) -> f64 {
+        self.lateral_reach
     }
 
     /// Insertion length of one full cycle, `4π r cos θ`.
@@ -215,6 +236,11 @@ impl Maneuver {
                 first.frame(len0)
             }
         };
+        // Every later point is within the lateral reach of f1's z axis.
+        if p1.coords.xy().norm() - self.lateral_reach >= upper - tol {
+            stats.pruned += 1;
+            return best;
+        }
         let mut offset = Vector3::zeros();
         let mut start = len0;
         let mut helix = second;
@@ -363,6 +389,34 @@ mod tests {
             }
         }
     }
+
+    /// The lateral reach bounds the sampled maneuver from the frame at the end of its
+    /// first segment, from either helix and mid-turn phases, and is nearly attained.
+    #[test]
+    fn lateral_reach_bounds_every_later_turn() {
+        for (r, twist) in [(1.0, 10.0), (1.0, 2.0), (0.5, 3.0), (2.0, 0.7)] {
+            let m = Maneuver::new(r, twist).unwrap();
+            let reach = m.lateral_reach();
+            for phase in [0.0, 0.3 * m.turn, m.turn, 1.7 * m.turn] {
+                let (first, _) = m.helix_at(phase);
+                let (_, len0) = m.segment_at(phase);
+                let f1 = first.frame(len0);
+                let mut widest = 0.0f64;
+                for k in 0..=6000 {
+                    let d = len0 + 6.0 * m.cycle_length() * k as f64 / 6000.0;
+                    let q = f1.inverse_transform_point(&Point3::from(m.position(phase, d)));
+                    let lateral = q.coords.xy().norm();
+                    assert!(
+                        lateral <= reach,
+                        "r {r} φ {twist} phase {phase}: {lateral} > {reach}"
+                    );
+                    widest = widest.max(lateral);
+                }
+                assert!(widest >= 0.7 * reach, "r {r} φ {twist}: {widest} ≪ {reach}");
+            }
+        }
+    }
+
     use needlesteer_math::kinematics::advance;
 
     /// The maneuver trajectory agrees with integrating the screw exponential segment by

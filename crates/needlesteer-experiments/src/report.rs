@@ -159,6 +159,9 @@ pub struct DeformableReport {
     /// The Figure 8 scene imaged with noise, closed loop, over several imaging seeds:
     /// final errors (mm) without and with the Kalman filter.
     pub imaging: Option<(Vec<f64>, Vec<f64>)>,
+    /// The ultrasound scene, closed loop, over the same imaging seeds: final errors (mm)
+    /// without and with the Kalman filter.
+    pub ultrasound: Option<(Vec<f64>, Vec<f64>)>,
     /// The sensing and torsion trials: what each ran, and its outcome.
     pub sensing: Vec<(String, TrialOutcome)>,
     /// The mesh-convergence table (Markdown), if run.
@@ -250,15 +253,25 @@ pub fn deformable_markdown(d: &DeformableReport) -> String {
     if let Some(f) = &d.fig9 {
         s.push_str(&format!("- {f}\n"));
     }
-    if let Some((raw, filtered)) = &d.imaging {
-        let list = |v: &[f64]| {
-            v.iter()
-                .map(|e| format!("{e:.2}"))
-                .collect::<Vec<_>>()
-                .join(", ")
-        };
+    let list = |v: &[f64]| {
+        v.iter()
+            .map(|e| format!("{e:.2}"))
+            .collect::<Vec<_>>()
+            .join(", ")
+    };
+    for (scene, pair) in [
+        (
+            "Figure 8 imaged with noise (scenarios/tissue-fig8-imaging.toml: tip position 0.8 mm per axis, orientation 2 deg)",
+            &d.imaging,
+        ),
+        (
+            "Figure 8 under ultrasound (scenarios/tissue-fig8-ultrasound.toml: tip position 0.5 mm per axis, heading 2 deg, roll not imaged)",
+            &d.ultrasound,
+        ),
+    ] {
+        let Some((raw, filtered)) = pair else { continue };
         s.push_str(&format!(
-            "- Figure 8 imaged with noise (scenarios/tissue-fig8-imaging.toml: tip position 0.8 mm per axis, orientation 2 deg), closed loop over {} imaging seeds: mean {:.2} mm on the raw images ({}), mean {:.2} mm with the Kalman filter, noise learned online ({}).\n",
+            "- {scene}, closed loop over {} imaging seeds: mean {:.2} mm on the raw images ({}), mean {:.2} mm with the Kalman filter, noise learned online ({}).\n",
             raw.len(),
             crate::stats::mean(raw),
             list(raw),
@@ -425,6 +438,7 @@ mod tests {
             threads: 3,
             fig9: None,
             imaging: None,
+            ultrasound: None,
             sensing: Vec::new(),
             convergence: None,
             figures: Vec::new(),

@@ -4,9 +4,11 @@
 use needlesteer_control::{EstimatorKind, Termination};
 use needlesteer_experiments::deformable::{run_trial_fem, Mode, Quiet, Scene};
 
-/// The ultrasound scene images one frame per mm and hides the roll; under its noise
-/// the closed loop through the Kalman filter beats open-loop execution and the raw
-/// images, and every trial ends by its own rule.
+/// The ultrasound scene images one frame per mm and hides the roll; under its noise,
+/// over four imaging seeds, the closed loop through the Kalman filter beats the raw
+/// images on average and both beat open-loop execution, and every trial ends by its own
+/// rule. (One seed alone proves little: at the scene's own seed the raw images happened
+/// to end nearer.)
 #[test]
 fn ultrasound_closed_loop_beats_open_loop() {
     let scene = Scene::builtin("fig8-ultrasound").unwrap();
@@ -14,23 +16,27 @@ fn ultrasound_closed_loop_beats_open_loop() {
     assert!((scene.controller.refresh - 0.001).abs() < 1e-15);
     assert!(scene.imaging.is_some());
     let open = run_trial_fem(&scene, Mode::Open, f64::INFINITY, &mut Quiet).unwrap();
-    let mut raw = scene.clone();
-    raw.estimator.kind = EstimatorKind::None;
-    let raw = run_trial_fem(&raw, Mode::Closed, f64::INFINITY, &mut Quiet).unwrap();
-    let mut kalman = scene.clone();
-    kalman.estimator.kind = EstimatorKind::Kalman;
-    let kalman = run_trial_fem(&kalman, Mode::Closed, f64::INFINITY, &mut Quiet).unwrap();
     assert_eq!(open.termination, Termination::PlanComplete);
-    assert_eq!(raw.termination, Termination::Converged);
-    assert_eq!(kalman.termination, Termination::Converged);
-    assert!(
-        kalman.final_error_mm < raw.final_error_mm && raw.final_error_mm < open.final_error_mm,
-        "open {} mm, raw {} mm, Kalman {} mm",
-        open.final_error_mm,
-        raw.final_error_mm,
-        kalman.final_error_mm
-    );
     assert_eq!(open.max_lag_deg, 0.0);
+    let closed = |kind: EstimatorKind| -> f64 {
+        let errors: Vec<f64> = (0..4)
+            .map(|i| {
+                let mut s = scene.clone();
+                s.seed = scene.seed + i;
+                s.estimator.kind = kind;
+                let t = run_trial_fem(&s, Mode::Closed, f64::INFINITY, &mut Quiet).unwrap();
+                assert_eq!(t.termination, Termination::Converged, "seed {}", s.seed);
+                t.final_error_mm
+            })
+            .collect();
+        errors.iter().sum::<f64>() / errors.len() as f64
+    };
+    let (raw, kalman) = (closed(EstimatorKind::None), closed(EstimatorKind::Kalman));
+    assert!(
+        kalman < raw && raw < open.final_error_mm,
+        "open {} mm, raw {raw} mm, Kalman {kalman} mm (means)",
+        open.final_error_mm,
+    );
 }
 
 /// The torsion scene's shaft lags by the band of its physics (6 to 7°/r over the

@@ -6,7 +6,7 @@ use crate::plant::{Executed, Plant, Truth};
 use crate::SimError;
 use nalgebra::Point3;
 use needlesteer_control::{Command, Estimate, Workspace, MAX_COORDINATE};
-use needlesteer_math::{finite, kinematics::advance, positive, LagState, Pose};
+use needlesteer_math::{finite, kinematics::screw_exp, positive, LagState, Pose};
 use rand::{Rng, RngCore};
 
 /// The true state of a needle in rigid tissue.
@@ -136,19 +136,31 @@ impl RigidTissue {
     /// `|θ_b − θ_t|` reaches `η L`, then rolls at the base rate less `η`), and then a
     /// deflection increment, if modelled.
     pub fn insert(&mut self, twist: f64, distance: f64, rng: &mut impl Rng) {
-        match self.perturbations.twist_lag {
-            None => self.tip = advance(&self.tip, self.radius, twist, distance),
-            Some(lag) => {
-                let state = LagState {
-                    slack: self.base_angle - self.tip_angle,
-                    inserted: self.inserted,
-                };
-                self.tip = state.advance_pose(&self.tip, self.radius, lag.eta, twist, distance);
-                let (_, roll) = state.advance(lag.eta, twist, distance);
-                self.base_angle += twist * distance;
-                self.tip_angle += roll;
-            }
-        }
+        let Some(lag) = self.perturbations.twist_lag else {
+            let motion = screw_exp(self.radius, twist, distance);
+            return self.insert_motion(&motion, distance, rng);
+        };
+        let state = LagState {
+            slack: self.base_angle - self.tip_angle,
+            inserted: self.inserted,
+        };
+        self.tip = state.advance_pose(&self.tip, self.radius, lag.eta, twist, distance);
+        let (_, roll) = state.advance(lag.eta, twist, distance);
+        self.base_angle += twist * distance;
+        self.tip_angle += roll;
+        self.finish_insert(distance, rng);
+    }
+
+    /// Inserts `distance` along the screw motion `motion` (its exponential, relative to
+    /// the tip frame; no twist lag), then a deflection increment, if modelled.
+    fn insert_motion(&mut self, motion: &Pose, distance: f64, rng: &mut impl Rng) {
+        self.tip *= motion;
+        self.finish_insert(distance, rng);
+    }
+
+    /// The Wiener deflection increment of an insertion of `distance`, if modelled, and
+    /// the inserted length.
+    fn finish_insert(&mut self, distance: f64, rng: &mut impl Rng) {
         if let Some(d) = &self.perturbations.deflection {
             if d.scaling == DeflectionScaling::Wiener {
                 self.tip = d.apply(&self.tip, distance, rng);
@@ -168,8 +180,18 @@ impl RigidTissue {
     ) {
         let n = (command.insertion / max_substep).ceil().max(1.0) as usize;
         let ds = command.insertion / n as f64;
+        // Without twist lag every sub-step is the same screw motion: one exponential
+        // serves them all (the same product as one by one, so bit for bit the same).
+        let step = self
+            .perturbations
+            .twist_lag
+            .is_none()
+            .then(|| screw_exp(self.radius, command.twist_rate, ds));
         for _ in 0..n {
-            self.insert(command.twist_rate, ds, rng);
+            match &step {
+                Some(m) => self.insert_motion(m, ds, rng),
+                None => self.insert(command.twist_rate, ds, rng),
+            }
             visit(self);
         }
         if let Some(d) = self.perturbations.deflection {

@@ -90,7 +90,9 @@ pub fn reproduce_section(
         let c = calibration::free_insertion(&setup)?;
         calibration.push((cells, c.fit.radius * 100.0, c.bevel_radius * 100.0));
     }
-    let imaging = imaging_pair(&dir, if quick { 2 } else { IMAGING_SEEDS })?;
+    let seeds = if quick { 2 } else { IMAGING_SEEDS };
+    let imaging = imaging_pair("fig8-imaging", &dir, seeds)?;
+    let ultrasound = imaging_pair("fig8-ultrasound", &dir, seeds)?;
     let sensing = sensing_trials()?;
     let convergence = (!quick).then(|| {
         let runs: Vec<super::MeshRuns> = meshes
@@ -131,6 +133,7 @@ pub fn reproduce_section(
         threads: rayon::current_num_threads(),
         fig9,
         imaging: Some(imaging),
+        ultrasound: Some(ultrasound),
         sensing,
         convergence,
         figures,
@@ -187,13 +190,17 @@ pub fn sensing_trials() -> Result<Vec<(String, TrialOutcome)>, ExperimentError> 
 /// Imaging seeds of the noisy Figure 8 study (full mode; quick mode runs 2).
 pub const IMAGING_SEEDS: u64 = 8;
 
-/// The Figure 8 scene imaged with noise, closed loop, on the raw images and through the
-/// Kalman filter, for `seeds` imaging seeds; the first seed's trials are written under
-/// `dir`. Final errors in mm.
-fn imaging_pair(dir: &Path, seeds: u64) -> Result<(Vec<f64>, Vec<f64>), ExperimentError> {
+/// The noisy-imaging scene `name`, closed loop, on the raw images and through the
+/// Kalman filter, for `seeds` imaging seeds (the scene's seed and those after it); the
+/// first seed's trials are written under `dir`. Final errors in mm.
+fn imaging_pair(
+    name: &str,
+    dir: &Path,
+    seeds: u64,
+) -> Result<(Vec<f64>, Vec<f64>), ExperimentError> {
     use needlesteer_control::EstimatorKind;
     use rayon::prelude::*;
-    let base = Scene::builtin("fig8-imaging")?;
+    let base = Scene::builtin(name)?;
     let jobs: Vec<(u64, EstimatorKind)> = (0..seeds)
         .flat_map(|i| [(i, EstimatorKind::None), (i, EstimatorKind::Kalman)])
         .collect();
@@ -204,11 +211,11 @@ fn imaging_pair(dir: &Path, seeds: u64) -> Result<(Vec<f64>, Vec<f64>), Experime
             scene.estimator.kind = kind;
             scene.seed = base.seed + i;
             let r = if i == 0 {
-                let name = match kind {
-                    EstimatorKind::None => "fig8-imaging-closed-raw",
-                    EstimatorKind::Kalman => "fig8-imaging-closed-kalman",
+                let file = match kind {
+                    EstimatorKind::None => format!("{name}-closed-raw"),
+                    EstimatorKind::Kalman => format!("{name}-closed-kalman"),
                 };
-                write_trial(&scene, Mode::Closed, &dir.join(name), &mut Quiet)?
+                write_trial(&scene, Mode::Closed, &dir.join(file), &mut Quiet)?
             } else {
                 run_trial_fem(&scene, Mode::Closed, f64::INFINITY, &mut Quiet)?
             };
