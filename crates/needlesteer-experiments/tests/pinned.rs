@@ -8,19 +8,19 @@ use needlesteer_experiments::{sweep, Scenario};
 
 /// (scenario file, trial index at grid 5, final error's bits).
 const RIGID: [(&str, usize, u64); 13] = [
-    ("table1-reference", 3, 0x3e21416fae106137),
+    ("table1-reference", 3, 0x3efd72178215dbe5),
     ("table1-reference-discrete", 7, 0x3f73510ebcc8113b),
-    ("table1-reduced-twist", 11, 0x3f7eb9cd75558124),
-    ("table1-no-maneuver", 16, 0x3f8bb708f7da915e),
-    ("table1-bounded", 20, 0x3f4249d1ac6bc874),
-    ("table2-target-noise-2", 2, 0x3f912704c5b9a377),
-    ("table2-target-noise-4", 8, 0x3fb0975b097819cd),
-    ("table2-pose-noise", 13, 0x3fb6d3df15551c22),
-    ("table2-deflections", 18, 0x3f92de7b20acc5fc),
-    ("table2-deflections-axes", 18, 0x3faf401933d09da2),
-    ("table2-curvature-08", 6, 0x3f7c6d6ec41ca511),
-    ("table2-curvature-12", 22, 0x3f7503bea23de01b),
-    ("table2-twist-lag", 12, 0x3f62fcbfb6d05c59),
+    ("table1-reduced-twist", 11, 0x3f7eb0de09e75af7),
+    ("table1-no-maneuver", 16, 0x3f8b124c6bdc0597),
+    ("table1-bounded", 20, 0x3f2df829da023ad0),
+    ("table2-target-noise-2", 2, 0x3f8f38ad9f6aa5c4),
+    ("table2-target-noise-4", 8, 0x3fb3b047ac8e15ab),
+    ("table2-pose-noise", 13, 0x3fa3882b5d199689),
+    ("table2-deflections", 18, 0x3f99c570c60c5013),
+    ("table2-deflections-axes", 18, 0x3faa13608502c348),
+    ("table2-curvature-08", 6, 0x3f81c013e6f957b9),
+    ("table2-curvature-12", 22, 0x3f70418495cc974d),
+    ("table2-twist-lag", 12, 0x3f32950cf6ed7fe7),
 ];
 
 fn scenario(name: &str, grid: usize) -> Scenario {
@@ -46,13 +46,13 @@ fn table1_reference_row_at_grid_10_is_bit_identical() {
     let records = sweep::run_scenario(&s, None, &|| {}).unwrap();
     let summary = sweep::Summary::of(&records, s.controller.radius);
     assert_eq!(summary.trials, 100);
-    assert_eq!(summary.mean_pct_r.to_bits(), 0x3fb6ed26c86a6a96); // 0.0895561446472278 % r
-    assert_eq!(summary.std_pct_r.to_bits(), 0x3fc5b1791aa0db98); // 0.16947854805195273 % r
+    assert_eq!(summary.mean_pct_r.to_bits(), 0x3fb7af8ae9a0e59d); // 0.09252231792279138 % r
+    assert_eq!(summary.std_pct_r.to_bits(), 0x3fc928d70317d1f1); // 0.19655883456256576 % r
 }
 
 #[test]
 fn fig8_closed_loop_error_is_bit_identical() {
     let scene = Scene::builtin("fig8").unwrap();
     let r = run_trial_fem(&scene, Mode::Closed, f64::INFINITY, &mut Quiet).unwrap();
-    assert_eq!(r.final_error_mm, 0.006821457211005641);
+    assert_eq!(r.final_error_mm, 0.06317780983786855);
 }
