@@ -136,6 +136,13 @@ impl Accumulator {
         }
     }
 
+    /// Adds the force `f` (N) spread over node weights `weights` (summing to one).
+    pub(crate) fn spread_force(&mut self, weights: &[(usize, f64)], f: Vector3<f64>) {
+        for (n, w) in weights {
+            *self.forces.entry(*n).or_insert_with(Vector3::zeros) += f * *w;
+        }
+    }
+
     /// Adds the block `m` of the point pair `(p, q)` (of a symmetric matrix given in
     /// full over ordered point pairs) to the lower node blocks.
     fn add(

@@ -21,7 +21,12 @@
 //! length) along the path from the guide. When `L` exceeds the path's current length
 //! by `g > 0`, the tip presses on the uncut tissue at the front with force `k_c g`
 //! along the tip heading. When that force exceeds the cutting force `F_c`, the front
-//! advances by `g − F_c/k_c`: below `F_c` the tip does not advance. The bevel makes the
+//! advances by `g − F_c/k_c`: below `F_c` the tip does not advance. The contact force is
+//! spread over a ball of tissue of radius `R` about the front ([`crate::spread`],
+//! default 1.25 cm): at a point its displacement, and the rotation of the tissue around
+//! the tip that turns the heading, would grow without bound as the mesh is refined
+//! (the open-loop error of Figure 8 grew from 3.3 to 10.3 mm from 8 to 16 hexes per
+//! side; spread, it changes by about 1 % from 12 to 16). The bevel makes the
 //! cut bend toward the side opposite the bevel: each advance `Δ` turns the heading
 //! toward `−b` (`b` the bevel direction, the tip frame's `y`) by `Δ / r_b`; `r_b` is the
 //! bevel parameter that [`crate::calibration`] tunes so that free insertion turns with
@@ -42,7 +47,7 @@
 
 use crate::coupling::{Accumulator, External};
 use crate::embedding::{locate, Embedded};
-use crate::{FemError, Tissue};
+use crate::{FemError, Spread, Tissue};
 use nalgebra::{Matrix3, Point3, Rotation3, Unit, UnitQuaternion, Vector3};
 use needlesteer_math::{non_negative, positive, Pose};
 
@@ -97,13 +102,18 @@ pub struct NeedleParams {
     /// Tip contact stiffness `k_c`, N/m.
     #[cfg_attr(feature = "serde", serde(skip))]
     pub contact_stiffness: f64,
+    /// Radius `R` of the ball of tissue the tip's contact force is spread over, m
+    /// (`0`: a point load at the front; see [`crate::spread`] and the module
+    /// documentation).
+    #[cfg_attr(feature = "serde", serde(skip))]
+    pub tip_load_radius: f64,
 }
 
 impl Default for NeedleParams {
     /// A 0.5 mm nitinol wire (`E = 50 GPa`, `EI = 1.53e-4 N m²`) with 2.5 mm segments,
     /// the calibrated bevel radius, cutting force 1 N, friction coefficient 0.1 on a
     /// clamping load of 100 N/m, viscous friction 200 N·s/m², slip speed 0.1 mm/s,
-    /// contact stiffness 2·10⁴ N/m.
+    /// contact stiffness 2·10⁴ N/m, the tip force spread over a ball of 1.25 cm.
     fn default() -> Self {
         Self {
             bending_stiffness: crate::needle::wire_bending_stiffness(50e9, 0.5e-3),
@@ -115,6 +125,7 @@ impl Default for NeedleParams {
             viscous_friction: 200.0,
             stick_speed: 1e-4,
             contact_stiffness: 2e4,
+            tip_load_radius: TIP_LOAD_RADIUS,
         }
     }
 }
@@ -123,6 +134,11 @@ impl Default for NeedleParams {
 /// the default tissue on the 729-node mesh, found by `needlesteer calibrate-needle
 /// --tune` (see [`crate::calibration`]).
 pub const CALIBRATED_BEVEL_RADIUS: f64 = 0.0510;
+
+/// The default radius of the tip load's support, m: 1.25 cm, where the linear tissue
+/// model's strain under the 1 N cutting force, about `F/(E R²)` = 11 % at 60 kPa, is
+/// still small (over the needle's own 0.25 mm it would be 27 times the rest length).
+pub const TIP_LOAD_RADIUS: f64 = 0.0125;
 
 impl NeedleParams {
     /// Checks every value, naming the first bad one.
@@ -136,6 +152,7 @@ impl NeedleParams {
         non_negative("viscous friction", self.viscous_friction)?;
         positive("stick speed", self.stick_speed)?;
         positive("contact stiffness", self.contact_stiffness)?;
+        non_negative("tip load radius", self.tip_load_radius)?;
         Ok(())
     }
 }
@@ -557,7 +574,12 @@ impl Insertion {
     }
 
     /// Tip contact on the front: `k_c g` along the heading while the fed length exceeds
-    /// the path by `g > 0`, with stiffness `k_c t tᵀ`.
+    /// the path by `g > 0`, spread over the ball of radius `R` about the front's rest
+    /// point (its consistent node loads, [`crate::Spread`]), with stiffness `k_c t tᵀ` on
+    /// the front's own tet (the implicit part of the contact: the ball's block would
+    /// couple every pair of its nodes and fill the factor; the force itself is bounded by
+    /// the cutting force). Near a face the ball keeps its mirror-symmetric part; with
+    /// `R = 0`, or no part left, the force acts on the front's tet.
     fn contact_terms(&self, acc: &mut Accumulator, verts: &[Vertex], pts: &[Point3<f64>]) {
         let p = &self.params;
         let last = verts.len() - 1;
@@ -565,7 +587,12 @@ impl Insertion {
         if gap > 0.0 {
             if let Vertex::Material(e) = &verts[last] {
                 let t = self.heading;
-                acc.force(e, t * (p.contact_stiffness * gap));
+                let f = t * (p.contact_stiffness * gap);
+                let rest = e.position(&self.tissue.mesh().nodes);
+                match Spread::ball(&self.tissue, &rest, p.tip_load_radius) {
+                    Some(s) => acc.spread_force(s.weights(), f),
+                    None => acc.force(e, f),
+                }
                 acc.stiffness(e, e, t * t.transpose() * p.contact_stiffness);
             }
         }

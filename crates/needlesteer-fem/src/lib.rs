@@ -16,6 +16,7 @@
 //! energy enters the tissue's implicit step ([`External`] terms, [`coupling`]), so
 //! needle and tissue are solved together. The tip cuts only above the cutting force,
 //! the bevel bends the cut, friction acts along the shaft. [`calibration`] measures the turning radius.
+//! [`spread`] gives a load a physical support (a ball of tissue instead of a point).
 //! [`sensing`] is what the imaging system sees of the tip (the roll dead-reckoned when
 //! it is not imaged), [`torsion`] the shaft's twist between base and tip.
 //! [`plant`] drives the insertion as a `needlesteer_sim::Plant`, so the same trial
@@ -35,6 +36,7 @@ pub mod needle;
 pub mod plant;
 pub mod sensing;
 mod solver;
+pub mod spread;
 pub mod tissue;
 pub mod torsion;
 pub mod vtk;
@@ -48,5 +50,6 @@ pub use material::Material;
 pub use mesh::Mesh;
 pub use plant::{Drive, FemPlant};
 pub use sensing::RollReckoner;
+pub use spread::Spread;
 pub use tissue::{StepTimings, Tissue};
 pub use torsion::{Shaft, Torsion};
