@@ -66,7 +66,13 @@ impl Spread {
             for j in -k..=k {
                 for l in -k..=k {
                     // Each mirror pair once: the first non-zero coordinate positive.
-                    let key = if i != 0 { i } else if j != 0 { j } else { l };
+                    let key = if i != 0 {
+                        i
+                    } else if j != 0 {
+                        j
+                    } else {
+                        l
+                    };
                     if key < 0 {
                         continue;
                     }
@@ -164,7 +170,11 @@ mod tests {
             assert!((sum - 1.0).abs() < 1e-12, "{sum}");
             assert!((s.position(t.positions()) - c).norm() < 1e-15);
             assert!((s.position(&x).coords - (a * c.coords + b)).norm() < 1e-15);
-            assert!(s.weights().len() > 4, "spread over {} nodes", s.weights().len());
+            assert!(
+                s.weights().len() > 4,
+                "spread over {} nodes",
+                s.weights().len()
+            );
         }
         assert!(Spread::ball(&t, &Point3::new(0.2, 0.05, 0.05), 0.01).is_none());
         assert!(Spread::ball(&t, &Point3::new(0.05, 0.05, 0.05), 0.0).is_none());
