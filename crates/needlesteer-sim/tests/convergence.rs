@@ -69,7 +69,11 @@ fn random_targets_in_region_r() {
 
 /// Scale invariance end to end (Section IV-C): a needle of radius 5 needs the same
 /// iterations and 5× the insertion, and misses 5× targets by 5× the error, because every
-/// default length scales with r.
+/// default length scales with r. Exact in exact arithmetic; in floating point the two
+/// runs differ by rounding, which the searches' tolerance decisions (1e-6 r) can turn
+/// into differences of that order in a selected insertion, and the closed loop carries
+/// them on (measured: 3.8e-6 of the total insertion), so lengths agree to 1e-4 and the
+/// final errors to 1e-5 r.
 #[test]
 fn radius_scales_the_whole_loop() {
     let t = Point3::new(0.3, -1.2, 3.5);
@@ -88,6 +92,7 @@ fn radius_scales_the_whole_loop() {
     let (e1, n1, l1) = run(1.0);
     let (e5, n5, l5) = run(5.0);
     assert_eq!(n1, n5);
-    assert!((l5 - 5.0 * l1).abs() < 1e-6 * l5);
-    assert!((e5 - 5.0 * e1).abs() < 1e-6 + 1e-3 * e5);
+    assert!((l5 - 5.0 * l1).abs() < 1e-4 * l5, "{l5} vs 5 × {l1}");
+    // Final errors of 7e-5 r: they agree to 1e-5 r (measured 5e-7 r).
+    assert!((e5 - 5.0 * e1).abs() < 1e-5 * 5.0, "{e5} vs 5 × {e1}");
 }
