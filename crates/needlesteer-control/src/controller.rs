@@ -304,6 +304,12 @@ impl Controller {
     /// in the frame of the tip at world pose `tip`. Returns the selection and its closest
     /// point; if nothing beats the tip itself, `Selected::None` with distance `‖p‖` at
     /// insertion 0. Every proposal is first truncated to the workspace (Section V-D).
+    ///
+    /// Search order (each proposal's closest point is global; the order only decides how
+    /// much the bound prunes): the previous selection first, seeded, in an unbounded
+    /// workspace, by its previous closest point at the plan's remainder; then the
+    /// helices whose cylinder bound `|ρ − a|` can still win, nearest the previous one
+    /// first; then the maneuver; then the continuous twist refinement of a winning helix.
     pub fn select(
         &self,
         tip: &Pose,

@@ -72,7 +72,43 @@ pub fn reproduce_section(
     // The default mesh first, then (full mode) half its spacing and the other meshes of
     // the convergence study.
     let meshes: Vec<usize> = if quick { vec![8] } else { vec![8, 16, 6, 12] };
-    let all = trial_pairs(&scenes, &meshes, &dir)?;
+    let seeds = if quick { 2 } else { IMAGING_SEEDS };
+    // The trials on every mesh (the 16-cell ones run longest) beside everything else
+    // of the section, so that both cores stay busy to the end.
+    let (all, side) = rayon::join(
+        || trial_pairs(&scenes, &meshes, &dir),
+        || -> Result<_, ExperimentError> {
+            use rayon::prelude::*;
+            let calibration = meshes
+                .par_iter()
+                .map(|&cells| {
+                    let setup = CalibrationSetup {
+                        cells,
+                        ..CalibrationSetup::default()
+                    };
+                    let c = calibration::free_insertion(&setup)?;
+                    Ok((cells, c.fit.radius * 100.0, c.bevel_radius * 100.0))
+                })
+                .collect::<Result<Vec<_>, ExperimentError>>()?;
+            let (imaging, (ultrasound, sensing)) = rayon::join(
+                || imaging_pair("fig8-imaging", &dir, seeds),
+                || {
+                    rayon::join(
+                        || imaging_pair("fig8-ultrasound", &dir, seeds),
+                        sensing_trials,
+                    )
+                },
+            );
+            let fig9 = if quick {
+                None
+            } else {
+                Some(write_fig9(8, &dir.join("fig9"), progress)?)
+            };
+            Ok((calibration, imaging?, ultrasound?, sensing?, fig9))
+        },
+    );
+    let all = all?;
+    let (calibration, imaging, ultrasound, sensing, fig9) = side?;
     let mut pairs = all.clone().into_iter();
     let trials = pairs
         .by_ref()
@@ -81,19 +117,6 @@ pub fn reproduce_section(
         .map(|((c, o), sc)| (c, o, sc.paper_mm))
         .collect();
     let refined = pairs.collect();
-    let mut calibration = Vec::new();
-    for &cells in &meshes {
-        let setup = CalibrationSetup {
-            cells,
-            ..CalibrationSetup::default()
-        };
-        let c = calibration::free_insertion(&setup)?;
-        calibration.push((cells, c.fit.radius * 100.0, c.bevel_radius * 100.0));
-    }
-    let seeds = if quick { 2 } else { IMAGING_SEEDS };
-    let imaging = imaging_pair("fig8-imaging", &dir, seeds)?;
-    let ultrasound = imaging_pair("fig8-ultrasound", &dir, seeds)?;
-    let sensing = sensing_trials()?;
     let convergence = (!quick).then(|| {
         let runs: Vec<super::MeshRuns> = meshes
             .iter()
@@ -115,16 +138,13 @@ pub fn reproduce_section(
     }
     let convergence = convergence.as_ref().map(super::convergence_markdown);
     let mut figures = trial_figures(&scenes);
-    let fig9 = if quick {
-        None
-    } else {
-        let s = write_fig9(8, &dir.join("fig9"), progress)?;
+    let fig9 = fig9.map(|s| {
         figures.push((
             "Figure 9: final error over the x, z slice at y = 5 cm, deformable vs rigid".into(),
             "tissue/fig9/fig9.png".into(),
         ));
-        Some(s.to_string())
-    };
+        s.to_string()
+    });
     Ok(report::deformable_markdown(&report::DeformableReport {
         trials,
         refined,
