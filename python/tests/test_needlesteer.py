@@ -239,12 +239,18 @@ def test_ctrl_c_interrupts_a_sweep_and_the_next_call_works():
     import time
 
     path = ROOT / "scenarios" / "table2-twist-lag.toml"
-    timer = threading.Timer(0.5, lambda: os.kill(os.getpid(), signal.SIGINT))
-    timer.start()
-    start = time.perf_counter()
-    with pytest.raises(KeyboardInterrupt):
-        ns.run_scenario(str(path), grid=200)
-    assert time.perf_counter() - start < 10.0
+    # Python leaves SIGINT ignored when it starts with it ignored (a background job of a
+    # non-interactive shell): install the handler that raises KeyboardInterrupt.
+    previous = signal.signal(signal.SIGINT, signal.default_int_handler)
+    try:
+        timer = threading.Timer(0.5, lambda: os.kill(os.getpid(), signal.SIGINT))
+        timer.start()
+        start = time.perf_counter()
+        with pytest.raises(KeyboardInterrupt):
+            ns.run_scenario(str(path), grid=200)
+        assert time.perf_counter() - start < 10.0
+    finally:
+        signal.signal(signal.SIGINT, previous)
     row = ns.run_scenario(str(ROOT / "scenarios" / "table1-reference.toml"), grid=2)
     assert row["trials"]["final_error"].shape == (4,)
 

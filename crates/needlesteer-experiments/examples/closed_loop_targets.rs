@@ -1,26 +1,18 @@
 //! The closed-loop error of a deformable scene over six targets (the scene's own and
-//! five moved by 5 mm in y and z) on each of several meshes: one trial's final error
-//! is decided within the last refresh (1 mm) and varies by tenths of a millimetre
-//! between neighbouring targets, so a mesh study of the closed loop needs a mean.
+//! five moved by 5 mm in y and z, `Scene::nearby_targets`) on each of several meshes:
+//! one trial's final error is decided within the last refresh (1 mm) and varies by
+//! tenths of a millimetre between neighbouring targets, so a mesh study of the closed
+//! loop needs a mean.
 //!
 //! ```text
 //! cargo run --release -p needlesteer-experiments --example closed_loop_targets -- fig8 8 12 16
 //! ```
 
-use nalgebra::Vector3;
-use needlesteer_experiments::deformable::{run_trial_fem, Mode, Quiet, Scene};
+use needlesteer_experiments::deformable::{
+    run_trial_fem, Mode, Quiet, Scene, NEARBY_TARGET_SHIFTS,
+};
 use needlesteer_experiments::ExperimentError;
 use rayon::prelude::*;
-
-/// Target offsets (y, z), m.
-const SHIFTS: [(f64, f64); 6] = [
-    (0.0, 0.0),
-    (0.005, 0.0),
-    (-0.005, 0.0),
-    (0.0, 0.005),
-    (0.0, -0.005),
-    (0.005, 0.005),
-];
 
 fn main() -> Result<(), Box<dyn std::error::Error>> {
     let mut args = std::env::args().skip(1);
@@ -28,23 +20,23 @@ fn main() -> Result<(), Box<dyn std::error::Error>> {
     let cells: Vec<usize> = args.map(|a| a.parse()).collect::<Result<_, _>>()?;
     let cells = if cells.is_empty() { vec![8] } else { cells };
     let base = Scene::builtin(&name)?;
-    let jobs: Vec<(usize, (f64, f64))> = cells
+    let jobs: Vec<Scene> = cells
         .iter()
-        .flat_map(|&c| SHIFTS.iter().map(move |&s| (c, s)))
+        .flat_map(|&c| {
+            Scene {
+                cells: c,
+                ..base.clone()
+            }
+            .nearby_targets()
+        })
         .collect();
     let errors: Vec<f64> = jobs
         .par_iter()
-        .map(|&(c, (dy, dz))| {
-            let mut s = Scene {
-                cells: c,
-                ..base.clone()
-            };
-            s.target += Vector3::new(0.0, dy, dz);
-            Ok(run_trial_fem(&s, Mode::Closed, f64::INFINITY, &mut Quiet)?.final_error_mm)
-        })
+        .map(|s| Ok(run_trial_fem(s, Mode::Closed, f64::INFINITY, &mut Quiet)?.final_error_mm))
         .collect::<Result<_, ExperimentError>>()?;
+    let per = NEARBY_TARGET_SHIFTS.len();
     for (k, c) in cells.iter().enumerate() {
-        let e = &errors[k * SHIFTS.len()..(k + 1) * SHIFTS.len()];
+        let e = &errors[k * per..(k + 1) * per];
         let list: Vec<String> = e.iter().map(|x| format!("{x:.3}")).collect();
         println!(
             "{name}, {c} cells: mean {:.3} mm over {} targets ({})",

@@ -46,31 +46,22 @@ fn ultrasound_closed_loop_beats_open_loop() {
 /// loses on two of the six, the scene's own among them).
 #[test]
 fn shaft_torsion_lags_and_compensation_helps() {
-    use nalgebra::Vector3;
     use rayon::prelude::*;
     let scene = Scene::builtin("fig8-torsion").unwrap();
     let torsion = scene.torsion.unwrap();
     assert!(!scene.roll_imaged);
-    let shifts = [
-        (0.0, 0.0),
-        (0.005, 0.0),
-        (-0.005, 0.0),
-        (0.0, 0.005),
-        (0.0, -0.005),
-        (0.005, 0.005),
-    ];
-    let runs: Vec<(f64, f64)> = shifts
+    let runs: Vec<(f64, f64)> = scene
+        .nearby_targets()
         .par_iter()
-        .map(|&(dy, dz)| {
-            let mut s = scene.clone();
-            s.target += Vector3::new(0.0, dy, dz);
-            let plain = run_trial_fem(&s, Mode::Closed, f64::INFINITY, &mut Quiet).unwrap();
+        .map(|s| {
+            let plain = run_trial_fem(s, Mode::Closed, f64::INFINITY, &mut Quiet).unwrap();
             let band = torsion.band(plain.inserted_length_mm * 1e-3).to_degrees();
             assert!(
                 plain.max_lag_deg > 0.5 * band && plain.max_lag_deg <= band + 1e-9,
                 "lag {} deg, band at the end {band} deg",
                 plain.max_lag_deg
             );
+            let mut s = s.clone();
             s.controller.lag_compensation = true;
             s.controller.lag_eta_deg_per_r = Some(6.0);
             let comp = run_trial_fem(&s, Mode::Closed, f64::INFINITY, &mut Quiet).unwrap();

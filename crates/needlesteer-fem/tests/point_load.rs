@@ -11,19 +11,10 @@ use needlesteer_fem::{Material, Spread, Tissue};
 
 const CELLS: [usize; 4] = [6, 8, 12, 16];
 
-fn material() -> Material {
-    Material {
-        youngs_modulus: 60_000.0,
-        poisson_ratio: 0.45,
-        density: 1000.0,
-        mass_damping: 0.0,
-        stiffness_damping: 0.0,
-    }
-}
-
 /// Displacement (m) along the load, under 1 N along x at `c`, point or spread.
 fn displacement(cells: usize, spread: Option<f64>) -> f64 {
-    let mut t = Tissue::paper_cube(cells, material()).unwrap();
+    // The default (Figure 8) material; a static solve does not see its damping.
+    let mut t = Tissue::paper_cube(cells, Material::default()).unwrap();
     let c = Point3::new(0.0437, 0.0613, 0.0521);
     let f = Vector3::new(1.0, 0.0, 0.0);
     let mut forces = vec![Vector3::zeros(); t.mesh().nodes.len()];

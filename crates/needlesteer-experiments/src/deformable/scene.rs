@@ -250,7 +250,32 @@ pub const FIG8_ULTRASOUND: &str = include_str!("../../../../scenarios/tissue-fig
 /// Figure 8 with shaft torsion.
 pub const FIG8_TORSION: &str = include_str!("../../../../scenarios/tissue-fig8-torsion.toml");
 
+/// Target offsets `(Δy, Δz)` of [`Scene::nearby_targets`], m.
+pub const NEARBY_TARGET_SHIFTS: [(f64, f64); 6] = [
+    (0.0, 0.0),
+    (0.005, 0.0),
+    (-0.005, 0.0),
+    (0.0, 0.005),
+    (0.0, -0.005),
+    (0.005, 0.005),
+];
+
 impl Scene {
+    /// The scene with its own target and with five targets moved by 5 mm in `y` and
+    /// `z` ([`NEARBY_TARGET_SHIFTS`]): one closed-loop trial's error is decided within
+    /// the last refresh and varies by tenths of a millimetre between such targets, so a
+    /// comparison of closed loops needs their mean.
+    pub fn nearby_targets(&self) -> Vec<Scene> {
+        NEARBY_TARGET_SHIFTS
+            .iter()
+            .map(|&(dy, dz)| {
+                let mut s = self.clone();
+                s.target += Vector3::new(0.0, dy, dz);
+                s
+            })
+            .collect()
+    }
+
     /// A built-in scene by name: `fig8`, `fig1`, `fig8-imaging`, `fig8-ultrasound` or
     /// `fig8-torsion`.
     pub fn builtin(name: &str) -> Result<Self, ExperimentError> {
