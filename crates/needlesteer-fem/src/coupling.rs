@@ -131,15 +131,17 @@ pub(crate) struct Accumulator {
 impl Accumulator {
     /// Adds the force `f` (N) on point `e`.
     pub(crate) fn force(&mut self, e: &Embedded, f: Vector3<f64>) {
-        for (n, w) in e.nodes.iter().zip(&e.weights) {
-            *self.forces.entry(*n).or_insert_with(Vector3::zeros) += f * *w;
-        }
+        self.spread_force(e.nodes.into_iter().zip(e.weights), f);
     }
 
-    /// Adds the force `f` (N) spread over node weights `weights` (summing to one).
-    pub(crate) fn spread_force(&mut self, weights: &[(usize, f64)], f: Vector3<f64>) {
+    /// Adds the force `f` (N) spread over node weights `(node, w)` (summing to one).
+    pub(crate) fn spread_force(
+        &mut self,
+        weights: impl IntoIterator<Item = (usize, f64)>,
+        f: Vector3<f64>,
+    ) {
         for (n, w) in weights {
-            *self.forces.entry(*n).or_insert_with(Vector3::zeros) += f * *w;
+            *self.forces.entry(n).or_insert_with(Vector3::zeros) += f * w;
         }
     }
 

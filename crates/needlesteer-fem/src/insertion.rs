@@ -137,7 +137,8 @@ pub const CALIBRATED_BEVEL_RADIUS: f64 = 0.0510;
 
 /// The default radius of the tip load's support, m: 1.25 cm, where the linear tissue
 /// model's strain under the 1 N cutting force, about `F/(E R²)` = 11 % at 60 kPa, is
-/// still small (over the needle's own 0.25 mm it would be 27 times the rest length).
+/// still small (at the needle's own radius, 0.25 mm, the estimate is 270, far outside
+/// any linear model).
 pub const TIP_LOAD_RADIUS: f64 = 0.0125;
 
 impl NeedleParams {
@@ -590,7 +591,7 @@ impl Insertion {
                 let f = t * (p.contact_stiffness * gap);
                 let rest = e.position(&self.tissue.mesh().nodes);
                 match Spread::ball(&self.tissue, &rest, p.tip_load_radius) {
-                    Some(s) => acc.spread_force(s.weights(), f),
+                    Some(s) => acc.spread_force(s.weights().iter().copied(), f),
                     None => acc.force(e, f),
                 }
                 acc.stiffness(e, e, t * t.transpose() * p.contact_stiffness);

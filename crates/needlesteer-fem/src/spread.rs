@@ -21,7 +21,7 @@
 //! Samples outside the body are dropped with their mirror image (`ξ` and `−ξ`), so the
 //! first moment stays exact next to a face.
 
-use crate::embedding::locate_rest;
+use crate::embedding::{locate_rest, Embedded};
 use crate::Tissue;
 use nalgebra::{Point3, Vector3};
 
@@ -49,12 +49,11 @@ impl Spread {
         if !(radius > 0.0 && radius.is_finite()) {
             return None;
         }
-        locate_rest(tissue, centre)?;
+        let middle = locate_rest(tissue, centre)?;
         let k = SPREAD_LATTICE as i64;
         let mut acc: Vec<(usize, f64)> = Vec::new();
         let mut total = 0.0;
-        let add = |y: &Point3<f64>, psi: f64, acc: &mut Vec<(usize, f64)>| {
-            let e = locate_rest(tissue, y).expect("checked inside");
+        let add = |e: &Embedded, psi: f64, acc: &mut Vec<(usize, f64)>| {
             for (n, w) in e.nodes.iter().zip(&e.weights) {
                 match acc.iter_mut().find(|(m, _)| m == n) {
                     Some((_, v)) => *v += psi * w,
@@ -83,17 +82,17 @@ impl Spread {
                     }
                     let psi = (1.0 - s) * (1.0 - s);
                     if key == 0 {
-                        add(centre, psi, &mut acc);
+                        add(&middle, psi, &mut acc);
                         total += psi;
                         continue;
                     }
-                    let (a, b) = (centre + xi * radius, centre - xi * radius);
-                    if locate_rest(tissue, &a).is_none() || locate_rest(tissue, &b).is_none() {
-                        continue;
+                    let a = locate_rest(tissue, &(centre + xi * radius));
+                    let b = locate_rest(tissue, &(centre - xi * radius));
+                    if let (Some(a), Some(b)) = (a, b) {
+                        add(&a, psi, &mut acc);
+                        add(&b, psi, &mut acc);
+                        total += 2.0 * psi;
                     }
-                    add(&a, psi, &mut acc);
-                    add(&b, psi, &mut acc);
-                    total += 2.0 * psi;
                 }
             }
         }
@@ -132,13 +131,6 @@ impl Spread {
                 .map(|(n, w)| x[*n].coords * *w)
                 .sum::<Vector3<f64>>(),
         )
-    }
-
-    /// Adds the consistent node loads of force `f` (N) on the point to `forces`.
-    pub fn add_force(&self, f: &Vector3<f64>, forces: &mut [Vector3<f64>]) {
-        for (n, w) in &self.weights {
-            forces[*n] += f * *w;
-        }
     }
 }
 
