@@ -108,7 +108,26 @@ pub fn reproduce_section(
         },
     );
     let all = all?;
-    let (calibration, imaging, ultrasound, sensing, fig9) = side?;
+    let (calibration, imaging, (us_raw, us_filtered), others, fig9) = side?;
+    // The sensing table: the ultrasound open loop, its closed loops at the scene's own
+    // seed (the imaging study's first), then the torsion trials.
+    let mut sensing = others;
+    sensing.splice(
+        1..1,
+        [
+            (
+                "ultrasound, closed loop, raw images".to_string(),
+                us_raw[0].clone(),
+            ),
+            (
+                "ultrasound, closed loop, Kalman filter".to_string(),
+                us_filtered[0].clone(),
+            ),
+        ],
+    );
+    let errors = |v: &[TrialOutcome]| v.iter().map(|t| t.final_error_mm).collect::<Vec<_>>();
+    let imaging = (errors(&imaging.0), errors(&imaging.1));
+    let ultrasound = (errors(&us_raw), errors(&us_filtered));
     let mut pairs = all.clone().into_iter();
     let trials = pairs
         .by_ref()
@@ -160,10 +179,10 @@ pub fn reproduce_section(
     }))
 }
 
-/// The realistic-sensing and torsion trials of the report: Figure 8 under ultrasound
-/// (open loop, closed on the raw images, closed through the Kalman filter) and with
-/// shaft torsion (closed, with and without lag compensation given the scene's
-/// η = 6°/r), in parallel.
+/// The realistic-sensing and torsion trials of the report besides the ultrasound
+/// scene's closed loops (those are the first seed of its imaging study): Figure 8 under
+/// ultrasound in open loop, and with shaft torsion closed, with and without lag
+/// compensation given the scene's η = 6°/r; in parallel.
 pub fn sensing_trials() -> Result<Vec<(String, TrialOutcome)>, ExperimentError> {
     use needlesteer_control::EstimatorKind;
     use rayon::prelude::*;
@@ -178,16 +197,6 @@ pub fn sensing_trials() -> Result<Vec<(String, TrialOutcome)>, ExperimentError> 
     };
     let jobs: Vec<(&str, Scene, Mode)> = vec![
         ("ultrasound, open loop", us.clone(), Mode::Open),
-        (
-            "ultrasound, closed loop, raw images",
-            with(&us, EstimatorKind::None, false),
-            Mode::Closed,
-        ),
-        (
-            "ultrasound, closed loop, Kalman filter",
-            with(&us, EstimatorKind::Kalman, false),
-            Mode::Closed,
-        ),
         (
             "torsion, closed loop",
             with(&tor, EstimatorKind::None, false),
@@ -212,19 +221,20 @@ pub const IMAGING_SEEDS: u64 = 8;
 
 /// The noisy-imaging scene `name`, closed loop, on the raw images and through the
 /// Kalman filter, for `seeds` imaging seeds (the scene's seed and those after it); the
-/// first seed's trials are written under `dir`. Final errors in mm.
+/// first seed's trials are written under `dir`. The trials, without and with the
+/// filter, seed by seed.
 fn imaging_pair(
     name: &str,
     dir: &Path,
     seeds: u64,
-) -> Result<(Vec<f64>, Vec<f64>), ExperimentError> {
+) -> Result<(Vec<TrialOutcome>, Vec<TrialOutcome>), ExperimentError> {
     use needlesteer_control::EstimatorKind;
     use rayon::prelude::*;
     let base = Scene::builtin(name)?;
     let jobs: Vec<(u64, EstimatorKind)> = (0..seeds)
         .flat_map(|i| [(i, EstimatorKind::None), (i, EstimatorKind::Kalman)])
         .collect();
-    let errors: Vec<f64> = jobs
+    let trials: Vec<TrialOutcome> = jobs
         .par_iter()
         .map(|&(i, kind)| {
             let mut scene = base.clone();
@@ -239,12 +249,12 @@ fn imaging_pair(
             } else {
                 run_trial_fem(&scene, Mode::Closed, f64::INFINITY, &mut Quiet)?
             };
-            Ok(r.final_error_mm)
+            Ok(r)
         })
         .collect::<Result<_, ExperimentError>>()?;
     Ok((
-        errors.iter().step_by(2).copied().collect(),
-        errors.iter().skip(1).step_by(2).copied().collect(),
+        trials.iter().step_by(2).cloned().collect(),
+        trials.iter().skip(1).step_by(2).cloned().collect(),
     ))
 }
 
