@@ -324,49 +324,43 @@ pub fn steer(a: &SteerArgs) -> Result<()> {
     let stdout = std::io::stdout();
     let mut out = stdout.lock();
     for (i, target) in targets.iter().enumerate() {
-        let r = match &a.out {
-            None => run_recorded(
-                policy.as_mut(),
-                radius,
-                &ws,
-                *target,
-                (a.seed, i as u64),
-                a.trace.is_some(),
-                &mut Interruptible,
-            )?,
-            Some(dir) => {
-                let dir = if targets.len() > 1 {
-                    dir.join(format!("target-{i:03}"))
-                } else {
-                    dir.clone()
-                };
-                let mut rec = RigidRecorder::new(radius);
-                let r = run_recorded(
-                    policy.as_mut(),
-                    radius,
-                    &ws,
-                    *target,
-                    (a.seed, i as u64),
-                    a.trace.is_some(),
-                    &mut rec,
-                )?;
-                let name = format!(
-                    "{} to ({}, {}, {})",
-                    a.kind.kind().name(),
-                    target.x,
-                    target.y,
-                    target.z
-                );
-                let summary = format!(
-                    "{} after {} iterations, final error {:.3} % r",
-                    r.termination,
-                    r.iterations,
-                    100.0 * r.final_error / radius
-                );
-                write_dataset(&dir, &Dataset::Trial(rec.finish(name, summary, &ws)))?;
-                r
-            }
+        // With --out the recorder observes the trial (and writes its view afterwards).
+        let mut rec = a.out.as_ref().map(|_| RigidRecorder::new(radius));
+        let mut plain = Interruptible;
+        let observer: &mut dyn Observer<RigidTissue> = match &mut rec {
+            Some(rec) => rec,
+            None => &mut plain,
         };
+        let r = run_recorded(
+            policy.as_mut(),
+            radius,
+            &ws,
+            *target,
+            (a.seed, i as u64),
+            a.trace.is_some(),
+            observer,
+        )?;
+        if let (Some(dir), Some(rec)) = (&a.out, rec) {
+            let dir = if targets.len() > 1 {
+                dir.join(format!("target-{i:03}"))
+            } else {
+                dir.clone()
+            };
+            let name = format!(
+                "{} to ({}, {}, {})",
+                a.kind.kind().name(),
+                target.x,
+                target.y,
+                target.z
+            );
+            let summary = format!(
+                "{} after {} iterations, final error {:.3} % r",
+                r.termination,
+                r.iterations,
+                100.0 * r.final_error / radius
+            );
+            write_dataset(&dir, &Dataset::Trial(rec.finish(name, summary, &ws)))?;
+        }
         if let Some(path) = &a.trace {
             write_trace(path, &r)?;
         }
