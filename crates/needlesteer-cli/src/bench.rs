@@ -304,10 +304,15 @@ pub struct TissueBench {
     pub elements_ms: f64,
     pub matrix_ms: f64,
     pub solve_ms: f64,
-    /// Symbolic re-analyses (the pattern grows as the needle couples new nodes) and
-    /// their total time, s.
+    /// Symbolic analyses (one more at a factorization after the pattern grew), the
+    /// pattern's growths (as the needle couples new node pairs) and their total time, s.
     pub analyses: usize,
-    pub analyses_s: f64,
+    pub pattern_growths: usize,
+    pub pattern_growth_s: f64,
+    /// Numeric Cholesky factorizations, and conjugate-gradient iterations on the stale
+    /// factor, per step.
+    pub factorizations_per_step: f64,
+    pub pcg_iterations_per_step: f64,
 }
 
 /// `needlesteer bench --suite tissue`: the Figure 8 closed-loop trial, `--repeat`
@@ -351,7 +356,10 @@ fn bench_tissue(a: &BenchArgs) -> Result<()> {
         matrix_ms: 1e3 * r.timings.matrix_s / n,
         solve_ms: 1e3 * r.timings.solve_s / n,
         analyses: r.analyses,
-        analyses_s: r.timings.analyses_s,
+        pattern_growths: r.timings.solver.pattern_growths,
+        pattern_growth_s: r.timings.pattern_growth_s,
+        factorizations_per_step: r.timings.solver.factorizations as f64 / n,
+        pcg_iterations_per_step: r.timings.solver.pcg_iterations as f64 / n,
     };
     if a.json {
         outln!("{}", serde_json::to_string(&out)?);
@@ -376,9 +384,15 @@ fn bench_tissue(a: &BenchArgs) -> Result<()> {
             out.solve_ms
         );
         outln!(
-            "  {} symbolic re-analyses as the needle reached new elements: {:.2} s in all",
-            out.analyses,
-            out.analyses_s
+            "  the pattern grew {} times as the needle reached new elements ({:.3} s in all); {} symbolic analyses",
+            out.pattern_growths,
+            out.pattern_growth_s,
+            out.analyses
+        );
+        outln!(
+            "  per step: {:.3} Cholesky factorizations, {:.2} conjugate-gradient iterations",
+            out.factorizations_per_step,
+            out.pcg_iterations_per_step
         );
     }
     Ok(())

@@ -106,26 +106,35 @@ impl Tet {
     }
 
     /// The polar rotation of `F`, warm-started at `guess` (the previous step's
-    /// rotation): with `S = guessᵀ F`, nearly symmetric positive definite, the scaled
-    /// Newton iteration `X ← ½ (γ X + (γ X)⁻ᵀ)`, `γ = |det X|^(−1/3)` (Higham), from
-    /// `X = S` converges quadratically to the polar factor of `S`, and
-    /// `R = guess · X`. Nearly inverted or inverted elements (`det F < 0.2`), and any
-    /// iteration that has not converged in 12 steps, use the SVD of [`Tet::rotation`].
+    /// rotation): with `S = guessᵀ F`, nearly symmetric positive definite, the Newton
+    /// iteration `X ← ½ (γ X + (γ X)⁻ᵀ)` (Higham) from `X = S` converges quadratically
+    /// to the polar factor of `S`, and `R = guess · X`. `X⁻ᵀ` is the cofactor matrix
+    /// over `det X`; the scaling `γ = |det X|^(−1/3)`, which only speeds up the first
+    /// steps from far away, is used while `|det X − 1| > ½` and is 1 after. As
+    /// `X = U (I + E)` with `E` symmetric becomes `U (I + E²/2 + …)`, a step that changes
+    /// `X` by `δ < 10⁻⁷` leaves an error of about `δ²/2 < 10⁻¹⁴`: the iteration stops
+    /// there. Nearly inverted or inverted elements (`det F < 0.2`), and any iteration
+    /// that has not converged in 12 steps, use the SVD of [`Tet::rotation`].
     pub fn rotation_from(f: &Matrix3<f64>, guess: &Matrix3<f64>) -> Matrix3<f64> {
         if f.determinant() < 0.2 {
             return Self::rotation(f);
         }
         let mut x = guess.transpose() * f;
         for _ in 0..12 {
-            let det = x.determinant();
-            let Some(inv) = x.try_inverse() else {
+            let cof = cofactors(&x);
+            let det = x.component_mul(&cof).row(0).sum();
+            if !(det.abs() > f64::MIN_POSITIVE) {
                 break;
+            }
+            let gamma = if (det - 1.0).abs() > 0.5 {
+                1.0 / det.abs().cbrt()
+            } else {
+                1.0
             };
-            let gamma = 1.0 / det.abs().cbrt();
-            let next = (x * gamma + inv.transpose() / gamma) * 0.5;
+            let next = (x * gamma + cof * (1.0 / (det * gamma))) * 0.5;
             let change = (next - x).abs().max();
             x = next;
-            if change < 1e-13 {
+            if change < 1e-7 {
                 return guess * x;
             }
         }
@@ -161,6 +170,16 @@ impl Tet {
         }
         (f, r, energy)
     }
+}
+
+/// The cofactor matrix of `m` (`m⁻ᵀ det m`).
+fn cofactors(m: &Matrix3<f64>) -> Matrix3<f64> {
+    let c = |i: usize, j: usize| {
+        let (r0, r1) = ((i + 1) % 3, (i + 2) % 3);
+        let (c0, c1) = ((j + 1) % 3, (j + 2) % 3);
+        m[(r0, c0)] * m[(r1, c1)] - m[(r0, c1)] * m[(r1, c0)]
+    };
+    Matrix3::from_fn(c)
 }
 
 /// An element's corotated quantities at one state (see [`Tet::corotated`]).
@@ -213,14 +232,28 @@ impl Tet {
         }
     }
 
-    /// The corotated stiffness block `R K_ab Rᵀ` from the rotated gradients `h = R ∇N`:
-    /// `V (λ h_a h_bᵀ + μ h_b h_aᵀ + μ (∇N_a·∇N_b) I)`.
-    pub fn rotated_block(&self, h: &[Vector3<f64>; 4], a: usize, b: usize) -> Matrix3<f64> {
+    /// The corotated stiffness `R K Rᵀ` as a row-major 12 × 12 matrix (row `3 a + i`,
+    /// column `3 b + j`), from the rotated gradients `h = R ∇N`: block `(a, b)` is
+    /// `V (λ h_a h_bᵀ + μ h_b h_aᵀ + μ (∇N_a·∇N_b) I)`, N/m.
+    pub fn rotated_stiffness(&self, h: &[Vector3<f64>; 4]) -> [f64; 144] {
         let (lambda, mu) = self.lame;
-        (h[a] * h[b].transpose() * lambda
-            + h[b] * h[a].transpose() * mu
-            + Matrix3::identity() * (mu * self.grads[a].dot(&self.grads[b])))
-            * self.volume
+        let (vl, vm) = (self.volume * lambda, self.volume * mu);
+        let mut m = [0.0; 144];
+        for a in 0..4 {
+            let la = h[a] * vl;
+            for b in 0..=a {
+                let mb = h[b] * vm;
+                let d = vm * self.grads[a].dot(&self.grads[b]);
+                for i in 0..3 {
+                    for j in 0..3 {
+                        let x = la[i] * h[b][j] + mb[i] * h[a][j] + if i == j { d } else { 0.0 };
+                        m[12 * (3 * a + i) + 3 * b + j] = x;
+                        m[12 * (3 * b + j) + 3 * a + i] = x;
+                    }
+                }
+            }
+        }
+        m
     }
 }
 
@@ -303,8 +336,16 @@ mod tests {
         let f = t.deformation_gradient(&x);
         let svd = Tet::rotation(&f);
         for guess in [Matrix3::identity(), *q.matrix()] {
-            assert!((Tet::rotation_from(&f, &guess) - svd).norm() < 1e-9);
+            assert!((Tet::rotation_from(&f, &guess) - svd).norm() < 1e-12);
         }
+    }
+
+    /// The cofactor matrix is the inverse transpose times the determinant.
+    #[test]
+    fn cofactors_are_the_scaled_inverse_transpose() {
+        let m = Matrix3::new(1.1, 0.2, -0.3, 0.05, 0.9, 0.4, -0.2, 0.3, 1.3);
+        let want = m.try_inverse().unwrap().transpose() * m.determinant();
+        assert!((cofactors(&m) - want).norm() < 1e-15);
     }
 
     /// An inverted element still gets a proper rotation (det = +1) and finite forces.
@@ -349,9 +390,10 @@ mod tests {
                 (c.kv[a] - want).norm() < 1e-10 * want.norm().max(1.0),
                 "{a}"
             );
+            let m = t.rotated_stiffness(&c.rotated_grads);
             for b in 0..4 {
                 let want = r * t.k[a][b] * r.transpose();
-                let got = t.rotated_block(&c.rotated_grads, a, b);
+                let got = Matrix3::from_fn(|i, j| m[12 * (3 * a + i) + 3 * b + j]);
                 assert!((got - want).norm() < 1e-10 * want.norm(), "{a}{b}");
             }
         }

@@ -50,6 +50,7 @@ pub use material::Material;
 pub use mesh::Mesh;
 pub use plant::{Drive, FemPlant};
 pub use sensing::RollReckoner;
+pub use solver::SolveStats;
 pub use spread::Spread;
 pub use tissue::{StepTimings, Tissue};
 pub use torsion::{Shaft, Torsion};

@@ -10,11 +10,15 @@
 //! The fill-reducing order is a nested dissection of the nodes
 //! ([`crate::mesh::nested_dissection`]), each node's free DOFs kept together. The
 //! supernodal symbolic Cholesky analysis of a pattern is done once and reused, with the
-//! factor's storage and the scratch buffers, by every numeric factorization `A = L Lᵀ`
-//! and solve; a pattern grown by a newly coupled node pair is analysed anew. A numeric
-//! factor serves the next solves as the preconditioner of conjugate gradients (to a
-//! relative residual of [`PCG_TOLERANCE`]) for up to [`MAX_FACTOR_AGE`] solves, and is
-//! computed anew when it is older or conjugate gradients do not converge quickly.
+//! factor's storage and the scratch buffers, by every numeric factorization `A = L Lᵀ`.
+//! A numeric factor serves the next solves as the preconditioner of conjugate gradients
+//! (to a relative residual of [`PCG_TOLERANCE`]) for up to [`MAX_FACTOR_AGE`] solves,
+//! and is computed anew when it is older or conjugate gradients do not converge within
+//! [`MAX_PCG_ITERATIONS`] iterations. When an external term couples a node pair for the
+//! first time, the pattern grows in place: the new entries are merged into their
+//! columns and every slot moves along. The factor of the smaller pattern stays the
+//! preconditioner (it is a factor of the same order and size); the grown pattern is
+//! analysed when the factor is next computed.
 
 use crate::element::Tet;
 use crate::FemError;
@@ -28,38 +32,74 @@ use faer::sparse::linalg::SupernodalThreshold;
 use faer::sparse::{Pair, SparseColMatRef, SymbolicSparseColMat};
 use faer::{Conj, MatMut, Par, Side};
 use nalgebra::Point3;
-use std::collections::{BTreeSet, HashMap};
+use std::collections::HashMap;
 
 /// A permutation of the free DOFs: (forward, inverse).
 type Order = (Vec<usize>, Vec<usize>);
 
-/// The tissue's sparse system: the fill-reducing order and the analysed pattern.
+/// The tissue's sparse system: the fill-reducing order, the pattern and the factor.
 pub(crate) struct Solver {
     /// The fill-reducing DOF order.
     order: Order,
-    /// The current pattern with its analysis and storage.
-    analysed: Analysed,
-    /// Number of symbolic analyses so far (1 after construction).
-    analyses: usize,
+    /// The current pattern and its slots.
+    pattern: Pattern,
+    /// The last numeric factor, with the analysis of the pattern it was computed on.
+    factor: Factor,
+    /// What the solves so far took.
+    stats: SolveStats,
 }
 
-/// A pattern with its slots, its symbolic Cholesky analysis and reusable storage.
-struct Analysed {
-    pattern: SymbolicSparseColMat<usize>,
+/// What the solves of a [`crate::Tissue`] took, counted over all solves.
+#[derive(Debug, Clone, Copy, Default, PartialEq, Eq)]
+pub struct SolveStats {
+    /// Solves.
+    pub solves: usize,
+    /// Numeric Cholesky factorizations.
+    pub factorizations: usize,
+    /// Conjugate-gradient iterations (each one product with the matrix and one solve
+    /// with the factor), those of runs that did not converge included.
+    pub pcg_iterations: usize,
+    /// Symbolic analyses (1 after construction; one more at each factorization after
+    /// the pattern grew).
+    pub analyses: usize,
+    /// Times the pattern grew (an external term coupled a node pair for the first
+    /// time).
+    pub pattern_growths: usize,
+}
+
+/// A pattern with its slots.
+struct Pattern {
+    csc: SymbolicSparseColMat<usize>,
     /// For each tissue entry in assembly order (element entries in the order of
     /// [`visit_entries`], then the diagonal), its position in the CSC values.
     slots: Vec<usize>,
-    /// Node pairs `(a ≥ b)` coupled only by external terms.
-    extra_pairs: BTreeSet<(usize, usize)>,
     /// CSC slots of the lower-triangle entries of each externally coupled node block
     /// (row-major 3×3, or `usize::MAX` for entries on fixed DOFs or above the diagonal).
     extra_slots: HashMap<(usize, usize), [usize; 9]>,
+    /// Node pairs `(a ≥ b)` coupled only by external terms.
+    extra_pairs: usize,
+    /// Growths so far: which pattern a factor's analysis belongs to.
+    version: usize,
+}
+
+/// A symbolic analysis, the numeric factor computed on it, and reusable storage.
+///
+/// The factor is single precision: it only preconditions conjugate gradients, which
+/// work in double precision and reach [`PCG_TOLERANCE`] whatever the factor's rounding
+/// (about `κ(A) · 6·10⁻⁸` relative, far below the change of the matrix over a few
+/// steps); a triangular solve with it reads half the bytes.
+struct Factor {
     symbolic: SymbolicCholesky<usize>,
-    factor: Vec<f64>,
+    /// The [`Pattern::version`] analysed.
+    version: usize,
+    values: Vec<f32>,
+    /// The matrix values, and a right-hand side, rounded to single precision.
+    matrix: Vec<f32>,
+    work: Vec<f32>,
     factor_scratch: MemBuffer,
     solve_scratch: MemBuffer,
-    /// Solves since `factor` was computed, `None` before the first factorization.
-    factor_age: Option<usize>,
+    /// Solves since `values` was computed, `None` before the first factorization.
+    age: Option<usize>,
 }
 
 /// Most solves one numeric factorization serves as the preconditioner of conjugate
@@ -68,20 +108,23 @@ pub const MAX_FACTOR_AGE: usize = 20;
 
 /// Most preconditioned conjugate-gradient iterations before a solve falls back to a
 /// fresh factorization.
-const MAX_PCG_ITERATIONS: usize = 12;
+pub const MAX_PCG_ITERATIONS: usize = 12;
+
+/// Most conjugate-gradient iterations on a fresh factorization (which converge in two
+/// or three); past them the solve is an error.
+pub const MAX_FRESH_PCG_ITERATIONS: usize = 100;
 
 /// Relative residual `‖b − A y‖ / ‖b‖` at which conjugate gradients stop.
 pub const PCG_TOLERANCE: f64 = 1e-10;
 
 impl std::fmt::Debug for Solver {
     fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
-        let a = &self.analysed;
         f.debug_struct("Solver")
-            .field("dofs", &a.pattern.ncols())
-            .field("entries", &a.pattern.row_idx().len())
-            .field("factor_entries", &a.factor.len())
-            .field("extra_pairs", &a.extra_pairs.len())
-            .field("analyses", &self.analyses)
+            .field("dofs", &self.pattern.csc.ncols())
+            .field("entries", &self.pattern.csc.row_idx().len())
+            .field("factor_entries", &self.factor.values.len())
+            .field("extra_pairs", &self.pattern.extra_pairs)
+            .field("stats", &self.stats)
             .finish()
     }
 }
@@ -101,61 +144,65 @@ impl Solver {
         free: usize,
     ) -> Result<Self, FemError> {
         let order = fill_reducing_order(nodes, dof, free);
-        let analysed = Analysed::new(tets, dof, free, &order, BTreeSet::new())?;
+        let pattern = Pattern::new(tets, dof, free)?;
+        let factor = Factor::new(&pattern, &order)?;
         Ok(Self {
             order,
-            analysed,
-            analyses: 1,
+            pattern,
+            factor,
+            stats: SolveStats {
+                analyses: 1,
+                ..Default::default()
+            },
         })
     }
 
-    /// Number of symbolic analyses so far.
-    pub(crate) fn analyses(&self) -> usize {
-        self.analyses
+    /// What the solves so far took.
+    pub(crate) fn stats(&self) -> SolveStats {
+        self.stats
     }
 
     /// The pattern (lower triangle, free DOFs).
     pub(crate) fn pattern(&self) -> &SymbolicSparseColMat<usize> {
-        &self.analysed.pattern
+        &self.pattern.csc
     }
 
     /// Zeroed CSC values for the pattern.
     pub(crate) fn zero_values(&self) -> Vec<f64> {
-        vec![0.0; self.analysed.pattern.row_idx().len()]
+        vec![0.0; self.pattern.csc.row_idx().len()]
     }
 
     /// The slots of the tissue entries, in assembly order: element entries in the
     /// order of [`visit_entries`], then the diagonal of the free DOFs in order.
     pub(crate) fn tissue_slots(&self) -> &[usize] {
-        &self.analysed.slots
+        &self.pattern.slots
     }
 
     /// The slots of node block `(a, b)`, `a ≥ b`, of an external term (see
     /// [`Solver::ensure_blocks`]); `usize::MAX` marks entries not stored.
     ///
     /// # Panics
-    /// If the block was not passed to [`Solver::ensure_blocks`] since the last analysis.
+    /// If the block was never passed to [`Solver::ensure_blocks`].
     pub(crate) fn extra_slots(&self, a: usize, b: usize) -> [usize; 9] {
-        self.analysed.extra_slots[&(a, b)]
+        self.pattern.extra_slots[&(a, b)]
     }
 
     /// Makes sure every node block `(a, b)` (`a ≥ b`) of `blocks` has slots, growing
-    /// the pattern and analysing it anew if one is missing. Returns the wall time of
-    /// that analysis (s), or `None` if the pattern held every block.
+    /// the pattern if one is missing. Returns the wall time of the growth (s), or
+    /// `None` if the pattern held every block.
     pub(crate) fn ensure_blocks(
         &mut self,
-        tets: &[Tet],
         dof: &[Option<usize>],
-        blocks: impl Iterator<Item = (usize, usize)> + Clone,
+        blocks: impl Iterator<Item = (usize, usize)>,
     ) -> Result<Option<f64>, FemError> {
         let mut missing = Vec::new();
-        for (a, b) in blocks.clone() {
-            if self.analysed.extra_slots.contains_key(&(a, b)) {
+        for (a, b) in blocks {
+            if self.pattern.extra_slots.contains_key(&(a, b)) {
                 continue;
             }
-            match block_slots(&self.analysed.pattern, dof, a, b) {
+            match block_slots(&self.pattern.csc, dof, a, b) {
                 Ok(s) => {
-                    self.analysed.extra_slots.insert((a, b), s);
+                    self.pattern.extra_slots.insert((a, b), s);
                 }
                 Err(_) => missing.push((a, b)),
             }
@@ -163,24 +210,57 @@ impl Solver {
         if missing.is_empty() {
             return Ok(None);
         }
-        let mut pairs = self.analysed.extra_pairs.clone();
-        pairs.extend(missing);
-        let free = self.analysed.pattern.ncols();
+        missing.sort_unstable();
+        missing.dedup();
         let t0 = std::time::Instant::now();
-        let analysed = Analysed::new(tets, dof, free, &self.order, pairs)?;
-        let seconds = t0.elapsed().as_secs_f64();
-        self.analysed = analysed;
-        self.analyses += 1;
-        for (a, b) in blocks {
-            let s = block_slots(&self.analysed.pattern, dof, a, b)?;
-            self.analysed.extra_slots.insert((a, b), s);
-        }
-        Ok(Some(seconds))
+        self.pattern.grow(dof, &missing)?;
+        self.stats.pattern_growths += 1;
+        Ok(Some(t0.elapsed().as_secs_f64()))
     }
 
-    /// Factorizes the matrix with CSC values `vals` and solves `A y = rhs` in place.
+    /// Solves `A y = rhs` in place for the matrix with CSC values `vals`: by conjugate
+    /// gradients preconditioned with the last numeric factorization while it is at most
+    /// [`MAX_FACTOR_AGE`] solves old and converges to [`PCG_TOLERANCE`] within
+    /// [`MAX_PCG_ITERATIONS`] iterations (the corotated matrix changes slowly from step
+    /// to step), else by conjugate gradients on a fresh factorization `A = L Lᵀ` (on a
+    /// fresh analysis if the pattern grew since the last).
     pub(crate) fn solve(&mut self, vals: &[f64], rhs: &mut [f64]) -> Result<(), FemError> {
-        self.analysed.solve(vals, rhs)
+        self.stats.solves += 1;
+        if self.factor.age.is_some_and(|a| a < MAX_FACTOR_AGE) {
+            let (k, converged) = pcg(
+                &self.pattern,
+                &mut self.factor,
+                vals,
+                rhs,
+                MAX_PCG_ITERATIONS,
+            );
+            self.stats.pcg_iterations += k;
+            if converged {
+                self.factor.age = self.factor.age.map(|a| a + 1);
+                return Ok(());
+            }
+        }
+        if self.factor.version != self.pattern.version {
+            self.factor = Factor::new(&self.pattern, &self.order)?;
+            self.stats.analyses += 1;
+        }
+        self.factor.factorize(&self.pattern, vals)?;
+        self.stats.factorizations += 1;
+        let (k, converged) = pcg(
+            &self.pattern,
+            &mut self.factor,
+            vals,
+            rhs,
+            MAX_FRESH_PCG_ITERATIONS,
+        );
+        self.stats.pcg_iterations += k;
+        if converged {
+            Ok(())
+        } else {
+            Err(FemError::Factorization(format!(
+                "conjugate gradients on a fresh factor did not reach a relative residual of {PCG_TOLERANCE:e} in {k} iterations"
+            )))
+        }
     }
 }
 
@@ -196,27 +276,6 @@ fn fill_reducing_order(nodes: &[Point3<f64>], dof: &[Option<usize>], free: usize
         inv[*d] = i;
     }
     (fwd, inv)
-}
-
-/// The entries of the pattern: the tissue entries (elements in the order of
-/// [`visit_entries`], then the diagonal), then those of `extra_pairs`; with the number
-/// of tissue entries.
-fn pattern_entries(
-    tets: &[Tet],
-    dof: &[Option<usize>],
-    free: usize,
-    extra_pairs: &BTreeSet<(usize, usize)>,
-) -> (Vec<Pair<usize, usize>>, usize) {
-    let mut pairs = Vec::new();
-    visit_entries(tets, dof, |r, c| pairs.push(Pair::new(r, c)));
-    for d in 0..free {
-        pairs.push(Pair::new(d, d));
-    }
-    let tissue_entries = pairs.len();
-    for &(a, b) in extra_pairs {
-        for_block_entries(dof, a, b, |_, r, c| pairs.push(Pair::new(r, c)));
-    }
-    (pairs, tissue_entries)
 }
 
 /// The position of entry `(r, c)` in the CSC values of `pattern`.
@@ -270,70 +329,121 @@ fn analyse(
     .map_err(factorization_error)
 }
 
-impl Analysed {
-    /// Builds the pattern of the tissue entries plus `extra_pairs`, and analyses it.
-    fn new(
-        tets: &[Tet],
-        dof: &[Option<usize>],
-        free: usize,
-        order: &Order,
-        extra_pairs: BTreeSet<(usize, usize)>,
-    ) -> Result<Self, FemError> {
-        let (pairs, tissue_entries) = pattern_entries(tets, dof, free, &extra_pairs);
-        let (pattern, _) = SymbolicSparseColMat::try_new_from_indices(free, free, &pairs)
+impl Pattern {
+    /// The pattern of the tissue entries, with their slots.
+    fn new(tets: &[Tet], dof: &[Option<usize>], free: usize) -> Result<Self, FemError> {
+        let mut pairs = Vec::new();
+        visit_entries(tets, dof, |_, r, c| pairs.push(Pair::new(r, c)));
+        pairs.extend((0..free).map(|d| Pair::new(d, d)));
+        let (csc, _) = SymbolicSparseColMat::try_new_from_indices(free, free, &pairs)
             .map_err(factorization_error)?;
-        // Slots of the tissue entries only: the extra pairs get theirs in `extra_slots`.
-        let slots = pairs[..tissue_entries]
+        let slots = pairs
             .iter()
-            .map(|p| slot(&pattern, p.row, p.col))
+            .map(|p| slot(&csc, p.row, p.col))
             .collect::<Result<Vec<_>, _>>()?;
-        let symbolic = analyse(&pattern, order)?;
-        let factor = vec![0.0; symbolic.len_val()];
-        let factor_scratch = MemBuffer::new(
-            symbolic.factorize_numeric_llt_scratch::<f64>(Par::Seq, Default::default()),
-        );
-        let solve_scratch = MemBuffer::new(symbolic.solve_in_place_scratch::<f64>(1, Par::Seq));
-        let mut analysed = Self {
-            pattern,
+        Ok(Self {
+            csc,
             slots,
-            extra_pairs,
             extra_slots: HashMap::new(),
-            symbolic,
-            factor,
-            factor_scratch,
-            solve_scratch,
-            factor_age: None,
-        };
-        analysed.extra_slots = analysed
-            .extra_pairs
-            .iter()
-            .map(|&(a, b)| Ok(((a, b), block_slots(&analysed.pattern, dof, a, b)?)))
-            .collect::<Result<_, FemError>>()?;
-        Ok(analysed)
+            extra_pairs: 0,
+            version: 0,
+        })
     }
 
-    /// Solves `A y = rhs` in place for the matrix with CSC values `vals`: by conjugate
-    /// gradients preconditioned with the last numeric factorization while it is at most
-    /// [`MAX_FACTOR_AGE`] solves old and converges to [`PCG_TOLERANCE`] within
-    /// [`MAX_PCG_ITERATIONS`] iterations (the corotated matrix changes slowly from step
-    /// to step), else by a fresh factorization `A = L Lᵀ`.
-    fn solve(&mut self, vals: &[f64], rhs: &mut [f64]) -> Result<(), FemError> {
-        if self.factor_age.is_some_and(|a| a < MAX_FACTOR_AGE) && self.pcg(vals, rhs) {
-            self.factor_age = self.factor_age.map(|a| a + 1);
-            return Ok(());
+    /// Adds the entries of node blocks `blocks` (`a ≥ b`, not all held) to the pattern:
+    /// merged into their columns in row order, every slot moved to its entry's new
+    /// position; then gives the blocks their slots.
+    fn grow(&mut self, dof: &[Option<usize>], blocks: &[(usize, usize)]) -> Result<(), FemError> {
+        let mut add = Vec::new();
+        for &(a, b) in blocks {
+            for_block_entries(dof, a, b, |_, r, c| {
+                if slot(&self.csc, r, c).is_err() {
+                    add.push((c, r));
+                }
+            });
         }
-        self.factorize(vals)?;
-        self.precondition(rhs);
-        self.factor_age = Some(0);
+        add.sort_unstable();
+        add.dedup();
+        let n = self.csc.ncols();
+        let (old_ptr, old_rows) = (self.csc.col_ptr(), self.csc.row_idx());
+        let mut col_ptr = Vec::with_capacity(n + 1);
+        let mut rows = Vec::with_capacity(old_rows.len() + add.len());
+        let mut moved = vec![0; old_rows.len()];
+        let mut new = add.iter().peekable();
+        col_ptr.push(0);
+        for c in 0..n {
+            let mut old = old_ptr[c]..old_ptr[c + 1];
+            loop {
+                let next_new = new.peek().filter(|(col, _)| *col == c).map(|(_, r)| *r);
+                match (old.clone().next(), next_new) {
+                    (Some(p), Some(r)) if r < old_rows[p] => {
+                        rows.push(r);
+                        new.next();
+                    }
+                    (None, Some(r)) => {
+                        rows.push(r);
+                        new.next();
+                    }
+                    (Some(p), _) => {
+                        moved[p] = rows.len();
+                        rows.push(old_rows[p]);
+                        old.next();
+                    }
+                    (None, None) => break,
+                }
+            }
+            col_ptr.push(rows.len());
+        }
+        self.csc = SymbolicSparseColMat::new_checked(n, n, col_ptr, None, rows);
+        for s in &mut self.slots {
+            *s = moved[*s];
+        }
+        for block in self.extra_slots.values_mut() {
+            for s in block.iter_mut().filter(|s| **s != usize::MAX) {
+                *s = moved[*s];
+            }
+        }
+        for &(a, b) in blocks {
+            let s = block_slots(&self.csc, dof, a, b)?;
+            self.extra_slots.insert((a, b), s);
+        }
+        self.extra_pairs += blocks.len();
+        self.version += 1;
         Ok(())
     }
+}
 
-    /// The numeric factorization of the matrix with CSC values `vals`.
-    fn factorize(&mut self, vals: &[f64]) -> Result<(), FemError> {
-        let mat = SparseColMatRef::new(self.pattern.as_ref(), vals);
+impl Factor {
+    /// The symbolic analysis of `pattern` in the order `order`, with storage for its
+    /// factor.
+    fn new(pattern: &Pattern, order: &Order) -> Result<Self, FemError> {
+        let symbolic = analyse(&pattern.csc, order)?;
+        let n = pattern.csc.ncols();
+        Ok(Self {
+            values: vec![0.0; symbolic.len_val()],
+            matrix: vec![0.0; pattern.csc.row_idx().len()],
+            work: vec![0.0; n],
+            factor_scratch: MemBuffer::new(
+                symbolic.factorize_numeric_llt_scratch::<f32>(Par::Seq, Default::default()),
+            ),
+            solve_scratch: MemBuffer::new(symbolic.solve_in_place_scratch::<f32>(1, Par::Seq)),
+            symbolic,
+            version: pattern.version,
+            age: None,
+        })
+    }
+
+    /// The numeric factorization of the matrix with CSC values `vals` on `pattern`
+    /// (the one analysed), in single precision.
+    fn factorize(&mut self, pattern: &Pattern, vals: &[f64]) -> Result<(), FemError> {
+        debug_assert_eq!(self.version, pattern.version);
+        for (m, v) in self.matrix.iter_mut().zip(vals) {
+            *m = *v as f32;
+        }
+        let mat = SparseColMatRef::new(pattern.csc.as_ref(), &self.matrix[..]);
         self.symbolic
             .factorize_numeric_llt(
-                &mut self.factor,
+                &mut self.values,
                 mat,
                 Side::Lower,
                 Default::default(),
@@ -342,92 +452,109 @@ impl Analysed {
                 Default::default(),
             )
             .map_err(factorization_error)?;
+        self.age = Some(0);
         Ok(())
     }
 
     /// `v ← (L Lᵀ)⁻¹ v` with the stored factor.
     fn precondition(&mut self, v: &mut [f64]) {
-        let llt = LltRef::new(&self.symbolic, &self.factor);
-        let n = v.len();
-        let b = MatMut::from_column_major_slice_mut(v, n, 1);
+        for (w, x) in self.work.iter_mut().zip(v.iter()) {
+            *w = *x as f32;
+        }
+        let llt = LltRef::new(&self.symbolic, &self.values);
+        let n = self.work.len();
+        let b = MatMut::from_column_major_slice_mut(&mut self.work, n, 1);
         llt.solve_in_place_with_conj(
             Conj::No,
             b,
             Par::Seq,
             MemStack::new(&mut self.solve_scratch),
         );
+        for (x, w) in v.iter_mut().zip(&self.work) {
+            *x = f64::from(*w);
+        }
     }
+}
 
-    /// `A x` for the symmetric matrix whose lower triangle has CSC values `vals`.
-    fn times(&self, vals: &[f64], x: &[f64]) -> Vec<f64> {
-        let mut y = vec![0.0; x.len()];
-        let (cols, rows) = (self.pattern.col_ptr(), self.pattern.row_idx());
-        for j in 0..x.len() {
-            for k in cols[j]..cols[j + 1] {
-                let (i, v) = (rows[k], vals[k]);
-                y[i] += v * x[j];
-                if i != j {
-                    y[j] += v * x[i];
-                }
-            }
+/// `A x` for the symmetric matrix whose lower triangle has CSC values `vals` on
+/// `pattern` (each column's first entry is its diagonal: the pattern holds the whole
+/// diagonal and its rows are sorted).
+fn times(pattern: &SymbolicSparseColMat<usize>, vals: &[f64], x: &[f64]) -> Vec<f64> {
+    let mut y = vec![0.0; x.len()];
+    let (cols, rows) = (pattern.col_ptr(), pattern.row_idx());
+    for j in 0..x.len() {
+        let (start, end) = (cols[j], cols[j + 1]);
+        debug_assert_eq!(rows[start], j);
+        let xj = x[j];
+        let mut yj = vals[start] * xj;
+        for (&i, &v) in rows[start + 1..end].iter().zip(&vals[start + 1..end]) {
+            y[i] += v * xj;
+            yj += v * x[i];
         }
-        y
+        y[j] += yj;
     }
+    y
+}
 
-    /// Preconditioned conjugate gradients from the stale factor's solution; on success
-    /// `rhs` holds `y` and the result is `true`, else `rhs` is unchanged.
-    fn pcg(&mut self, vals: &[f64], rhs: &mut [f64]) -> bool {
-        let dot = |a: &[f64], b: &[f64]| a.iter().zip(b).map(|(x, y)| x * y).sum::<f64>();
-        let b = rhs.to_vec();
-        let norm_b = dot(&b, &b).sqrt();
-        if norm_b == 0.0 {
-            rhs.iter_mut().for_each(|v| *v = 0.0);
-            return true;
+/// Preconditioned conjugate gradients for `A y = rhs` (`A` with CSC values `vals` on
+/// `pattern`) from the factor's solution, preconditioned by the factor, for at most
+/// `max_iterations`. Returns the iterations and whether they converged to
+/// [`PCG_TOLERANCE`]; only then does `rhs` hold `y` (else it is unchanged).
+fn pcg(
+    pattern: &Pattern,
+    factor: &mut Factor,
+    vals: &[f64],
+    rhs: &mut [f64],
+    max_iterations: usize,
+) -> (usize, bool) {
+    let dot = |a: &[f64], b: &[f64]| a.iter().zip(b).map(|(x, y)| x * y).sum::<f64>();
+    let b = rhs.to_vec();
+    let norm_b = dot(&b, &b).sqrt();
+    if norm_b == 0.0 {
+        rhs.iter_mut().for_each(|v| *v = 0.0);
+        return (0, true);
+    }
+    let tol = PCG_TOLERANCE * norm_b;
+    let mut x = b.clone();
+    factor.precondition(&mut x);
+    let ax = times(&pattern.csc, vals, &x);
+    let mut r: Vec<f64> = b.iter().zip(&ax).map(|(b, a)| b - a).collect();
+    let mut converged = dot(&r, &r).sqrt() <= tol;
+    let mut z = r.clone();
+    factor.precondition(&mut z);
+    let mut p = z.clone();
+    let mut rz = dot(&r, &z);
+    let mut iterations = 0;
+    while !converged && iterations < max_iterations {
+        iterations += 1;
+        let ap = times(&pattern.csc, vals, &p);
+        let pap = dot(&p, &ap);
+        if !(pap > 0.0 && pap.is_finite()) {
+            return (iterations, false);
         }
-        let tol = PCG_TOLERANCE * norm_b;
-        let mut x = b.clone();
-        self.precondition(&mut x);
-        let ax = self.times(vals, &x);
-        let mut r: Vec<f64> = b.iter().zip(&ax).map(|(b, a)| b - a).collect();
-        let mut converged = dot(&r, &r).sqrt() <= tol;
-        let mut z = r.clone();
-        self.precondition(&mut z);
-        let mut p = z.clone();
-        let mut rz = dot(&r, &z);
-        for _ in 0..MAX_PCG_ITERATIONS {
-            if converged {
-                break;
-            }
-            let ap = self.times(vals, &p);
-            let pap = dot(&p, &ap);
-            if !(pap > 0.0 && pap.is_finite()) {
-                return false;
-            }
-            let alpha = rz / pap;
-            for i in 0..x.len() {
-                x[i] += alpha * p[i];
-                r[i] -= alpha * ap[i];
-            }
-            if dot(&r, &r).sqrt() <= tol {
-                converged = true;
-                break;
-            }
-            z.copy_from_slice(&r);
-            self.precondition(&mut z);
-            let rz_next = dot(&r, &z);
-            let beta = rz_next / rz;
-            rz = rz_next;
-            for i in 0..p.len() {
-                p[i] = z[i] + beta * p[i];
-            }
+        let alpha = rz / pap;
+        for i in 0..x.len() {
+            x[i] += alpha * p[i];
+            r[i] -= alpha * ap[i];
         }
-        if converged && x.iter().all(|v| v.is_finite()) {
-            rhs.copy_from_slice(&x);
-            true
-        } else {
-            false
+        if dot(&r, &r).sqrt() <= tol {
+            converged = true;
+            break;
+        }
+        z.copy_from_slice(&r);
+        factor.precondition(&mut z);
+        let rz_next = dot(&r, &z);
+        let beta = rz_next / rz;
+        rz = rz_next;
+        for i in 0..p.len() {
+            p[i] = z[i] + beta * p[i];
         }
     }
+    let converged = converged && x.iter().all(|v| v.is_finite());
+    if converged {
+        rhs.copy_from_slice(&x);
+    }
+    (iterations, converged)
 }
 
 /// Calls `f(k, row, col)` for the lower-triangle free entries of node block `(a, b)`,
@@ -449,15 +576,23 @@ pub(crate) fn for_block_entries(
     }
 }
 
-/// Calls `f(row, col)` for every lower-triangle stiffness entry between free DOFs, in
-/// the fixed order in which the tissue fills the matrix: element by element, node
-/// blocks `(a, b)` with `a ≥ b` in element order, entries as in [`for_block_entries`].
-pub(crate) fn visit_entries(tets: &[Tet], dof: &[Option<usize>], mut f: impl FnMut(usize, usize)) {
+/// Calls `f(local, row, col)` for every lower-triangle stiffness entry between free
+/// DOFs, in the fixed order in which the tissue fills the matrix: element by element,
+/// node blocks `(a, b)` with `a ≥ b` in element order, entries as in
+/// [`for_block_entries`]; `local = 12 (3 a' + i) + 3 b' + j` is the entry's index in the
+/// element's row-major 12 × 12 matrix (`a'`, `b'` the nodes' places in the element).
+pub(crate) fn visit_entries(
+    tets: &[Tet],
+    dof: &[Option<usize>],
+    mut f: impl FnMut(usize, usize, usize),
+) {
     for t in tets {
-        for a in t.nodes {
-            for b in t.nodes {
+        for (la, &a) in t.nodes.iter().enumerate() {
+            for (lb, &b) in t.nodes.iter().enumerate() {
                 if a >= b {
-                    for_block_entries(dof, a, b, |_, r, c| f(r, c));
+                    for_block_entries(dof, a, b, |k, r, c| {
+                        f(12 * (3 * la + k / 3) + 3 * lb + k % 3, r, c)
+                    });
                 }
             }
         }
@@ -511,30 +646,127 @@ mod tests {
         let vals0 = a.val().to_vec();
         let n = a.ncols();
         let (tets, dof) = t.solver_parts();
-        let (tets, dof) = (&tets, &dof);
-        let order = fill_reducing_order(&t.mesh().nodes, dof, n);
-        let mut solver = Analysed::new(tets, dof, n, &order, BTreeSet::new()).unwrap();
+        let mut solver = Solver::new(&t.mesh().nodes, &tets, &dof, n).unwrap();
         let b: Vec<f64> = (0..n).map(|i| ((i * 7919) % 13) as f64 - 6.0).collect();
         let mut y = b.clone();
         solver.solve(&vals0, &mut y).unwrap();
-        assert_eq!(solver.factor_age, Some(0));
+        assert_eq!(solver.factor.age, Some(0));
         // A changed matrix: the stiffness weighted 30 % more.
         let vals1 = t.system_matrix(1.0, 5.2e-4).unwrap().val().to_vec();
         let mut pcg = b.clone();
         solver.solve(&vals1, &mut pcg).unwrap();
-        assert_eq!(solver.factor_age, Some(1), "served by the stale factor");
-        let mut fresh = Analysed::new(tets, dof, n, &order, BTreeSet::new()).unwrap();
+        assert_eq!(solver.factor.age, Some(1), "served by the stale factor");
+        let mut fresh = Solver::new(&t.mesh().nodes, &tets, &dof, n).unwrap();
         let mut direct = b.clone();
         fresh.solve(&vals1, &mut direct).unwrap();
-        let scale = direct.iter().fold(0.0f64, |m, v| m.max(v.abs()));
-        for (p, d) in pcg.iter().zip(&direct) {
-            assert!((p - d).abs() < 1e-7 * scale, "{p} vs {d}");
-        }
+        assert_close(&pcg, &direct, 1e-7);
         for _ in 1..MAX_FACTOR_AGE {
             solver.solve(&vals1, &mut b.clone()).unwrap();
         }
-        assert_eq!(solver.factor_age, Some(MAX_FACTOR_AGE));
+        assert_eq!(solver.factor.age, Some(MAX_FACTOR_AGE));
         solver.solve(&vals1, &mut b.clone()).unwrap();
-        assert_eq!(solver.factor_age, Some(0), "computed anew");
+        assert_eq!(solver.factor.age, Some(0), "computed anew");
+        let stats = solver.stats();
+        assert_eq!(
+            (stats.solves, stats.factorizations),
+            (MAX_FACTOR_AGE + 2, 2)
+        );
+        assert!(stats.pcg_iterations >= MAX_FACTOR_AGE);
+    }
+
+    fn assert_close(got: &[f64], want: &[f64], rel: f64) {
+        let scale = want.iter().fold(0.0f64, |m, v| m.max(v.abs()));
+        for (g, w) in got.iter().zip(want) {
+            assert!((g - w).abs() < rel * scale, "{g} vs {w}");
+        }
+    }
+
+    /// A pattern grown in place by node pairs that no element couples: every tissue and
+    /// external slot still points at its own entry, the pattern equals one built with
+    /// those pairs from the start, and the solve of a matrix using the new entries,
+    /// preconditioned by the factor of the smaller pattern, matches a fresh
+    /// factorization; the grown pattern is analysed at the next factorization.
+    #[test]
+    fn pattern_grown_in_place_keeps_its_slots_and_its_stale_factor_serves() {
+        use crate::{Material, Tissue};
+        let t = Tissue::paper_cube(3, Material::default()).unwrap();
+        let (tets, dof) = t.solver_parts();
+        let nodes = &t.mesh().nodes;
+        let n = t.free_dofs();
+        let mut solver = Solver::new(nodes, &tets, &dof, n).unwrap();
+        let a = t.system_matrix(1.0, 4e-4).unwrap();
+        let b: Vec<f64> = (0..n).map(|i| ((i * 7919) % 13) as f64 - 6.0).collect();
+        solver.solve(a.val(), &mut b.clone()).unwrap();
+        // Opposite corners of the cube (63 and 0 is fixed; 63 and 4 are free) and a
+        // block the elements already hold.
+        let (far, near) = ((63, 4), (5, 4));
+        assert!(block_slots(solver.pattern(), &dof, far.0, far.1).is_err());
+        assert!(solver
+            .ensure_blocks(&dof, [near].into_iter())
+            .unwrap()
+            .is_none());
+        let before = solver.extra_slots(near.0, near.1);
+        assert!(solver
+            .ensure_blocks(&dof, [far, near].into_iter())
+            .unwrap()
+            .is_some());
+        assert_eq!(solver.stats().pattern_growths, 1);
+        let p = solver.pattern();
+        let mut want = Vec::new();
+        visit_entries(&tets, &dof, |_, r, c| want.push((r, c)));
+        want.extend((0..n).map(|d| (d, d)));
+        for (&k, &(r, c)) in solver.tissue_slots().iter().zip(&want) {
+            assert!(p.col_range(c).contains(&k) && p.row_idx()[k] == r);
+        }
+        for (a, b) in [far, near] {
+            let got = solver.extra_slots(a, b);
+            assert_eq!(got, block_slots(p, &dof, a, b).unwrap());
+            for_block_entries(&dof, a, b, |k, r, c| {
+                assert!(p.col_range(c).contains(&got[k]) && p.row_idx()[got[k]] == r);
+            });
+        }
+        assert_ne!(before, solver.extra_slots(near.0, near.1), "moved along");
+        // The same pattern as one built with the pair from the start.
+        let mut pairs: Vec<_> = want.iter().map(|&(r, c)| Pair::new(r, c)).collect();
+        for_block_entries(&dof, far.0, far.1, |_, r, c| pairs.push(Pair::new(r, c)));
+        let (direct, _) = SymbolicSparseColMat::try_new_from_indices(n, n, &pairs).unwrap();
+        assert_eq!(p.col_ptr(), direct.col_ptr());
+        assert_eq!(p.row_idx(), direct.row_idx());
+        // A matrix that couples the far pair: the tissue's values moved to the grown
+        // pattern plus a small symmetric block between the two nodes.
+        let mut vals = solver.zero_values();
+        let old = Solver::new(nodes, &tets, &dof, n).unwrap();
+        for (k, s) in old.tissue_slots().iter().enumerate() {
+            vals[solver.tissue_slots()[k]] = a.val()[*s];
+        }
+        let diag = a.val()[old.tissue_slots()[want.len() - 1]];
+        for s in solver
+            .extra_slots(far.0, far.1)
+            .into_iter()
+            .filter(|s| *s != usize::MAX)
+        {
+            vals[s] += 0.05 * diag;
+        }
+        let mut y = b.clone();
+        solver.solve(&vals, &mut y).unwrap();
+        assert_eq!(
+            solver.factor.age,
+            Some(1),
+            "served by the smaller pattern's factor"
+        );
+        assert_eq!(solver.stats().analyses, 1);
+        let mut fresh = Solver::new(nodes, &tets, &dof, n).unwrap();
+        fresh.ensure_blocks(&dof, [far].into_iter()).unwrap();
+        let mut direct = b.clone();
+        fresh.solve(&vals, &mut direct).unwrap();
+        assert_close(&y, &direct, 1e-7);
+        // Aged out: the grown pattern is analysed and factorized.
+        for _ in 1..MAX_FACTOR_AGE {
+            solver.solve(&vals, &mut b.clone()).unwrap();
+        }
+        let mut last = b.clone();
+        solver.solve(&vals, &mut last).unwrap();
+        assert_eq!(solver.stats().analyses, 2);
+        assert_close(&last, &direct, 1e-12);
     }
 }

@@ -13,7 +13,7 @@
 
 use crate::coupling::External;
 use crate::element::Tet;
-use crate::solver::{for_block_entries, Solver};
+use crate::solver::{visit_entries, Solver};
 use crate::{FemError, Material, Mesh};
 use faer::sparse::SparseColMat;
 use nalgebra::{Matrix3, Point3, Vector3};
@@ -31,8 +31,12 @@ pub struct StepTimings {
     pub matrix_s: f64,
     /// Numeric Cholesky factorization and solve.
     pub solve_s: f64,
-    /// Re-analyses of a grown pattern (included in `elements_s`).
-    pub analyses_s: f64,
+    /// Growing the pattern when an external term couples two nodes for the first time
+    /// (included in `elements_s`; its symbolic analysis waits for the next
+    /// factorization, in `solve_s`).
+    pub pattern_growth_s: f64,
+    /// What the linear solves took (factorizations, conjugate-gradient iterations).
+    pub solver: crate::SolveStats,
 }
 
 /// A deformable body.
@@ -55,6 +59,11 @@ pub struct Tissue {
     dof: Vec<Option<usize>>,
     free: usize,
     solver: Solver,
+    /// Where each element's matrix entries sit: element `e` fills the tissue slots
+    /// `entry_start[e]..entry_start[e + 1]` from the entries `entry_local` of its
+    /// 12 × 12 matrix (in the order of [`crate::solver::visit_entries`]).
+    entry_local: Vec<u8>,
+    entry_start: Vec<usize>,
     /// Each element's corotation at the last step: the warm start of the next.
     rotations: Vec<Matrix3<f64>>,
     /// Cumulative phase timings of the steps so far.
@@ -141,6 +150,14 @@ impl Tissue {
         let mass = lumped_masses(&tets, material.density, n);
         let (dof, free) = number_dofs(&mesh.nodes, fixed)?;
         let solver = Solver::new(&mesh.nodes, &tets, &dof, free)?;
+        let mut entry_local = Vec::new();
+        let mut entry_start = vec![0];
+        for t in &tets {
+            visit_entries(std::slice::from_ref(t), &dof, |l, _, _| {
+                entry_local.push(l as u8)
+            });
+            entry_start.push(entry_local.len());
+        }
         let x = mesh.nodes.clone();
         let rotations = vec![Matrix3::identity(); tets.len()];
         Ok(Self {
@@ -154,6 +171,8 @@ impl Tissue {
             dof,
             free,
             solver,
+            entry_local,
+            entry_start,
             timings: StepTimings::default(),
             last_min_volume_ratio: 1.0,
         })
@@ -238,10 +257,10 @@ impl Tissue {
         self.free
     }
 
-    /// Number of symbolic analyses done so far (1 after construction; one more each
-    /// time an external term coupled two nodes for the first time).
+    /// Number of symbolic analyses done so far (1 after construction; one more at each
+    /// factorization after an external term coupled two nodes for the first time).
     pub fn symbolic_analyses(&self) -> usize {
-        self.solver.analyses()
+        self.solver.stats().analyses
     }
 
     /// Cumulative phase timings of the steps so far.
@@ -289,53 +308,35 @@ impl Tissue {
     /// [`crate::solver::visit_entries`].
     fn matrix_values(&self, rotations: &[Matrix3<f64>], a_m: f64, a_k: f64) -> Vec<f64> {
         let mut vals = self.solver.zero_values();
-        let mut slot = self.solver.tissue_slots().iter();
-        for (t, r) in self.tets.iter().zip(rotations) {
-            let rt = r.transpose();
-            self.scatter_element(t, |a, b| r * t.k[a][b] * rt, a_k, &mut vals, &mut slot);
+        for (e, (t, r)) in self.tets.iter().zip(rotations).enumerate() {
+            let h = t.grads.map(|g| r * g);
+            self.scatter_element(e, &t.rotated_stiffness(&h), a_k, &mut vals);
         }
-        self.scatter_mass(a_m, &mut vals, &mut slot);
+        self.scatter_mass(a_m, &mut vals);
         vals
     }
 
-    /// Adds `a_k` times element `t`'s lower-triangle stiffness entries, block `(a, b)`
-    /// given by `block`, through the slot iterator (in the order of
-    /// [`crate::solver::visit_entries`]).
-    fn scatter_element<'s>(
-        &self,
-        t: &Tet,
-        block: impl Fn(usize, usize) -> Matrix3<f64>,
-        a_k: f64,
-        vals: &mut [f64],
-        slot: &mut impl Iterator<Item = &'s usize>,
-    ) {
-        for a in 0..4 {
-            for b in 0..4 {
-                // Only blocks with lower-triangle entries (as in `visit_entries`).
-                if t.nodes[a] < t.nodes[b] {
-                    continue;
-                }
-                let kab = block(a, b);
-                for_block_entries(&self.dof, t.nodes[a], t.nodes[b], |k, _, _| {
-                    let s = *slot.next().expect("one slot per entry");
-                    vals[s] += a_k * kab[(k / 3, k % 3)];
-                });
-            }
+    /// Adds `a_k` times the lower-triangle entries of element `e`'s 12 × 12 stiffness
+    /// `m` through its tissue slots.
+    fn scatter_element(&self, e: usize, m: &[f64; 144], a_k: f64, vals: &mut [f64]) {
+        let range = self.entry_start[e]..self.entry_start[e + 1];
+        let slots = &self.solver.tissue_slots()[range.clone()];
+        for (s, l) in slots.iter().zip(&self.entry_local[range]) {
+            vals[*s] += a_k * m[*l as usize];
         }
     }
 
     /// Adds `a_m M` (lumped) on the diagonal slots, which follow the element entries.
-    fn scatter_mass<'s>(
-        &self,
-        a_m: f64,
-        vals: &mut [f64],
-        slot: &mut impl Iterator<Item = &'s usize>,
-    ) {
-        for (g, d) in self.dof.iter().enumerate() {
-            if d.is_some() {
-                let k = *slot.next().expect("one slot per diagonal entry");
-                vals[k] += a_m * self.mass[g / 3];
-            }
+    fn scatter_mass(&self, a_m: f64, vals: &mut [f64]) {
+        let diagonal = &self.solver.tissue_slots()[self.entry_start[self.tets.len()]..];
+        let masses = self
+            .dof
+            .iter()
+            .enumerate()
+            .filter(|(_, d)| d.is_some())
+            .map(|(g, _)| self.mass[g / 3]);
+        for (k, m) in diagonal.iter().zip(masses) {
+            vals[*k] += a_m * m;
         }
     }
 
@@ -350,11 +351,8 @@ impl Tissue {
     /// Makes sure every block of `ext` has slots in the pattern, re-analysing the
     /// pattern if not.
     fn ensure_pattern(&mut self, ext: &External) -> Result<(), FemError> {
-        if let Some(seconds) =
-            self.solver
-                .ensure_blocks(&self.tets, &self.dof, ext.lower_blocks())?
-        {
-            self.timings.analyses_s += seconds;
+        if let Some(seconds) = self.solver.ensure_blocks(&self.dof, ext.lower_blocks())? {
+            self.timings.pattern_growth_s += seconds;
         }
         Ok(())
     }
@@ -401,6 +399,7 @@ impl Tissue {
         self.timings.elements_s += (t1 - t0).as_secs_f64();
         self.timings.matrix_s += (t2 - t1).as_secs_f64();
         self.timings.solve_s += (t3 - t2).as_secs_f64();
+        self.timings.solver = self.solver.stats();
         self.rotations = pass.rotations;
         self.advance(h, &rhs);
         Ok(())
@@ -408,15 +407,41 @@ impl Tissue {
 
     /// One pass over the elements at the current state: rotation (warm-started at the
     /// last step's), forces, `K v` and the values of `a_m M + a_k K`.
+    ///
+    /// The elements are split into two fixed halves, each summed into buffers of its own
+    /// (on two threads when the rayon pool has them), and the halves are added in order:
+    /// the same sums, bit for bit, whatever the number of threads.
     fn element_pass(&self, a_m: f64, a_k: f64) -> ElementPass {
+        let half = self.tets.len() / 2;
+        let (mut pass, upper) = rayon::join(
+            || self.element_range(0..half, a_k),
+            || self.element_range(half..self.tets.len(), a_k),
+        );
+        for (a, b) in pass.forces.iter_mut().zip(&upper.forces) {
+            *a += b;
+        }
+        for (a, b) in pass.kv.iter_mut().zip(&upper.kv) {
+            *a += b;
+        }
+        for (a, b) in pass.values.iter_mut().zip(&upper.values) {
+            *a += b;
+        }
+        pass.rotations.extend(upper.rotations);
+        pass.min_volume_ratio = pass.min_volume_ratio.min(upper.min_volume_ratio);
+        self.scatter_mass(a_m, &mut pass.values);
+        pass
+    }
+
+    /// The elements `range`'s part of [`Tissue::element_pass`] (without the mass).
+    fn element_range(&self, range: std::ops::Range<usize>, a_k: f64) -> ElementPass {
         let n_nodes = self.x.len();
         let mut f = vec![Vector3::zeros(); n_nodes];
         let mut kv = vec![Vector3::zeros(); n_nodes];
-        let mut rotations = Vec::with_capacity(self.tets.len());
+        let mut rotations = Vec::with_capacity(range.len());
         let mut vals = self.solver.zero_values();
-        let mut slot = self.solver.tissue_slots().iter();
         let mut min_ratio = f64::INFINITY;
-        for (t, guess) in self.tets.iter().zip(&self.rotations) {
+        for e in range {
+            let (t, guess) = (&self.tets[e], &self.rotations[e]);
             let xs = t.nodes.map(|n| self.x[n]);
             let vs = t.nodes.map(|n| self.v[n]);
             let r = Tet::rotation_from(&t.deformation_gradient(&xs), guess);
@@ -426,16 +451,9 @@ impl Tissue {
                 f[*n] += c.forces[a];
                 kv[*n] += c.kv[a];
             }
-            self.scatter_element(
-                t,
-                |a, b| t.rotated_block(&c.rotated_grads, a, b),
-                a_k,
-                &mut vals,
-                &mut slot,
-            );
+            self.scatter_element(e, &t.rotated_stiffness(&c.rotated_grads), a_k, &mut vals);
             rotations.push(r);
         }
-        self.scatter_mass(a_m, &mut vals, &mut slot);
         ElementPass {
             forces: f,
             kv,
@@ -526,7 +544,6 @@ impl Tissue {
 #[cfg(test)]
 mod tests {
     use super::*;
-    use crate::solver::visit_entries;
 
     /// Consistent nodal loads of a uniform pressure `p` (Pa, pushing down) on the top
     /// face `y = L` of a structured cube: each boundary triangle gives a third of
@@ -674,7 +691,7 @@ mod tests {
     fn tissue_slots_point_at_their_own_entries() {
         let t = Tissue::paper_cube(2, Material::default()).unwrap();
         let mut want = Vec::new();
-        visit_entries(&t.tets, &t.dof, |r, c| want.push((r, c)));
+        visit_entries(&t.tets, &t.dof, |_, r, c| want.push((r, c)));
         want.extend((0..t.free_dofs()).map(|d| (d, d)));
         let slots = t.solver.tissue_slots();
         assert_eq!(slots.len(), want.len());
