@@ -114,8 +114,16 @@ pub const MAX_PCG_ITERATIONS: usize = 12;
 /// or three); past them the solve is an error.
 pub const MAX_FRESH_PCG_ITERATIONS: usize = 100;
 
-/// Relative residual `‖b − A y‖ / ‖b‖` at which conjugate gradients stop.
+/// Relative residual `‖b − A y‖ / ‖b‖` at which conjugate gradients stop in a static
+/// solve.
 pub const PCG_TOLERANCE: f64 = 1e-10;
+
+/// Relative residual at which conjugate gradients stop in a time step. The Figure 8 and
+/// Figure 1 closed-loop trials' final errors and target displacements on the 12-cell
+/// mesh agree with those at [`PCG_TOLERANCE`] to 3·10⁻⁸ of their values (Figure 1's
+/// final error, 1.5483518 mm both ways; the others to 2·10⁻⁹), with 18 % fewer
+/// iterations.
+pub const STEP_PCG_TOLERANCE: f64 = 1e-8;
 
 impl std::fmt::Debug for Solver {
     fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
@@ -218,13 +226,18 @@ impl Solver {
         Ok(Some(t0.elapsed().as_secs_f64()))
     }
 
-    /// Solves `A y = rhs` in place for the matrix with CSC values `vals`: by conjugate
-    /// gradients preconditioned with the last numeric factorization while it is at most
-    /// [`MAX_FACTOR_AGE`] solves old and converges to [`PCG_TOLERANCE`] within
+    /// Solves `A y = rhs` in place for the matrix with CSC values `vals`, to the relative
+    /// residual `tolerance`: by conjugate gradients preconditioned with the last numeric
+    /// factorization while it is at most [`MAX_FACTOR_AGE`] solves old and converges within
     /// [`MAX_PCG_ITERATIONS`] iterations (the corotated matrix changes slowly from step
     /// to step), else by conjugate gradients on a fresh factorization `A = L Lᵀ` (on a
     /// fresh analysis if the pattern grew since the last).
-    pub(crate) fn solve(&mut self, vals: &[f64], rhs: &mut [f64]) -> Result<(), FemError> {
+    pub(crate) fn solve(
+        &mut self,
+        vals: &[f64],
+        rhs: &mut [f64],
+        tolerance: f64,
+    ) -> Result<(), FemError> {
         self.stats.solves += 1;
         if self.factor.age.is_some_and(|a| a < MAX_FACTOR_AGE) {
             let (k, converged) = pcg(
@@ -232,6 +245,7 @@ impl Solver {
                 &mut self.factor,
                 vals,
                 rhs,
+                tolerance,
                 MAX_PCG_ITERATIONS,
             );
             self.stats.pcg_iterations += k;
@@ -251,6 +265,7 @@ impl Solver {
             &mut self.factor,
             vals,
             rhs,
+            tolerance,
             MAX_FRESH_PCG_ITERATIONS,
         );
         self.stats.pcg_iterations += k;
@@ -258,7 +273,7 @@ impl Solver {
             Ok(())
         } else {
             Err(FemError::Factorization(format!(
-                "conjugate gradients on a fresh factor did not reach a relative residual of {PCG_TOLERANCE:e} in {k} iterations"
+                "conjugate gradients on a fresh factor did not reach a relative residual of {tolerance:e} in {k} iterations"
             )))
         }
     }
@@ -498,13 +513,14 @@ fn times(pattern: &SymbolicSparseColMat<usize>, vals: &[f64], x: &[f64]) -> Vec<
 
 /// Preconditioned conjugate gradients for `A y = rhs` (`A` with CSC values `vals` on
 /// `pattern`) from the factor's solution, preconditioned by the factor, for at most
-/// `max_iterations`. Returns the iterations and whether they converged to
-/// [`PCG_TOLERANCE`]; only then does `rhs` hold `y` (else it is unchanged).
+/// `max_iterations`. Returns the iterations and whether they reached the relative
+/// residual `tolerance`; only then does `rhs` hold `y` (else it is unchanged).
 fn pcg(
     pattern: &Pattern,
     factor: &mut Factor,
     vals: &[f64],
     rhs: &mut [f64],
+    tolerance: f64,
     max_iterations: usize,
 ) -> (usize, bool) {
     let dot = |a: &[f64], b: &[f64]| a.iter().zip(b).map(|(x, y)| x * y).sum::<f64>();
@@ -514,7 +530,7 @@ fn pcg(
         rhs.iter_mut().for_each(|v| *v = 0.0);
         return (0, true);
     }
-    let tol = PCG_TOLERANCE * norm_b;
+    let tol = tolerance * norm_b;
     let mut x = b.clone();
     factor.precondition(&mut x);
     let ax = times(&pattern.csc, vals, &x);
@@ -649,22 +665,22 @@ mod tests {
         let mut solver = Solver::new(&t.mesh().nodes, &tets, &dof, n).unwrap();
         let b: Vec<f64> = (0..n).map(|i| ((i * 7919) % 13) as f64 - 6.0).collect();
         let mut y = b.clone();
-        solver.solve(&vals0, &mut y).unwrap();
+        solver.solve(&vals0, &mut y, PCG_TOLERANCE).unwrap();
         assert_eq!(solver.factor.age, Some(0));
         // A changed matrix: the stiffness weighted 30 % more.
         let vals1 = t.system_matrix(1.0, 5.2e-4).unwrap().val().to_vec();
         let mut pcg = b.clone();
-        solver.solve(&vals1, &mut pcg).unwrap();
+        solver.solve(&vals1, &mut pcg, PCG_TOLERANCE).unwrap();
         assert_eq!(solver.factor.age, Some(1), "served by the stale factor");
         let mut fresh = Solver::new(&t.mesh().nodes, &tets, &dof, n).unwrap();
         let mut direct = b.clone();
-        fresh.solve(&vals1, &mut direct).unwrap();
+        fresh.solve(&vals1, &mut direct, PCG_TOLERANCE).unwrap();
         assert_close(&pcg, &direct, 1e-7);
         for _ in 1..MAX_FACTOR_AGE {
-            solver.solve(&vals1, &mut b.clone()).unwrap();
+            solver.solve(&vals1, &mut b.clone(), PCG_TOLERANCE).unwrap();
         }
         assert_eq!(solver.factor.age, Some(MAX_FACTOR_AGE));
-        solver.solve(&vals1, &mut b.clone()).unwrap();
+        solver.solve(&vals1, &mut b.clone(), PCG_TOLERANCE).unwrap();
         assert_eq!(solver.factor.age, Some(0), "computed anew");
         let stats = solver.stats();
         assert_eq!(
@@ -696,7 +712,9 @@ mod tests {
         let mut solver = Solver::new(nodes, &tets, &dof, n).unwrap();
         let a = t.system_matrix(1.0, 4e-4).unwrap();
         let b: Vec<f64> = (0..n).map(|i| ((i * 7919) % 13) as f64 - 6.0).collect();
-        solver.solve(a.val(), &mut b.clone()).unwrap();
+        solver
+            .solve(a.val(), &mut b.clone(), PCG_TOLERANCE)
+            .unwrap();
         // Opposite corners of the cube (63 and 0 is fixed; 63 and 4 are free) and a
         // block the elements already hold.
         let (far, near) = ((63, 4), (5, 4));
@@ -748,7 +766,7 @@ mod tests {
             vals[s] += 0.05 * diag;
         }
         let mut y = b.clone();
-        solver.solve(&vals, &mut y).unwrap();
+        solver.solve(&vals, &mut y, PCG_TOLERANCE).unwrap();
         assert_eq!(
             solver.factor.age,
             Some(1),
@@ -758,14 +776,14 @@ mod tests {
         let mut fresh = Solver::new(nodes, &tets, &dof, n).unwrap();
         fresh.ensure_blocks(&dof, [far].into_iter()).unwrap();
         let mut direct = b.clone();
-        fresh.solve(&vals, &mut direct).unwrap();
+        fresh.solve(&vals, &mut direct, PCG_TOLERANCE).unwrap();
         assert_close(&y, &direct, 1e-7);
         // Aged out: the grown pattern is analysed and factorized.
         for _ in 1..MAX_FACTOR_AGE {
-            solver.solve(&vals, &mut b.clone()).unwrap();
+            solver.solve(&vals, &mut b.clone(), PCG_TOLERANCE).unwrap();
         }
         let mut last = b.clone();
-        solver.solve(&vals, &mut last).unwrap();
+        solver.solve(&vals, &mut last, PCG_TOLERANCE).unwrap();
         assert_eq!(solver.stats().analyses, 2);
         assert_close(&last, &direct, 1e-12);
     }

@@ -386,7 +386,8 @@ impl Tissue {
         ext.add_matrix_blocks(h, &self.solver, &mut pass.values);
         let mut rhs = self.step_rhs(h, &pass, &ke_v);
         let t2 = Instant::now();
-        self.solver.solve(&pass.values, &mut rhs)?;
+        self.solver
+            .solve(&pass.values, &mut rhs, crate::solver::STEP_PCG_TOLERANCE)?;
         if let Some(bad) = rhs.iter().find(|v| !v.is_finite()) {
             // Nothing has changed yet: the state stays the last finite one.
             return Err(FemError::NonFiniteStep {
@@ -507,7 +508,8 @@ impl Tissue {
                 rhs[*d] = f_ext.get(g / 3).map_or(0.0, |f| f[g % 3]);
             }
         }
-        self.solver.solve(&vals, &mut rhs)?;
+        self.solver
+            .solve(&vals, &mut rhs, crate::solver::PCG_TOLERANCE)?;
         for (g, d) in self.dof.iter().enumerate() {
             if let Some(d) = d {
                 self.x[g / 3][g % 3] += rhs[*d];
@@ -654,7 +656,10 @@ mod tests {
             assert!(q > 0.0);
         }
         let mut rhs = vec![1.0; t.free_dofs()];
-        assert!(t.solver.solve(a.as_ref().val(), &mut rhs).is_ok());
+        assert!(t
+            .solver
+            .solve(a.as_ref().val(), &mut rhs, crate::solver::PCG_TOLERANCE)
+            .is_ok());
     }
 
     /// With damping and no forcing, the total energy decays monotonically.
