@@ -1,10 +1,11 @@
 //! # needlesteer-fem
 //!
 //! The deformable-tissue simulator of Section VII: a tetrahedral mesh
-//! with corotational linear elasticity, lumped mass, Rayleigh damping and linearized
-//! backward-Euler time integration ([`tissue`]), solved with faer's sparse Cholesky
-//! (symbolic analysis once, redone only when the needle couples new nodes; numeric
-//! factorization per step).
+//! with corotational linear elasticity, consistent mass, Rayleigh damping and linearized
+//! backward-Euler time integration ([`tissue`]), solved by conjugate gradients
+//! preconditioned with faer's sparse Cholesky factor of a recent step (symbolic analysis
+//! once, redone only after the needle coupled new nodes; a single-precision numeric
+//! factorization every 20 steps).
 //!
 //! **Units: SI** (metres, kilograms, seconds, pascals, newtons), unlike the rest of
 //! needlesteer. The default scene is the paper's: a 10 cm cube `[0, 0.1]³ m`, `y` up,

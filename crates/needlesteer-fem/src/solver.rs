@@ -76,7 +76,7 @@ struct Pattern {
     /// CSC slots of the lower-triangle entries of each externally coupled node block
     /// (row-major 3×3, or `usize::MAX` for entries on fixed DOFs or above the diagonal).
     extra_slots: HashMap<(usize, usize), [usize; 9]>,
-    /// Node pairs `(a ≥ b)` coupled only by external terms.
+    /// How many node pairs `(a ≥ b)` only external terms couple.
     extra_pairs: usize,
     /// Growths so far: which pattern a factor's analysis belongs to.
     version: usize,
@@ -85,7 +85,7 @@ struct Pattern {
 /// A symbolic analysis, the numeric factor computed on it, and reusable storage.
 ///
 /// The factor is single precision: it only preconditions conjugate gradients, which
-/// work in double precision and reach [`PCG_TOLERANCE`] whatever the factor's rounding
+/// work in double precision and reach their tolerance whatever the factor's rounding
 /// (about `κ(A) · 6·10⁻⁸` relative, far below the change of the matrix over a few
 /// steps); a triangular solve with it reads half the bytes.
 struct Factor {
@@ -110,8 +110,8 @@ pub const MAX_FACTOR_AGE: usize = 20;
 /// fresh factorization.
 pub const MAX_PCG_ITERATIONS: usize = 12;
 
-/// Most conjugate-gradient iterations on a fresh factorization (which converge in two
-/// or three); past them the solve is an error.
+/// Most conjugate-gradient iterations on a fresh factorization (one in the Figure 8
+/// trial at 12 cells, to the time step's tolerance); past them the solve is an error.
 pub const MAX_FRESH_PCG_ITERATIONS: usize = 100;
 
 /// Relative residual `‖b − A y‖ / ‖b‖` at which conjugate gradients stop in a static

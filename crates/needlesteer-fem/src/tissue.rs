@@ -1,4 +1,4 @@
-//! The tissue: a corotational FEM body with lumped mass, Rayleigh damping and
+//! The tissue: a corotational FEM body with consistent mass, Rayleigh damping and
 //! linearized backward-Euler integration (SI units).
 //!
 //! Each step solves, over the free degrees of freedom,
@@ -7,9 +7,12 @@
 //! `f_e`, `K_e = −∂f_e/∂x`, `C_e = −∂f_e/∂v` the [`External`] terms of whatever is
 //! coupled to the body (the needle), then sets `v += Δv`, `x += h v`.
 //!
-//! The sparsity pattern only grows when an external term couples two nodes that no
-//! element couples; the symbolic Cholesky analysis of the sparse solver is redone only
-//! then, and every step reuses it, the factor's storage and the scratch buffers.
+//! The system is solved by conjugate gradients to a relative residual of
+//! [`crate::solver::STEP_PCG_TOLERANCE`], preconditioned by a Cholesky factor of a
+//! recent step's matrix ([`crate::solver`]). The sparsity pattern only grows when an
+//! external term couples two nodes that no element couples; the symbolic analysis is
+//! redone only at the next factorization after that, and every step reuses it, the
+//! factor's storage and the scratch buffers.
 
 use crate::coupling::External;
 use crate::element::Tet;
@@ -29,7 +32,8 @@ pub struct StepTimings {
     pub elements_s: f64,
     /// Filling the system matrix (elements and external blocks).
     pub matrix_s: f64,
-    /// Numeric Cholesky factorization and solve.
+    /// The linear solve: conjugate gradients, numeric factorizations and symbolic
+    /// analyses.
     pub solve_s: f64,
     /// Growing the pattern when an external term couples two nodes for the first time
     /// (included in `elements_s`; its symbolic analysis waits for the next
@@ -84,6 +88,8 @@ struct ElementPass {
     forces: Vec<Vector3<f64>>,
     /// `K v`, N/s.
     kv: Vec<Vector3<f64>>,
+    /// `M v`, kg m/s.
+    mv: Vec<Vector3<f64>>,
     /// Each element's corotation.
     rotations: Vec<Matrix3<f64>>,
     /// CSC values of `a_m M + a_k K`.
@@ -92,9 +98,9 @@ struct ElementPass {
     min_volume_ratio: f64,
 }
 
-/// Lumped node masses (kg): each element gives a quarter of its mass `ρ V` to each of
-/// its nodes.
-fn lumped_masses(tets: &[Tet], density: f64, nodes: usize) -> Vec<f64> {
+/// Node masses (kg), the row sums of the consistent mass matrix: each element gives a
+/// quarter of its mass `ρ V` to each of its nodes.
+fn node_masses(tets: &[Tet], density: f64, nodes: usize) -> Vec<f64> {
     let mut mass = vec![0.0; nodes];
     for t in tets {
         for a in t.nodes {
@@ -103,6 +109,22 @@ fn lumped_masses(tets: &[Tet], density: f64, nodes: usize) -> Vec<f64> {
     }
     mass
 }
+
+/// The consistent mass of a linear tetrahedron over `ρ V / 20`, in the layout of its
+/// 12 × 12 matrices (row `3 a + i`, column `3 b + j`): `(1 + δ_ab) δ_ij`, the exact
+/// integral of `ρ N_a N_b` over the element.
+const CONSISTENT_MASS: [f64; 144] = {
+    let mut m = [0.0; 144];
+    let mut l = 0;
+    while l < 144 {
+        let (row, col) = (l / 12, l % 12);
+        if row % 3 == col % 3 {
+            m[l] = if row / 3 == col / 3 { 2.0 } else { 1.0 };
+        }
+        l += 1;
+    }
+    m
+};
 
 /// Numbers the free DOFs in global order (`3 node + axis`), `fixed(p)` saying which
 /// axes of the node at rest position `p` are held; returns the numbering and the count.
@@ -147,7 +169,7 @@ impl Tissue {
             .map(|(i, t)| Tet::new(i, *t, t.map(|n| mesh.nodes[n]), &material))
             .collect::<Result<Vec<_>, _>>()?;
         let n = mesh.nodes.len();
-        let mass = lumped_masses(&tets, material.density, n);
+        let mass = node_masses(&tets, material.density, n);
         let (dof, free) = number_dofs(&mesh.nodes, fixed)?;
         let solver = Solver::new(&mesh.nodes, &tets, &dof, free)?;
         let mut entry_local = Vec::new();
@@ -274,7 +296,9 @@ impl Tissue {
         (self.tets.clone(), self.dof.clone())
     }
 
-    /// Lumped node masses, kg.
+    /// Node masses, kg: the row sums of the consistent mass matrix (a quarter of each
+    /// element's mass `ρ V` to each of its nodes), whose product with a uniform
+    /// acceleration is the consistent load of a body force.
     pub fn masses(&self) -> &[f64] {
         &self.mass
     }
@@ -310,33 +334,21 @@ impl Tissue {
         let mut vals = self.solver.zero_values();
         for (e, (t, r)) in self.tets.iter().zip(rotations).enumerate() {
             let h = t.grads.map(|g| r * g);
-            self.scatter_element(e, &t.rotated_stiffness(&h), a_k, &mut vals);
+            self.scatter_element(e, &t.rotated_stiffness(&h), a_k, a_m, &mut vals);
         }
-        self.scatter_mass(a_m, &mut vals);
         vals
     }
 
-    /// Adds `a_k` times the lower-triangle entries of element `e`'s 12 × 12 stiffness
-    /// `m` through its tissue slots.
-    fn scatter_element(&self, e: usize, m: &[f64; 144], a_k: f64, vals: &mut [f64]) {
+    /// Adds the lower-triangle entries of element `e`'s `a_k K_e + a_m M_e` through its
+    /// tissue slots, `K_e` the 12 × 12 stiffness `m` and `M_e` the element's consistent
+    /// mass ([`CONSISTENT_MASS`]).
+    fn scatter_element(&self, e: usize, m: &[f64; 144], a_k: f64, a_m: f64, vals: &mut [f64]) {
         let range = self.entry_start[e]..self.entry_start[e + 1];
         let slots = &self.solver.tissue_slots()[range.clone()];
+        let a_m = a_m * self.material.density * self.tets[e].volume / 20.0;
         for (s, l) in slots.iter().zip(&self.entry_local[range]) {
-            vals[*s] += a_k * m[*l as usize];
-        }
-    }
-
-    /// Adds `a_m M` (lumped) on the diagonal slots, which follow the element entries.
-    fn scatter_mass(&self, a_m: f64, vals: &mut [f64]) {
-        let diagonal = &self.solver.tissue_slots()[self.entry_start[self.tets.len()]..];
-        let masses = self
-            .dof
-            .iter()
-            .enumerate()
-            .filter(|(_, d)| d.is_some())
-            .map(|(g, _)| self.mass[g / 3]);
-        for (k, m) in diagonal.iter().zip(masses) {
-            vals[*k] += a_m * m;
+            let l = *l as usize;
+            vals[*s] += a_k * m[l] + a_m * CONSISTENT_MASS[l];
         }
     }
 
@@ -415,8 +427,8 @@ impl Tissue {
     fn element_pass(&self, a_m: f64, a_k: f64) -> ElementPass {
         let half = self.tets.len() / 2;
         let (mut pass, upper) = rayon::join(
-            || self.element_range(0..half, a_k),
-            || self.element_range(half..self.tets.len(), a_k),
+            || self.element_range(0..half, a_m, a_k),
+            || self.element_range(half..self.tets.len(), a_m, a_k),
         );
         for (a, b) in pass.forces.iter_mut().zip(&upper.forces) {
             *a += b;
@@ -424,20 +436,23 @@ impl Tissue {
         for (a, b) in pass.kv.iter_mut().zip(&upper.kv) {
             *a += b;
         }
+        for (a, b) in pass.mv.iter_mut().zip(&upper.mv) {
+            *a += b;
+        }
         for (a, b) in pass.values.iter_mut().zip(&upper.values) {
             *a += b;
         }
         pass.rotations.extend(upper.rotations);
         pass.min_volume_ratio = pass.min_volume_ratio.min(upper.min_volume_ratio);
-        self.scatter_mass(a_m, &mut pass.values);
         pass
     }
 
-    /// The elements `range`'s part of [`Tissue::element_pass`] (without the mass).
-    fn element_range(&self, range: std::ops::Range<usize>, a_k: f64) -> ElementPass {
+    /// The elements `range`'s part of [`Tissue::element_pass`].
+    fn element_range(&self, range: std::ops::Range<usize>, a_m: f64, a_k: f64) -> ElementPass {
         let n_nodes = self.x.len();
         let mut f = vec![Vector3::zeros(); n_nodes];
         let mut kv = vec![Vector3::zeros(); n_nodes];
+        let mut mv = vec![Vector3::zeros(); n_nodes];
         let mut rotations = Vec::with_capacity(range.len());
         let mut vals = self.solver.zero_values();
         let mut min_ratio = f64::INFINITY;
@@ -448,16 +463,22 @@ impl Tissue {
             let r = Tet::rotation_from(&t.deformation_gradient(&xs), guess);
             let c = t.corotated(&xs, &vs, &r);
             min_ratio = min_ratio.min(c.volume_ratio);
+            // M_e v: ρV/20 (v_a + Σ_b v_b) on node a.
+            let m = self.material.density * t.volume / 20.0;
+            let sum: Vector3<f64> = vs.iter().sum();
             for (a, n) in t.nodes.iter().enumerate() {
                 f[*n] += c.forces[a];
                 kv[*n] += c.kv[a];
+                mv[*n] += (vs[a] + sum) * m;
             }
-            self.scatter_element(e, &t.rotated_stiffness(&c.rotated_grads), a_k, &mut vals);
+            let k = t.rotated_stiffness(&c.rotated_grads);
+            self.scatter_element(e, &k, a_k, a_m, &mut vals);
             rotations.push(r);
         }
         ElementPass {
             forces: f,
             kv,
+            mv,
             rotations,
             values: vals,
             min_volume_ratio: min_ratio,
@@ -473,7 +494,7 @@ impl Tissue {
         for (g, d) in self.dof.iter().enumerate() {
             if let Some(d) = d {
                 let (n, i) = (g / 3, g % 3);
-                rhs[*d] = h * (f[n][i] - alpha * self.mass[n] * self.v[n][i])
+                rhs[*d] = h * (f[n][i] - alpha * pass.mv[n][i])
                     - (h * beta + h * h) * kv[n][i]
                     - h * h * ke_v[n][i];
             }
@@ -519,13 +540,18 @@ impl Tissue {
         Ok(())
     }
 
-    /// Kinetic and elastic (corotational) energy, J.
+    /// Kinetic (`½ vᵀ M v`, consistent mass) and elastic (corotational) energy, J.
     pub fn energy(&self) -> (f64, f64) {
         let kinetic = self
-            .v
+            .tets
             .iter()
-            .zip(&self.mass)
-            .map(|(v, m)| 0.5 * m * v.norm_squared())
+            .map(|t| {
+                // vᵀ M_e v = ρV/20 (Σ_a |v_a|² + |Σ_a v_a|²).
+                let vs = t.nodes.map(|n| self.v[n]);
+                let sum: Vector3<f64> = vs.iter().sum();
+                let squares: f64 = vs.iter().map(|v| v.norm_squared()).sum();
+                0.5 * self.material.density * t.volume / 20.0 * (squares + sum.norm_squared())
+            })
             .sum();
         (kinetic, self.assemble().energy)
     }

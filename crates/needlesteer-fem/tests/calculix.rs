@@ -72,8 +72,8 @@ fn a_point_load_matches_calculix() {
 }
 
 /// A uniform body force on linear tetrahedra loads each node with a quarter of each of
-/// its elements' weight: the lumped masses times g, which is CalculiX's consistent
-/// `*DLOAD GRAV` for C3D4.
+/// its elements' weight: the node masses (the consistent mass's row sums) times g,
+/// which is CalculiX's consistent `*DLOAD GRAV` for C3D4.
 #[test]
 fn gravity_matches_calculix() {
     let t = Tissue::paper_cube(8, material()).unwrap();
@@ -100,7 +100,13 @@ fn a_lateral_corner_load_matches_calculix() {
 /// Which mass matrix a frequency computation uses.
 #[derive(Clone, Copy)]
 enum MassMatrix {
-    /// The tissue's lumped masses (what the simulator integrates).
+    /// The tissue's own mass matrix (what the simulator integrates): the system matrix
+    /// `a_m M + a_k K` with `a_m = 1`, `a_k = 0`.
+    Simulator,
+    /// The exact consistent mass of linear tetrahedra, built here by hand:
+    /// `ρV/20 (1 + δ_ab)` between element nodes `a`, `b`, axis by axis.
+    Consistent,
+    /// Lumped masses: a quarter of each element's mass on each of its nodes.
     Lumped,
     /// CalculiX 2.20's C3D4 mass, integrated at the element centroid: `ρV/16` for every
     /// pair of element nodes (rank one per element, regular once assembled).
@@ -128,7 +134,13 @@ fn free_dofs(t: &Tissue) -> Vec<Option<usize>> {
 /// The stiffness `K` (the system matrix `a_m M + a_k K` at rest with `a_m = 0`, lower
 /// triangle mirrored), dense over the free DOFs.
 fn stiffness(t: &Tissue) -> faer::Mat<f64> {
-    let k = t.system_matrix(0.0, 1.0).unwrap();
+    dense_system(t, 0.0, 1.0)
+}
+
+/// The system matrix `a_m M + a_k K` at rest, lower triangle mirrored, dense over the
+/// free DOFs.
+fn dense_system(t: &Tissue, a_m: f64, a_k: f64) -> faer::Mat<f64> {
+    let k = t.system_matrix(a_m, a_k).unwrap();
     let n = t.free_dofs();
     let mut kd = faer::Mat::<f64>::zeros(n, n);
     let (sym, vals) = (k.symbolic(), k.val());
@@ -147,28 +159,33 @@ fn mass(t: &Tissue, kind: MassMatrix) -> faer::Mat<f64> {
     let dof = free_dofs(t);
     let n = t.free_dofs();
     let mut md = faer::Mat::<f64>::zeros(n, n);
+    let element_pairs = |weight: &dyn Fn(usize, usize) -> f64, md: &mut faer::Mat<f64>| {
+        let mesh = t.mesh();
+        let rho = t.material().density;
+        for tet in &mesh.tets {
+            let v = needlesteer_fem::mesh::signed_volume(&mesh.nodes, tet);
+            for a in tet {
+                for b in tet {
+                    for axis in 0..3 {
+                        if let (Some(p), Some(q)) = (dof[3 * a + axis], dof[3 * b + axis]) {
+                            md[(p, q)] += rho * v * weight(*a, *b);
+                        }
+                    }
+                }
+            }
+        }
+    };
     match kind {
+        MassMatrix::Simulator => return dense_system(t, 1.0, 0.0),
+        MassMatrix::Consistent => {
+            element_pairs(&|a, b| if a == b { 0.1 } else { 0.05 }, &mut md);
+        }
+        MassMatrix::OnePoint => element_pairs(&|_, _| 1.0 / 16.0, &mut md),
         MassMatrix::Lumped => {
             for (node, m) in t.masses().iter().enumerate() {
                 for axis in 0..3 {
                     if let Some(d) = dof[3 * node + axis] {
                         md[(d, d)] = *m;
-                    }
-                }
-            }
-        }
-        MassMatrix::OnePoint => {
-            let mesh = t.mesh();
-            let rho = t.material().density;
-            for tet in &mesh.tets {
-                let m = rho * needlesteer_fem::mesh::signed_volume(&mesh.nodes, tet) / 16.0;
-                for a in tet {
-                    for b in tet {
-                        for axis in 0..3 {
-                            if let (Some(p), Some(q)) = (dof[3 * a + axis], dof[3 * b + axis]) {
-                                md[(p, q)] += m;
-                            }
-                        }
                     }
                 }
             }
@@ -239,21 +256,41 @@ fn natural_frequencies_match_calculix_with_its_mass_rule() {
     }
 }
 
-/// The simulator's own lumped masses with its stiffness: every one of the lowest six
-/// frequencies lies below CalculiX's (lumping lowers them) by at most 3.5 % (measured:
-/// 0.6 % for the first two modes, up to 3.2 % for the sixth on this 8-cell mesh). The
-/// goal of 1 % is not met by the lumped mass: the gap is the difference between two
-/// mass discretizations, not an error of either.
+/// The simulator's mass matrix is the exact consistent mass of linear tetrahedra
+/// (built here by hand), to rounding.
 #[test]
-fn natural_frequencies_with_lumped_mass_are_within_3_5_percent() {
+fn simulator_mass_is_the_consistent_mass() {
+    let t = Tissue::paper_cube(3, material()).unwrap();
+    let (ours, want) = (
+        mass(&t, MassMatrix::Simulator),
+        mass(&t, MassMatrix::Consistent),
+    );
+    let scale = want.norm_max();
+    assert!(scale > 0.0);
+    assert!((&ours - &want).norm_max() < 1e-14 * scale);
+}
+
+/// The simulator's own mass and stiffness give CalculiX's lowest six frequencies within
+/// 1 % (measured on this 8-cell mesh: 0.11 % to 0.66 % below, the gap between the
+/// exact consistent mass and CalculiX's one-point rule). Lumped masses, which it used
+/// before, fall up to 3.2 % below: that must stay outside the 1 %, or the test would not
+/// tell the two apart.
+#[test]
+fn natural_frequencies_with_the_simulators_mass_are_within_1_percent() {
     let t = Tissue::paper_cube(8, material()).unwrap();
-    let ours = frequencies(&t, MassMatrix::Lumped);
     let theirs = reference_frequencies();
+    let ours = frequencies(&t, MassMatrix::Simulator);
     for (o, c) in ours.iter().zip(&theirs) {
-        let gap = (c - o) / c;
         assert!(
-            (0.0..0.035).contains(&gap),
+            (o - c).abs() < 0.01 * c,
             "ours {ours:?}, CalculiX {theirs:?}"
         );
     }
+    let lumped = frequencies(&t, MassMatrix::Lumped);
+    let worst = lumped
+        .iter()
+        .zip(&theirs)
+        .map(|(o, c)| (c - o) / c)
+        .fold(0.0, f64::max);
+    assert!(worst > 0.01, "lumped {lumped:?}");
 }

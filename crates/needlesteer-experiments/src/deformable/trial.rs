@@ -80,7 +80,8 @@ pub struct TrialOutcome {
     /// The tissue solver's cumulative phase timings.
     #[serde(skip)]
     pub timings: needlesteer_fem::StepTimings,
-    /// Symbolic analyses of the tissue's system (1 + one per growth of the pattern).
+    /// Symbolic analyses of the tissue's system (1 + one per factorization after the
+    /// pattern grew).
     pub analyses: usize,
 }
 
