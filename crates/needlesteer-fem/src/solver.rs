@@ -239,20 +239,11 @@ impl Solver {
         tolerance: f64,
     ) -> Result<(), FemError> {
         self.stats.solves += 1;
-        if self.factor.age.is_some_and(|a| a < MAX_FACTOR_AGE) {
-            let (k, converged) = pcg(
-                &self.pattern,
-                &mut self.factor,
-                vals,
-                rhs,
-                tolerance,
-                MAX_PCG_ITERATIONS,
-            );
-            self.stats.pcg_iterations += k;
-            if converged {
-                self.factor.age = self.factor.age.map(|a| a + 1);
-                return Ok(());
-            }
+        if self.factor.age.is_some_and(|a| a < MAX_FACTOR_AGE)
+            && self.iterate(vals, rhs, tolerance, MAX_PCG_ITERATIONS).1
+        {
+            self.factor.age = self.factor.age.map(|a| a + 1);
+            return Ok(());
         }
         if self.factor.version != self.pattern.version {
             self.factor = Factor::new(&self.pattern, &self.order)?;
@@ -260,15 +251,7 @@ impl Solver {
         }
         self.factor.factorize(&self.pattern, vals)?;
         self.stats.factorizations += 1;
-        let (k, converged) = pcg(
-            &self.pattern,
-            &mut self.factor,
-            vals,
-            rhs,
-            tolerance,
-            MAX_FRESH_PCG_ITERATIONS,
-        );
-        self.stats.pcg_iterations += k;
+        let (k, converged) = self.iterate(vals, rhs, tolerance, MAX_FRESH_PCG_ITERATIONS);
         if converged {
             Ok(())
         } else {
@@ -276,6 +259,26 @@ impl Solver {
                 "conjugate gradients on a fresh factor did not reach a relative residual of {tolerance:e} in {k} iterations"
             )))
         }
+    }
+
+    /// Conjugate gradients with the current factor ([`pcg`]), counted.
+    fn iterate(
+        &mut self,
+        vals: &[f64],
+        rhs: &mut [f64],
+        tolerance: f64,
+        max_iterations: usize,
+    ) -> (usize, bool) {
+        let (k, converged) = pcg(
+            &self.pattern,
+            &mut self.factor,
+            vals,
+            rhs,
+            tolerance,
+            max_iterations,
+        );
+        self.stats.pcg_iterations += k;
+        (k, converged)
     }
 }
 
