@@ -154,6 +154,11 @@ pub struct ExperimentArgs {
     /// baselines only: skip the deformable-tissue (FEM) scenes.
     #[arg(long)]
     pub no_tissue: bool,
+    /// mesh-convergence only: the meshes, hexes per side, ascending, comma-separated
+    /// [default: 6,8,12,16; each 2 to 32]. A 20-cell mesh (9261 nodes) adds about 10
+    /// CPU-minutes.
+    #[arg(long, value_delimiter = ',', value_parser = clap::value_parser!(u32).range(2..=32))]
+    pub cells: Vec<u32>,
 }
 
 #[derive(Debug, Args)]

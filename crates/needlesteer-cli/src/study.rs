@@ -92,6 +92,9 @@ fn baselines(a: &ExperimentArgs) -> Result<()> {
 
 /// `needlesteer experiment NAME`.
 pub fn experiment(a: &ExperimentArgs) -> Result<()> {
+    if !a.cells.is_empty() && !matches!(a.name, ExperimentName::MeshConvergence) {
+        return Err(input_error!("--cells applies to mesh-convergence only"));
+    }
     if matches!(a.name, ExperimentName::Baselines) {
         return baselines(a);
     }
@@ -104,8 +107,20 @@ pub fn experiment(a: &ExperimentArgs) -> Result<()> {
                 "mesh-convergence takes no --shard, --seed or --grid: its trials are deterministic"
             ));
         }
+        if let Some(w) = a.cells.windows(2).find(|w| w[1] <= w[0]) {
+            return Err(input_error!(
+                "invalid --cells {}: the meshes must be ascending (after {})",
+                w[1],
+                w[0]
+            ));
+        }
+        let cells: Vec<usize> = if a.cells.is_empty() {
+            CONVERGENCE_CELLS.to_vec()
+        } else {
+            a.cells.iter().map(|&c| c as usize).collect()
+        };
         let bars = Bars::default();
-        let c = with_threads(a.threads, || mesh_convergence(&CONVERGENCE_CELLS, &bars))??;
+        let c = with_threads(a.threads, || mesh_convergence(&cells, &bars))??;
         if a.json {
             outln!("{}", serde_json::to_string(&c)?);
         } else {
@@ -116,6 +131,7 @@ pub fn experiment(a: &ExperimentArgs) -> Result<()> {
     if a.no_tissue {
         return Err(input_error!("--no-tissue applies to baselines only"));
     }
+
     if matches!(a.name, ExperimentName::Fig9) {
         if a.shard.is_some() || a.seed.is_some() {
             return Err(input_error!(

@@ -485,6 +485,16 @@ fn experiment_baselines_json() {
     let o = run(&["experiment", "mesh-convergence", "--grid", "2"]);
     assert_eq!(o.status.code(), Some(2));
     assert!(String::from_utf8_lossy(&o.stderr).contains("mesh-convergence"));
+    // Its meshes: ascending, each 2 to 32 hexes per side; for it alone.
+    for (cells, named) in [("8,6", "6"), ("6,33", "33"), ("8,8", "8"), ("1,8", "1")] {
+        let o = run(&["experiment", "mesh-convergence", "--cells", cells]);
+        assert_eq!(o.status.code(), Some(2), "{cells}");
+        let err = String::from_utf8_lossy(&o.stderr);
+        assert!(err.contains(named), "{cells}: {err}");
+    }
+    let o = run(&["experiment", "fig9", "--cells", "8"]);
+    assert_eq!(o.status.code(), Some(2));
+    assert!(String::from_utf8_lossy(&o.stderr).contains("mesh-convergence only"));
 }
 
 /// `run` of a user's scenario, sharded and merged, equals the whole run.

@@ -123,7 +123,7 @@ impl Tet {
         for _ in 0..12 {
             let cof = cofactors(&x);
             let det = x.component_mul(&cof).row(0).sum();
-            if !(det.abs() > f64::MIN_POSITIVE) {
+            if det.is_nan() || det.abs() <= f64::MIN_POSITIVE {
                 break;
             }
             let gamma = if (det - 1.0).abs() > 0.5 {

@@ -105,6 +105,20 @@ pub fn mesh_convergence(
     cells: &[usize],
     progress: &dyn Progress,
 ) -> Result<Convergence, ExperimentError> {
+    if cells.len() < 2 {
+        return Err(ExperimentError::OutOfRange {
+            name: "number of meshes",
+            value: cells.len() as f64,
+            limit: "at least 2",
+        });
+    }
+    if let Some(w) = cells.windows(2).find(|w| w[1] <= w[0]) {
+        return Err(ExperimentError::OutOfRange {
+            name: "mesh (hexes per side)",
+            value: w[1] as f64,
+            limit: "more than the mesh before it (ascending)",
+        });
+    }
     let scenes = [Scene::builtin("fig8")?, Scene::builtin("fig1")?];
     let jobs: Vec<(usize, usize, Mode)> = cells
         .iter()
