@@ -70,8 +70,8 @@ pub struct SolveStats {
 /// A pattern with its slots.
 struct Pattern {
     csc: SymbolicSparseColMat<usize>,
-    /// For each tissue entry in assembly order (element entries in the order of
-    /// [`visit_entries`], then the diagonal), its position in the CSC values.
+    /// For each element entry in assembly order (the order of [`visit_entries`]), its
+    /// position in the CSC values.
     slots: Vec<usize>,
     /// CSC slots of the lower-triangle entries of each externally coupled node block
     /// (row-major 3×3, or `usize::MAX` for entries on fixed DOFs or above the diagonal).
@@ -181,7 +181,7 @@ impl Solver {
     }
 
     /// The slots of the tissue entries, in assembly order: element entries in the
-    /// order of [`visit_entries`], then the diagonal of the free DOFs in order.
+    /// order of [`visit_entries`].
     pub(crate) fn tissue_slots(&self) -> &[usize] {
         &self.pattern.slots
     }
@@ -352,10 +352,11 @@ impl Pattern {
     fn new(tets: &[Tet], dof: &[Option<usize>], free: usize) -> Result<Self, FemError> {
         let mut pairs = Vec::new();
         visit_entries(tets, dof, |_, r, c| pairs.push(Pair::new(r, c)));
+        let elements = pairs.len();
         pairs.extend((0..free).map(|d| Pair::new(d, d)));
         let (csc, _) = SymbolicSparseColMat::try_new_from_indices(free, free, &pairs)
             .map_err(factorization_error)?;
-        let slots = pairs
+        let slots = pairs[..elements]
             .iter()
             .map(|p| slot(&csc, p.row, p.col))
             .collect::<Result<Vec<_>, _>>()?;
@@ -735,7 +736,7 @@ mod tests {
         let p = solver.pattern();
         let mut want = Vec::new();
         visit_entries(&tets, &dof, |_, r, c| want.push((r, c)));
-        want.extend((0..n).map(|d| (d, d)));
+        assert_eq!(solver.tissue_slots().len(), want.len());
         for (&k, &(r, c)) in solver.tissue_slots().iter().zip(&want) {
             assert!(p.col_range(c).contains(&k) && p.row_idx()[k] == r);
         }
@@ -749,6 +750,7 @@ mod tests {
         assert_ne!(before, solver.extra_slots(near.0, near.1), "moved along");
         // The same pattern as one built with the pair from the start.
         let mut pairs: Vec<_> = want.iter().map(|&(r, c)| Pair::new(r, c)).collect();
+        pairs.extend((0..n).map(|d| Pair::new(d, d)));
         for_block_entries(&dof, far.0, far.1, |_, r, c| pairs.push(Pair::new(r, c)));
         let (direct, _) = SymbolicSparseColMat::try_new_from_indices(n, n, &pairs).unwrap();
         assert_eq!(p.col_ptr(), direct.col_ptr());
@@ -760,7 +762,7 @@ mod tests {
         for (k, s) in old.tissue_slots().iter().enumerate() {
             vals[solver.tissue_slots()[k]] = a.val()[*s];
         }
-        let diag = a.val()[old.tissue_slots()[want.len() - 1]];
+        let diag = a.val()[slot(old.pattern(), 0, 0).unwrap()];
         for s in solver
             .extra_slots(far.0, far.1)
             .into_iter()

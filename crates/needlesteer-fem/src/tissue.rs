@@ -360,8 +360,8 @@ impl Tissue {
         Ok(SparseColMat::new(self.solver.pattern().clone(), vals))
     }
 
-    /// Makes sure every block of `ext` has slots in the pattern, re-analysing the
-    /// pattern if not.
+    /// Makes sure every block of `ext` has slots in the pattern, growing the pattern if
+    /// not.
     fn ensure_pattern(&mut self, ext: &External) -> Result<(), FemError> {
         if let Some(seconds) = self.solver.ensure_blocks(&self.dof, ext.lower_blocks())? {
             self.timings.pattern_growth_s += seconds;
@@ -717,13 +717,12 @@ mod tests {
     }
 
     /// Every tissue slot points at the entry it stands for: the element entries in the
-    /// order of `visit_entries`, then the diagonal.
+    /// order of `visit_entries`.
     #[test]
     fn tissue_slots_point_at_their_own_entries() {
         let t = Tissue::paper_cube(2, Material::default()).unwrap();
         let mut want = Vec::new();
         visit_entries(&t.tets, &t.dof, |_, r, c| want.push((r, c)));
-        want.extend((0..t.free_dofs()).map(|d| (d, d)));
         let slots = t.solver.tissue_slots();
         assert_eq!(slots.len(), want.len());
         let p = t.solver.pattern();
