@@ -309,8 +309,8 @@ pub struct TissueBench {
     pub analyses: usize,
     pub pattern_growths: usize,
     pub pattern_growth_s: f64,
-    /// Numeric Cholesky factorizations, and conjugate-gradient iterations on the stale
-    /// factor, per step.
+    /// Numeric Cholesky factorizations, and conjugate-gradient iterations (on a stale or
+    /// a fresh factor), per step.
     pub factorizations_per_step: f64,
     pub pcg_iterations_per_step: f64,
 }

@@ -107,13 +107,6 @@ pub fn experiment(a: &ExperimentArgs) -> Result<()> {
                 "mesh-convergence takes no --shard, --seed or --grid: its trials are deterministic"
             ));
         }
-        if let Some(w) = a.cells.windows(2).find(|w| w[1] <= w[0]) {
-            return Err(input_error!(
-                "invalid --cells {}: the meshes must be ascending (after {})",
-                w[1],
-                w[0]
-            ));
-        }
         let cells: Vec<usize> = if a.cells.is_empty() {
             CONVERGENCE_CELLS.to_vec()
         } else {
@@ -131,7 +124,6 @@ pub fn experiment(a: &ExperimentArgs) -> Result<()> {
     if a.no_tissue {
         return Err(input_error!("--no-tissue applies to baselines only"));
     }
-
     if matches!(a.name, ExperimentName::Fig9) {
         if a.shard.is_some() || a.seed.is_some() {
             return Err(input_error!(
