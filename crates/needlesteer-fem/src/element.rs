@@ -196,19 +196,19 @@ pub struct Corotated {
 }
 
 impl Tet {
-    /// Forces, `K v` and rotated gradients with rotation `r`, through stresses rather
+    /// Forces, `K v` and rotated gradients at deformation gradient `f`
+    /// ([`Tet::deformation_gradient`]) with rotation `r`, through stresses rather
     /// than the 12 × 12 matrix: with `ε = sym(Rᵀ F) − I` and `σ = λ tr(ε) I + 2 μ ε`,
     /// `f_a = −V R σ ∇N_a`, which equals `−R Σ_b K_ab (Rᵀ x_b − X_b)` exactly; likewise
     /// for `K v` with the velocity gradient `Ḟ = [v_b − v_0] Dm⁻¹`.
     pub fn corotated(
         &self,
-        x: &[Point3<f64>; 4],
+        f: &Matrix3<f64>,
         v: &[Vector3<f64>; 4],
         r: &Matrix3<f64>,
     ) -> Corotated {
         let (lambda, mu) = self.lame;
         let rt = r.transpose();
-        let f = self.deformation_gradient(x);
         let fdot = Matrix3::from_columns(&[v[1] - v[0], v[2] - v[0], v[3] - v[0]]) * self.dm_inv;
         let stress = |g: Matrix3<f64>| {
             let e = (g + g.transpose()) * 0.5;
@@ -232,13 +232,17 @@ impl Tet {
         }
     }
 
-    /// The corotated stiffness `R K Rᵀ` as a row-major 12 × 12 matrix (row `3 a + i`,
-    /// column `3 b + j`), from the rotated gradients `h = R ∇N`: block `(a, b)` is
-    /// `V (λ h_a h_bᵀ + μ h_b h_aᵀ + μ (∇N_a·∇N_b) I)`, N/m.
-    pub fn rotated_stiffness(&self, h: &[Vector3<f64>; 4]) -> [f64; 144] {
+    /// The corotated stiffness `R K Rᵀ`, packed ([`packed_index`]: the blocks `(a, b)`,
+    /// `a ≥ b`, of the 12 × 12 matrix, each 3 × 3 row-major), from the rotated
+    /// gradients `h = R ∇N`: block `(a, b)` is
+    /// `V (λ h_a h_bᵀ + μ h_b h_aᵀ + μ (∇N_a·∇N_b) I)`, N/m; the blocks above the
+    /// diagonal are their transposes. A diagonal block is symmetric; its entries above
+    /// the diagonal are computed like those below but are not read by the tissue.
+    pub fn rotated_stiffness(&self, h: &[Vector3<f64>; 4]) -> [f64; PACKED] {
         let (lambda, mu) = self.lame;
         let (vl, vm) = (self.volume * lambda, self.volume * mu);
-        let mut m = [0.0; 144];
+        let mut m = [0.0; PACKED];
+        let mut k = 0;
         for a in 0..4 {
             let la = h[a] * vl;
             for b in 0..=a {
@@ -246,14 +250,30 @@ impl Tet {
                 let d = vm * self.grads[a].dot(&self.grads[b]);
                 for i in 0..3 {
                     for j in 0..3 {
-                        let x = la[i] * h[b][j] + mb[i] * h[a][j] + if i == j { d } else { 0.0 };
-                        m[12 * (3 * a + i) + 3 * b + j] = x;
-                        m[12 * (3 * b + j) + 3 * a + i] = x;
+                        m[k] = la[i] * h[b][j] + mb[i] * h[a][j] + if i == j { d } else { 0.0 };
+                        k += 1;
                     }
                 }
             }
         }
         m
+    }
+}
+
+/// Entries of an element's packed symmetric 12 × 12 matrix: ten 3 × 3 node blocks.
+pub const PACKED: usize = 90;
+
+/// Where entry (row `3 a + i`, column `3 b + j`) of an element's symmetric 12 × 12
+/// matrix sits in its packed form: block `(a, b)` for `a ≥ b` (the blocks in the order
+/// `(0,0), (1,0), (1,1), (2,0), …, (3,3)`, each 3 × 3 row-major), block `(b, a)`
+/// transposed for `a < b`. In a diagonal block `(a, a)` only `i ≥ j` is meant to be
+/// read (the tissue stores the lower triangle).
+pub const fn packed_index(row: usize, col: usize) -> usize {
+    let (a, i, b, j) = (row / 3, row % 3, col / 3, col % 3);
+    if a >= b {
+        9 * (a * (a + 1) / 2 + b) + 3 * i + j
+    } else {
+        9 * (b * (b + 1) / 2 + a) + 3 * j + i
     }
 }
 
@@ -380,7 +400,7 @@ mod tests {
             Vector3::new(-0.2, 0.1, 0.2),
             Vector3::new(0.05, 0.0, -0.3),
         ];
-        let c = t.corotated(&x, &v, &r);
+        let c = t.corotated(&t.deformation_gradient(&x), &v, &r);
         let (f, _, _) = t.forces_with_rotation(&x, r);
         let scale = f.iter().map(|v| v.norm()).fold(0.0, f64::max);
         for (a, fa) in f.iter().enumerate() {
@@ -393,9 +413,32 @@ mod tests {
             let m = t.rotated_stiffness(&c.rotated_grads);
             for b in 0..4 {
                 let want = r * t.k[a][b] * r.transpose();
-                let got = Matrix3::from_fn(|i, j| m[12 * (3 * a + i) + 3 * b + j]);
+                let got = Matrix3::from_fn(|i, j| {
+                    // The packed form holds the lower triangle of a diagonal block.
+                    let (i, j) = if a == b { (i.max(j), i.min(j)) } else { (i, j) };
+                    m[packed_index(3 * a + i, 3 * b + j)]
+                });
                 assert!((got - want).norm() < 1e-10 * want.norm(), "{a}{b}");
             }
         }
+    }
+
+    /// The packed form holds each entry of the lower triangle once, and an entry above
+    /// it where its transpose is (off the diagonal blocks): 78 distinct places of 90
+    /// for the lower triangle.
+    #[test]
+    fn packed_index_covers_the_lower_triangle_once() {
+        let mut seen = std::collections::HashSet::new();
+        for row in 0..12 {
+            for col in 0..=row {
+                let k = packed_index(row, col);
+                assert!(k < PACKED);
+                assert!(seen.insert(k), "({row}, {col}) shares {k}");
+                if row / 3 != col / 3 {
+                    assert_eq!(packed_index(col, row), k);
+                }
+            }
+        }
+        assert_eq!(seen.len(), 78);
     }
 }

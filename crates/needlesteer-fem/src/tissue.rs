@@ -15,7 +15,7 @@
 //! factor's storage and the scratch buffers.
 
 use crate::coupling::External;
-use crate::element::Tet;
+use crate::element::{packed_index, Tet, PACKED};
 use crate::solver::{visit_entries, Solver};
 use crate::{FemError, Material, Mesh};
 use faer::sparse::SparseColMat;
@@ -65,7 +65,8 @@ pub struct Tissue {
     solver: Solver,
     /// Where each element's matrix entries sit: element `e` fills the tissue slots
     /// `entry_start[e]..entry_start[e + 1]` from the entries `entry_local` of its
-    /// 12 × 12 matrix (in the order of [`crate::solver::visit_entries`]).
+    /// packed 12 × 12 matrices ([`packed_index`]; in the order of
+    /// [`crate::solver::visit_entries`]).
     entry_local: Vec<u8>,
     entry_start: Vec<usize>,
     /// Each element's corotation at the last step: the warm start of the next.
@@ -110,18 +111,21 @@ fn node_masses(tets: &[Tet], density: f64, nodes: usize) -> Vec<f64> {
     mass
 }
 
-/// The consistent mass of a linear tetrahedron over `ρ V / 20`, in the layout of its
-/// 12 × 12 matrices (row `3 a + i`, column `3 b + j`): `(1 + δ_ab) δ_ij`, the exact
-/// integral of `ρ N_a N_b` over the element.
-const CONSISTENT_MASS: [f64; 144] = {
-    let mut m = [0.0; 144];
-    let mut l = 0;
-    while l < 144 {
-        let (row, col) = (l / 12, l % 12);
-        if row % 3 == col % 3 {
-            m[l] = if row / 3 == col / 3 { 2.0 } else { 1.0 };
+/// The consistent mass of a linear tetrahedron over `ρ V / 20`, packed like its
+/// stiffness ([`packed_index`]): `(1 + δ_ab) δ_ij` for row `3 a + i`, column `3 b + j`,
+/// the exact integral of `ρ N_a N_b` over the element.
+const CONSISTENT_MASS: [f64; PACKED] = {
+    let mut m = [0.0; PACKED];
+    let mut row = 0;
+    while row < 12 {
+        let mut col = 0;
+        while col <= row {
+            if row % 3 == col % 3 {
+                m[packed_index(row, col)] = if row / 3 == col / 3 { 2.0 } else { 1.0 };
+            }
+            col += 1;
         }
-        l += 1;
+        row += 1;
     }
     m
 };
@@ -176,7 +180,7 @@ impl Tissue {
         let mut entry_start = vec![0];
         for t in &tets {
             visit_entries(std::slice::from_ref(t), &dof, |l, _, _| {
-                entry_local.push(l as u8)
+                entry_local.push(packed_index(l / 12, l % 12) as u8)
             });
             entry_start.push(entry_local.len());
         }
@@ -340,15 +344,15 @@ impl Tissue {
     }
 
     /// Adds the lower-triangle entries of element `e`'s `a_k K_e + a_m M_e` through its
-    /// tissue slots, `K_e` the 12 × 12 stiffness `m` and `M_e` the element's consistent
+    /// tissue slots, `K_e` the packed stiffness `m` and `M_e` the element's consistent
     /// mass ([`CONSISTENT_MASS`]).
-    fn scatter_element(&self, e: usize, m: &[f64; 144], a_k: f64, a_m: f64, vals: &mut [f64]) {
+    fn scatter_element(&self, e: usize, m: &[f64; PACKED], a_k: f64, a_m: f64, vals: &mut [f64]) {
         let range = self.entry_start[e]..self.entry_start[e + 1];
         let slots = &self.solver.tissue_slots()[range.clone()];
         let a_m = a_m * self.material.density * self.tets[e].volume / 20.0;
+        let entries: [f64; PACKED] = std::array::from_fn(|l| a_k * m[l] + a_m * CONSISTENT_MASS[l]);
         for (s, l) in slots.iter().zip(&self.entry_local[range]) {
-            let l = *l as usize;
-            vals[*s] += a_k * m[l] + a_m * CONSISTENT_MASS[l];
+            vals[*s] += entries[usize::from(*l)];
         }
     }
 
@@ -460,8 +464,9 @@ impl Tissue {
             let (t, guess) = (&self.tets[e], &self.rotations[e]);
             let xs = t.nodes.map(|n| self.x[n]);
             let vs = t.nodes.map(|n| self.v[n]);
-            let r = Tet::rotation_from(&t.deformation_gradient(&xs), guess);
-            let c = t.corotated(&xs, &vs, &r);
+            let f_e = t.deformation_gradient(&xs);
+            let r = Tet::rotation_from(&f_e, guess);
+            let c = t.corotated(&f_e, &vs, &r);
             min_ratio = min_ratio.min(c.volume_ratio);
             // M_e v: ρV/20 (v_a + Σ_b v_b) on node a.
             let m = self.material.density * t.volume / 20.0;
