@@ -12,7 +12,8 @@
 //! supernodal symbolic Cholesky analysis of a pattern is done once and reused, with the
 //! factor's storage and the scratch buffers, by every numeric factorization `A = L Lᵀ`.
 //! A numeric factor serves the next solves as the preconditioner of conjugate gradients
-//! (to a relative residual of [`PCG_TOLERANCE`]) for up to [`MAX_FACTOR_AGE`] solves,
+//! (to a relative residual of [`PCG_TOLERANCE`] in a static solve, of
+//! [`STEP_PCG_TOLERANCE`] in a time step) for up to [`MAX_FACTOR_AGE`] solves,
 //! and is computed anew when it is older or conjugate gradients do not converge within
 //! [`MAX_PCG_ITERATIONS`] iterations. When an external term couples a node pair for the
 //! first time, the pattern grows in place: the new entries are merged into their
@@ -118,12 +119,12 @@ pub const MAX_FRESH_PCG_ITERATIONS: usize = 100;
 /// solve.
 pub const PCG_TOLERANCE: f64 = 1e-10;
 
-/// Relative residual at which conjugate gradients stop in a time step. The Figure 8 and
-/// Figure 1 closed-loop trials' final errors and target displacements on the 12-cell
-/// mesh agree with those at [`PCG_TOLERANCE`] to 3·10⁻⁸ of their values (Figure 1's
-/// final error, 1.5483518 mm both ways; the others to 2·10⁻⁹), with 18 % fewer
-/// iterations.
-pub const STEP_PCG_TOLERANCE: f64 = 1e-8;
+/// Relative residual at which conjugate gradients stop in a time step (the unknown is
+/// the step's velocity change `Δv`). The Figure 8 and Figure 1 trials' final errors and target
+/// displacements at 10⁻⁵ agree with those at 10⁻⁸ to 2·10⁻⁶ of their values (open and
+/// closed loop on 8 and 12 cells, open loop on 16 cells), with 27 % (8 cells) and 29 %
+/// (12 cells) fewer iterations.
+pub const STEP_PCG_TOLERANCE: f64 = 1e-5;
 
 impl std::fmt::Debug for Solver {
     fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
