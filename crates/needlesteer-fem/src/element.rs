@@ -241,24 +241,36 @@ impl Tet {
     pub fn rotated_stiffness(&self, h: &[Vector3<f64>; 4]) -> [f64; PACKED] {
         let (lambda, mu) = self.lame;
         let (vl, vm) = (self.volume * lambda, self.volume * mu);
+        let h: [[f64; 3]; 4] = h.map(|v| [v.x, v.y, v.z]);
         let mut m = [0.0; PACKED];
-        let mut k = 0;
-        for a in 0..4 {
-            let la = h[a] * vl;
-            for b in 0..=a {
-                let mb = h[b] * vm;
-                let d = vm * self.grads[a].dot(&self.grads[b]);
-                for i in 0..3 {
-                    for j in 0..3 {
-                        m[k] = la[i] * h[b][j] + mb[i] * h[a][j] + if i == j { d } else { 0.0 };
-                        k += 1;
-                    }
+        for (block, &(a, b)) in m.chunks_exact_mut(9).zip(&BLOCK_PAIRS) {
+            let (ha, hb) = (h[a], h[b]);
+            let la = ha.map(|c| c * vl);
+            let mb = hb.map(|c| c * vm);
+            let d = vm * self.grads[a].dot(&self.grads[b]);
+            for (i, row) in block.chunks_exact_mut(3).enumerate() {
+                for (j, x) in row.iter_mut().enumerate() {
+                    *x = la[i] * hb[j] + mb[i] * ha[j] + if i == j { d } else { 0.0 };
                 }
             }
         }
         m
     }
 }
+
+/// The node pairs `(a, b)`, `a ≥ b`, of an element's packed matrix, in order.
+const BLOCK_PAIRS: [(usize, usize); 10] = [
+    (0, 0),
+    (1, 0),
+    (1, 1),
+    (2, 0),
+    (2, 1),
+    (2, 2),
+    (3, 0),
+    (3, 1),
+    (3, 2),
+    (3, 3),
+];
 
 /// Entries of an element's packed symmetric 12 × 12 matrix: ten 3 × 3 node blocks.
 pub const PACKED: usize = 90;
