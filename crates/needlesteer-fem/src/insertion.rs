@@ -133,7 +133,7 @@ impl Default for NeedleParams {
 /// The bevel radius `r_b` (m) that gives a 5 cm turning radius in free insertion into
 /// the default tissue on the 729-node mesh, found by `needlesteer calibrate-needle
 /// --tune` (see [`crate::calibration`]).
-pub const CALIBRATED_BEVEL_RADIUS: f64 = 0.0510;
+pub const CALIBRATED_BEVEL_RADIUS: f64 = 0.0487;
 
 /// The default radius of the tip load's support, m: 1.25 cm, where the linear tissue
 /// model's strain under the 1 N cutting force, about `F/(E R²)` = 11 % at 60 kPa, is
@@ -365,6 +365,26 @@ impl Insertion {
             .unwrap_or(0)
     }
 
+    /// The ball of the tip load's support about the front's rest point
+    /// ([`NeedleParams::tip_load_radius`]), if the front is in the tissue and the radius
+    /// is positive.
+    fn tip_ball(&self, verts: &[Vertex]) -> Option<Spread> {
+        match verts.last() {
+            Some(Vertex::Material(e)) => {
+                let rest = e.position(&self.tissue.mesh().nodes);
+                Spread::ball(&self.tissue, &rest, self.params.tip_load_radius)
+            }
+            _ => None,
+        }
+    }
+
+    /// The tissue's mean rotation over `ball` now: the rotation of the polar
+    /// decomposition of its mean deformation gradient ([`Spread::mean_gradient`]).
+    fn mean_rotation(&self, ball: &Spread) -> Option<Matrix3<f64>> {
+        ball.mean_gradient(&self.tissue.mesh().nodes, self.tissue.positions())
+            .map(|f| crate::element::Tet::rotation(&f))
+    }
+
     /// The tip: at arc length `L` along the needle polyline (past the front, along the
     /// heading, when the tip presses on uncut tissue).
     pub fn tip(&self) -> TipPose {
@@ -442,17 +462,29 @@ impl Insertion {
         let reference = self.reference_segment(&seg);
         let pts: Vec<Point3<f64>> = verts.iter().map(|p| self.position(p)).collect();
         let before = (pts[reference + 1] - pts[reference]).normalize();
+        let ball = self.tip_ball(&verts);
+        let ball_before = ball.as_ref().and_then(|b| self.mean_rotation(b));
         let tip_force = (k_c * (self.feed - self.path_length(&pts))).max(0.0);
-        let (ext, friction_force) = self.external(&verts, &seg, &pts, speed);
+        let (ext, friction_force) = self.external(&verts, &seg, &pts, speed, ball.as_ref());
         self.tissue.step_coupled(h, &ext)?;
         self.time += h;
         self.min_volume_ratio = self
             .min_volume_ratio
             .min(self.tissue.last_min_volume_ratio());
-        // The heading and bevel turn with the tissue around the tip.
-        let pts: Vec<Point3<f64>> = verts.iter().map(|p| self.position(p)).collect();
-        let after = (pts[reference + 1] - pts[reference]).normalize();
-        if let Some(q) = UnitQuaternion::rotation_between(&before, &after) {
+        // The heading and bevel turn with the tissue around the tip: its mean rotation
+        // over the tip load's ball, or the last segment's turn without a ball.
+        let ball_after = ball.as_ref().and_then(|b| self.mean_rotation(b));
+        let turn = match (ball_before, ball_after) {
+            (Some(b), Some(a)) => Some(UnitQuaternion::from_rotation_matrix(
+                &Rotation3::from_matrix_unchecked(a * b.transpose()),
+            )),
+            _ => {
+                let pts: Vec<Point3<f64>> = verts.iter().map(|p| self.position(p)).collect();
+                let after = (pts[reference + 1] - pts[reference]).normalize();
+                UnitQuaternion::rotation_between(&before, &after)
+            }
+        };
+        if let Some(q) = turn {
             self.heading = (q * self.heading).normalize();
             self.bevel = q * self.bevel;
         }
@@ -524,10 +556,11 @@ impl Insertion {
         seg: &[f64],
         pts: &[Point3<f64>],
         speed: f64,
+        ball: Option<&Spread>,
     ) -> (External, f64) {
         let mut acc = Accumulator::default();
         self.bending_terms(&mut acc, verts, seg, pts);
-        self.contact_terms(&mut acc, verts, pts);
+        self.contact_terms(&mut acc, verts, pts, ball);
         let friction = self.friction_terms(&mut acc, verts, seg, pts, speed);
         (acc.finish(), friction)
     }
@@ -581,7 +614,13 @@ impl Insertion {
     /// couple every pair of its nodes and fill the factor; the force itself is bounded by
     /// the cutting force). Near a face the ball keeps its mirror-symmetric part; with
     /// `R = 0`, or no part left, the force acts on the front's tet.
-    fn contact_terms(&self, acc: &mut Accumulator, verts: &[Vertex], pts: &[Point3<f64>]) {
+    fn contact_terms(
+        &self,
+        acc: &mut Accumulator,
+        verts: &[Vertex],
+        pts: &[Point3<f64>],
+        ball: Option<&Spread>,
+    ) {
         let p = &self.params;
         let last = verts.len() - 1;
         let gap = self.feed - self.path_length(pts);
@@ -589,8 +628,7 @@ impl Insertion {
             if let Vertex::Material(e) = &verts[last] {
                 let t = self.heading;
                 let f = t * (p.contact_stiffness * gap);
-                let rest = e.position(&self.tissue.mesh().nodes);
-                match Spread::ball(&self.tissue, &rest, p.tip_load_radius) {
+                match ball {
                     Some(s) => acc.spread_force(s.weights().iter().copied(), f),
                     None => acc.force(e, f),
                 }
@@ -766,7 +804,7 @@ mod tests {
         let ext = |ins: &Insertion| {
             let (v, seg) = ins.vertices();
             let pts: Vec<Point3<f64>> = v.iter().map(|p| ins.position(p)).collect();
-            ins.external(&v, &seg, &pts, 0.0).0
+            ins.external(&v, &seg, &pts, 0.0, None).0
         };
         let e0 = ext(&ins);
         let node = e0

@@ -23,7 +23,7 @@
 
 use crate::embedding::{locate_rest, Embedded};
 use crate::Tissue;
-use nalgebra::{Point3, Vector3};
+use nalgebra::{Matrix3, Point3, Vector3};
 
 /// Lattice points per radius of the quadrature (`k`): `(2k + 1)³` candidates, about
 /// `4.2 k³` of them inside the ball (123 at `k = 3`).
@@ -123,6 +123,25 @@ impl Spread {
         &self.weights
     }
 
+    /// The ball's mean deformation gradient at node positions `x` (`rest` the rest
+    /// positions of all nodes): the weighted least-squares fit of an affine map to the
+    /// node positions, `F̄ = C D⁻¹` with `C = Σ W_n (x_n − x̄)(X_n − c)ᵀ` and
+    /// `D = Σ W_n (X_n − c)(X_n − c)ᵀ` (`x̄` the spread point's position, `c` the
+    /// centre). Exact for affine motions (`F̄ = A` for `x = A X + b`). `None` if the
+    /// weighted nodes do not span space.
+    pub fn mean_gradient(&self, rest: &[Point3<f64>], x: &[Point3<f64>]) -> Option<Matrix3<f64>> {
+        let xbar = self.position(x);
+        let mut c = Matrix3::zeros();
+        let mut d = Matrix3::zeros();
+        for (n, w) in &self.weights {
+            let dx = x[*n] - xbar;
+            let dr = rest[*n] - self.centre;
+            c += dx * dr.transpose() * *w;
+            d += dr * dr.transpose() * *w;
+        }
+        d.try_inverse().map(|di| c * di)
+    }
+
     /// The point's position `Σ W_n x_n` for node positions `x`, m.
     pub fn position(&self, x: &[Point3<f64>]) -> Point3<f64> {
         Point3::from(
@@ -138,7 +157,6 @@ impl Spread {
 mod tests {
     use super::*;
     use crate::Material;
-    use nalgebra::Matrix3;
 
     /// The weights sum to one and reproduce the centre at rest and any affine motion,
     /// inside the body and next to a face (mirror pairs dropped together).
@@ -162,6 +180,8 @@ mod tests {
             assert!((sum - 1.0).abs() < 1e-12, "{sum}");
             assert!((s.position(t.positions()) - c).norm() < 1e-15);
             assert!((s.position(&x).coords - (a * c.coords + b)).norm() < 1e-15);
+            let f = s.mean_gradient(t.positions(), &x).unwrap();
+            assert!((f - a).norm() < 1e-12, "{f}");
             assert!(
                 s.weights().len() > 4,
                 "spread over {} nodes",
