@@ -6,7 +6,10 @@
 //!
 //! ```text
 //! cargo run --release -p needlesteer-experiments --example closed_loop_targets -- fig8 8 12 16
+//! cargo run --release -p needlesteer-experiments --example closed_loop_targets -- fig8-torsion 8 eta=6
 //! ```
+//!
+//! `eta=D` turns on lag compensation with the band rate given, D degrees per r.
 
 use needlesteer_experiments::deformable::{
     run_trial_fem, Mode, Quiet, Scene, NEARBY_TARGET_SHIFTS,
@@ -17,9 +20,14 @@ use rayon::prelude::*;
 fn main() -> Result<(), Box<dyn std::error::Error>> {
     let mut args = std::env::args().skip(1);
     let name = args.next().unwrap_or_else(|| "fig8".into());
-    let cells: Vec<usize> = args.map(|a| a.parse()).collect::<Result<_, _>>()?;
+    let (eta, cells): (Vec<String>, Vec<String>) = args.partition(|a| a.starts_with("eta="));
+    let cells: Vec<usize> = cells.iter().map(|a| a.parse()).collect::<Result<_, _>>()?;
     let cells = if cells.is_empty() { vec![8] } else { cells };
-    let base = Scene::builtin(&name)?;
+    let mut base = Scene::builtin(&name)?;
+    if let Some(eta) = eta.last() {
+        base.controller.lag_compensation = true;
+        base.controller.lag_eta_deg_per_r = Some(eta["eta=".len()..].parse()?);
+    }
     let jobs: Vec<Scene> = cells
         .iter()
         .flat_map(|&c| {

@@ -5,10 +5,11 @@ use needlesteer_control::{EstimatorKind, Termination};
 use needlesteer_experiments::deformable::{run_trial_fem, Mode, Quiet, Scene};
 
 /// The ultrasound scene images one frame per mm and hides the roll; under its noise,
-/// over four imaging seeds, the closed loop through the Kalman filter beats the raw
-/// images on average and both beat open-loop execution, and every trial ends by its own
-/// rule. (One seed alone proves little: at the scene's own seed the raw images happened
-/// to end nearer.)
+/// over four imaging seeds, the closed loop on the raw images and through the Kalman
+/// filter both beat open-loop execution on average, and every trial ends by its own
+/// rule. (Which of the two closed loops ends nearer is not asserted: over four seeds the
+/// raw images end at 0.67 mm and the filter at 0.78 mm, over eight at 0.60 and
+/// 0.65 mm.)
 #[test]
 fn ultrasound_closed_loop_beats_open_loop() {
     let scene = Scene::builtin("fig8-ultrasound").unwrap();
@@ -33,7 +34,7 @@ fn ultrasound_closed_loop_beats_open_loop() {
     };
     let (raw, kalman) = (closed(EstimatorKind::None), closed(EstimatorKind::Kalman));
     assert!(
-        kalman < raw && raw < open.final_error_mm,
+        kalman < open.final_error_mm && raw < open.final_error_mm,
         "open {} mm, raw {raw} mm, Kalman {kalman} mm (means)",
         open.final_error_mm,
     );

@@ -23,14 +23,27 @@
 //! along the tip heading. When that force exceeds the cutting force `F_c`, the front
 //! advances by `g − F_c/k_c`: below `F_c` the tip does not advance. The contact force is
 //! spread over a ball of tissue of radius `R` about the front ([`crate::spread`],
-//! default 1.25 cm): at a point its displacement, and the rotation of the tissue around
-//! the tip that turns the heading, would grow without bound as the mesh is refined
-//! (the open-loop error of Figure 8 grew from 3.3 to 10.3 mm from 8 to 16 hexes per
-//! side; spread, it changes by about 1 % from 12 to 16). The bevel makes the
+//! default 1.25 cm): at a point its displacement would grow without bound as the mesh
+//! is refined (the open-loop error of Figure 8 grew from 3.3 to 10.3 mm from 8 to 16
+//! hexes per side). The bevel makes the
 //! cut bend toward the side opposite the bevel: each advance `Δ` turns the heading
 //! toward `−b` (`b` the bevel direction, the tip frame's `y`) by `Δ / r_b`; `r_b` is the
 //! bevel parameter that [`crate::calibration`] tunes so that free insertion turns with
-//! a radius of 5 cm. Between cuts the heading turns with the tissue around the tip.
+//! a radius of 5 cm.
+//!
+//! **The tissue turns the tip.** Between cuts the heading and bevel turn with the
+//! tissue around the tip: by the change, over the step, of the tissue's mean rotation
+//! over the same ball (the polar rotation of the ball's least-squares deformation
+//! gradient, [`Spread::mean_gradient`]). The needle's last segment alone turns with the
+//! tissue of one element, and that element carries the bending moment of the needle's
+//! free end: the discrete bending forces there are a couple `±EIκ/l` (about 1.2 N on
+//! points 2.5 mm apart at the calibrated curvature), and the rotation under a
+//! concentrated couple has no converged value (with the last segment's turn, the
+//! free-insertion turning radius was 5.03, 4.92 and 5.27 cm at 12, 16 and 20 hexes per
+//! side, Figure 8's open-loop error 3.04, 3.08 and 3.52 mm). The ball's radius is about
+//! the length over which the tissue carries that moment, `(4 EI/E)^(1/4)` ≈ 1 cm for a
+//! rod on a foundation of the tissue's modulus. Without a ball (`R = 0`) the last
+//! segment's turn is used.
 //!
 //! **Friction.** At each path point, with tangent `t`, the needle slides relative to
 //! the tissue at `u = ν − t·v` (`ν` the insertion speed, `v` the tissue point's
@@ -102,9 +115,9 @@ pub struct NeedleParams {
     /// Tip contact stiffness `k_c`, N/m.
     #[cfg_attr(feature = "serde", serde(skip))]
     pub contact_stiffness: f64,
-    /// Radius `R` of the ball of tissue the tip's contact force is spread over, m
-    /// (`0`: a point load at the front; see [`crate::spread`] and the module
-    /// documentation).
+    /// Radius `R` of the ball of tissue the tip's contact force is spread over and
+    /// whose mean rotation turns the tip, m (`0`: a point load at the front, and the
+    /// last segment's turn; see [`crate::spread`] and the module documentation).
     #[cfg_attr(feature = "serde", serde(skip))]
     pub tip_load_radius: f64,
 }
@@ -132,7 +145,8 @@ impl Default for NeedleParams {
 
 /// The bevel radius `r_b` (m) that gives a 5 cm turning radius in free insertion into
 /// the default tissue on the 729-node mesh, found by `needlesteer calibrate-needle
-/// --tune` (see [`crate::calibration`]).
+/// --tune` (see [`crate::calibration`]; 4.874 cm tuned, 4.993 cm turning radius at
+/// the rounded value).
 pub const CALIBRATED_BEVEL_RADIUS: f64 = 0.0487;
 
 /// The default radius of the tip load's support, m: 1.25 cm, where the linear tissue
