@@ -43,7 +43,7 @@ fn ultrasound_closed_loop_beats_open_loop() {
 /// The torsion scene's shaft lags by the band of its physics (6 to 7°/r over the
 /// trial: at most t_f L (L/2 + L_f) / GJ at the final depth), unseen by the images;
 /// lag compensation with the scene's η does better than without on average over the
-/// scene's target and five moved by 5 mm (measured: 0.63 against 0.72 mm; per target it
+/// scene's target and five moved by 5 mm (measured: 1.02 against 1.11 mm; per target it
 /// loses on two of the six, the scene's own among them).
 #[test]
 fn shaft_torsion_lags_and_compensation_helps() {
