@@ -45,9 +45,11 @@
 //! rod on a foundation of the tissue's modulus. Without a ball (`R = 0`) the last
 //! segment's turn is used.
 //!
-//! **Friction.** At each path point, with tangent `t`, the needle slides relative to
-//! the tissue at `u = ν − t·v` (`ν` the insertion speed, `v` the tissue point's
-//! velocity). The axial force on the tissue per unit length is
+//! **Friction.** Along each segment of the cut path, with tangent `t` (the segment's
+//! direction), the needle slides relative to the tissue at `u = ν − t·v` (`ν` the
+//! insertion speed, `v` the tissue's velocity there). The friction is a line load,
+//! integrated over the tets each segment's rest track crosses ([`crate::line`]); the
+//! axial force on the tissue per unit length is
 //! `μ q₀ sat(u/u₀) + c_v u`: Coulomb friction with coefficient `μ` on the tissue's
 //! clamping load `q₀` (normal force per unit length), regularized to stick below the
 //! slip speed `u₀`, plus viscous friction `c_v`. (The needle's lateral bending force is
@@ -60,6 +62,7 @@
 
 use crate::coupling::{Accumulator, External};
 use crate::embedding::{locate, Embedded};
+use crate::line::segment_quadrature;
 use crate::{FemError, Spread, Tissue};
 use nalgebra::{Matrix3, Point3, Rotation3, Unit, UnitQuaternion, Vector3};
 use needlesteer_math::{non_negative, positive, Pose};
@@ -238,6 +241,9 @@ pub struct Insertion {
     /// The smallest element volume ratio seen at the start of any step (see
     /// [`Tissue::last_min_volume_ratio`]).
     min_volume_ratio: f64,
+    /// The line-load quadrature of each committed segment `path[k] → path[k + 1]`
+    /// ([`crate::line::segment_quadrature`]), as far as it has been computed.
+    shaft: Vec<Vec<(Embedded, f64)>>,
 }
 
 impl Insertion {
@@ -285,6 +291,7 @@ impl Insertion {
             min_volume_ratio,
             tissue,
             params,
+            shaft: Vec::new(),
         })
     }
 
@@ -472,6 +479,7 @@ impl Insertion {
             self.cut(more)?;
             cut += more;
         }
+        self.update_shaft();
         let (verts, seg) = self.vertices();
         let reference = self.reference_segment(&seg);
         let pts: Vec<Point3<f64>> = verts.iter().map(|p| self.position(p)).collect();
@@ -575,7 +583,7 @@ impl Insertion {
         let mut acc = Accumulator::default();
         self.bending_terms(&mut acc, verts, seg, pts);
         self.contact_terms(&mut acc, verts, pts, ball);
-        let friction = self.friction_terms(&mut acc, verts, seg, pts, speed);
+        let friction = self.friction_terms(&mut acc, seg, pts, speed);
         (acc.finish(), friction)
     }
 
@@ -651,47 +659,59 @@ impl Insertion {
         }
     }
 
-    /// Friction at every covered tissue point (see the module documentation), with its
+    /// Friction along the covered shaft (see the module documentation), a line load
+    /// on every segment of the cut path integrated over the tets it crosses
+    /// ([`crate::line`]; the segment's current direction is its tangent), with its
     /// velocity derivative as damping blocks; returns the total axial friction, N.
     fn friction_terms(
         &self,
         acc: &mut Accumulator,
-        verts: &[Vertex],
         seg: &[f64],
         pts: &[Point3<f64>],
         speed: f64,
     ) -> f64 {
         let p = &self.params;
-        let last = verts.len() - 1;
+        let coulomb = p.friction_coefficient * p.clamping_load;
         let mut friction = 0.0;
-        for i in 2..verts.len() {
-            let Vertex::Material(e) = &verts[i] else {
+        let front = self.front.map(|(f, _)| {
+            let rest = &self.tissue.mesh().nodes;
+            let last = self.path.last().expect("the path is never empty");
+            segment_quadrature(&self.tissue, &last.position(rest), &f.position(rest))
+        });
+        // Vertices 0 and 1 are the guide, 2 the entry point: segment k of the path runs
+        // from vertex k + 2 to k + 3.
+        for (k, pieces) in self.shaft.iter().chain(front.as_ref()).enumerate() {
+            let (i, length) = (k + 2, seg[k + 2]);
+            let Some(t) = (pts[i + 1] - pts[i]).try_normalize(1e-15) else {
                 continue;
             };
-            let next = (i + 1).min(last);
-            let Some(t) = (pts[next] - pts[i - 1]).try_normalize(1e-15) else {
-                continue;
-            };
-            let weight =
-                0.5 * (seg[i - 1] * (i > 2) as u8 as f64 + seg.get(i).copied().unwrap_or(0.0));
-            if weight <= 0.0 {
-                continue;
+            for (e, fraction) in pieces {
+                let weight = fraction * length;
+                let u = speed - t.dot(&e.velocity(self.tissue.velocities()));
+                let stick = u.abs() < p.stick_speed;
+                let per_length =
+                    coulomb * (u / p.stick_speed).clamp(-1.0, 1.0) + p.viscous_friction * u;
+                let damping = if stick {
+                    coulomb / p.stick_speed + p.viscous_friction
+                } else {
+                    p.viscous_friction
+                };
+                acc.force(e, t * (weight * per_length));
+                acc.damping(e, e, t * t.transpose() * (weight * damping));
+                friction += weight * per_length;
             }
-            let coulomb = p.friction_coefficient * p.clamping_load;
-            let u = speed - t.dot(&e.velocity(self.tissue.velocities()));
-            let stick = u.abs() < p.stick_speed;
-            let per_length =
-                coulomb * (u / p.stick_speed).clamp(-1.0, 1.0) + p.viscous_friction * u;
-            let damping = if stick {
-                coulomb / p.stick_speed + p.viscous_friction
-            } else {
-                p.viscous_friction
-            };
-            acc.force(e, t * (weight * per_length));
-            acc.damping(e, e, t * t.transpose() * (weight * damping));
-            friction += weight * per_length;
         }
         friction
+    }
+
+    /// Brings the committed segments' line-load quadrature up to the path.
+    fn update_shaft(&mut self) {
+        self.shaft.truncate(self.path.len().saturating_sub(1));
+        let rest = &self.tissue.mesh().nodes;
+        for k in self.shaft.len()..self.path.len().saturating_sub(1) {
+            let (a, b) = (self.path[k].position(rest), self.path[k + 1].position(rest));
+            self.shaft.push(segment_quadrature(&self.tissue, &a, &b));
+        }
     }
 }
 

@@ -31,6 +31,7 @@ pub mod element;
 pub mod embedding;
 pub mod error;
 pub mod insertion;
+pub mod line;
 pub mod material;
 pub mod mesh;
 pub mod needle;
