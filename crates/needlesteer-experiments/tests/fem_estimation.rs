@@ -3,7 +3,7 @@
 //! option (lag compensation too, which has no torsional lag to find here), and over
 //! eight imaging seeds the Kalman filter does better than the raw
 //! images on average (one seed alone can go either way: at the scene's own seed the
-//! filter ends at 2.37 mm, the raw images at 1.18 mm).
+//! filter ends at 2.36 mm, the raw images at 1.18 mm).
 
 use needlesteer_control::{EstimatorKind, Termination};
 use needlesteer_experiments::deformable::{run_trial_fem, Mode, Quiet, Scene};

@@ -8,7 +8,7 @@ use needlesteer_experiments::deformable::{run_trial_fem, Mode, Quiet, Scene};
 /// over four imaging seeds, the closed loop on the raw images and through the Kalman
 /// filter both beat open-loop execution on average, and every trial ends by its own
 /// rule. (Which of the two closed loops ends nearer is not asserted: over four seeds the
-/// raw images end at 0.67 mm and the filter at 0.78 mm, over eight at 0.60 and
+/// raw images end at 0.76 mm and the filter at 0.79 mm, over eight at 0.64 and
 /// 0.65 mm.)
 #[test]
 fn ultrasound_closed_loop_beats_open_loop() {

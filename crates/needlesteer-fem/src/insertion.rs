@@ -148,7 +148,7 @@ impl Default for NeedleParams {
 
 /// The bevel radius `r_b` (m) that gives a 5 cm turning radius in free insertion into
 /// the default tissue on the 729-node mesh, found by `needlesteer calibrate-needle
-/// --tune` (see [`crate::calibration`]; 4.874 cm tuned, 4.993 cm turning radius at
+/// --tune` (see [`crate::calibration`]; 4.874 cm tuned, a 4.994 cm turning radius at
 /// the rounded value).
 pub const CALIBRATED_BEVEL_RADIUS: f64 = 0.0487;
 
