@@ -454,9 +454,12 @@ impl Insertion {
             self.heading,
             self.bevel,
         );
+        let shaft = self.shaft.len();
         let result = self.advance(h, speed);
         if result.is_err() {
             (self.feed, self.path, self.front, self.heading, self.bevel) = saved;
+            // The step may have cached the quadrature of segments it cut.
+            self.shaft.truncate(shaft);
         }
         result
     }
@@ -773,6 +776,17 @@ mod tests {
             assert!(ins.inserted_length() < 0.2, "never left the tissue");
         };
         assert!(matches!(err, FemError::LeftTissue { .. }), "{err}");
+        // The cached line-load quadrature is that of the committed path.
+        let rest = &ins.tissue.mesh().nodes;
+        assert_eq!(ins.shaft.len(), ins.path.len() - 1);
+        for (k, cached) in ins.shaft.iter().enumerate() {
+            let (a, b) = (ins.path[k].position(rest), ins.path[k + 1].position(rest));
+            assert_eq!(
+                *cached,
+                segment_quadrature(&ins.tissue, &a, &b),
+                "segment {k}"
+            );
+        }
     }
 
     /// The cutting-force threshold holds. The tip only advances into new tissue

@@ -20,6 +20,11 @@
 //!
 //! Samples outside the body are dropped with their mirror image (`ξ` and `−ξ`), so the
 //! first moment stays exact next to a face.
+//!
+//! The same weights give the ball's mean deformation gradient
+//! ([`Spread::mean_gradient`], a weighted least-squares affine fit of the node
+//! positions), whose polar rotation is the tissue's mean rotation around the point: the
+//! rotation that turns the needle's tip ([`crate::insertion`]).
 
 use crate::embedding::{locate_rest, Embedded};
 use crate::Tissue;
