@@ -677,9 +677,7 @@ impl Insertion {
         let coulomb = p.friction_coefficient * p.clamping_load;
         let mut friction = 0.0;
         let front = self.front.map(|(f, _)| {
-            let rest = &self.tissue.mesh().nodes;
-            let last = self.path.last().expect("the path is never empty");
-            segment_quadrature(&self.tissue, &last.position(rest), &f.position(rest))
+            self.segment_pieces(self.path.last().expect("the path is never empty"), &f)
         });
         // Vertices 0 and 1 are the guide, 2 the entry point: segment k of the path runs
         // from vertex k + 2 to k + 3.
@@ -707,13 +705,19 @@ impl Insertion {
         friction
     }
 
+    /// The line-load quadrature of the segment between path points `a` and `b` (their
+    /// rest track, [`crate::line::segment_quadrature`]).
+    fn segment_pieces(&self, a: &Embedded, b: &Embedded) -> Vec<(Embedded, f64)> {
+        let rest = &self.tissue.mesh().nodes;
+        segment_quadrature(&self.tissue, &a.position(rest), &b.position(rest))
+    }
+
     /// Brings the committed segments' line-load quadrature up to the path.
     fn update_shaft(&mut self) {
         self.shaft.truncate(self.path.len().saturating_sub(1));
-        let rest = &self.tissue.mesh().nodes;
         for k in self.shaft.len()..self.path.len().saturating_sub(1) {
-            let (a, b) = (self.path[k].position(rest), self.path[k + 1].position(rest));
-            self.shaft.push(segment_quadrature(&self.tissue, &a, &b));
+            let pieces = self.segment_pieces(&self.path[k], &self.path[k + 1]);
+            self.shaft.push(pieces);
         }
     }
 }
@@ -777,15 +781,10 @@ mod tests {
         };
         assert!(matches!(err, FemError::LeftTissue { .. }), "{err}");
         // The cached line-load quadrature is that of the committed path.
-        let rest = &ins.tissue.mesh().nodes;
         assert_eq!(ins.shaft.len(), ins.path.len() - 1);
         for (k, cached) in ins.shaft.iter().enumerate() {
-            let (a, b) = (ins.path[k].position(rest), ins.path[k + 1].position(rest));
-            assert_eq!(
-                *cached,
-                segment_quadrature(&ins.tissue, &a, &b),
-                "segment {k}"
-            );
+            let fresh = ins.segment_pieces(&ins.path[k], &ins.path[k + 1]);
+            assert_eq!(*cached, fresh, "segment {k}");
         }
     }
 
