@@ -712,9 +712,9 @@ impl Insertion {
         segment_quadrature(&self.tissue, &a.position(rest), &b.position(rest))
     }
 
-    /// Brings the committed segments' line-load quadrature up to the path.
+    /// Brings the committed segments' line-load quadrature up to the path (which only
+    /// grows within a step; [`Insertion::step`] drops what an undone step cached).
     fn update_shaft(&mut self) {
-        self.shaft.truncate(self.path.len().saturating_sub(1));
         for k in self.shaft.len()..self.path.len().saturating_sub(1) {
             let pieces = self.segment_pieces(&self.path[k], &self.path[k + 1]);
             self.shaft.push(pieces);
