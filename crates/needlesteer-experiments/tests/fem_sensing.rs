@@ -5,13 +5,14 @@ use needlesteer_control::{EstimatorKind, Termination};
 use needlesteer_experiments::deformable::{run_trial_fem, Mode, Quiet, Scene};
 
 /// The ultrasound scene images one frame per mm and hides the roll; under its noise,
-/// over four imaging seeds, the closed loop on the raw images and through the Kalman
+/// over eight imaging seeds, the closed loop on the raw images and through the Kalman
 /// filter both beat open-loop execution on average, and every trial ends by its own
-/// rule. (Which of the two closed loops ends nearer is not asserted: over four seeds the
-/// raw images end at 0.76 mm and the filter at 0.79 mm, over eight at 0.64 and
-/// 0.65 mm.)
+/// rule. (Measured: open 1.30 mm, raw 1.09 mm, Kalman 0.75 mm; which of the two closed
+/// loops ends nearer is not asserted: their paired difference, 0.34 mm, is 1.5 standard
+/// errors, and over the first four seeds the raw images end at 1.31 mm.)
 #[test]
 fn ultrasound_closed_loop_beats_open_loop() {
+    use rayon::prelude::*;
     let scene = Scene::builtin("fig8-ultrasound").unwrap();
     assert!(!scene.roll_imaged);
     assert!((scene.controller.refresh - 0.001).abs() < 1e-15);
@@ -20,7 +21,8 @@ fn ultrasound_closed_loop_beats_open_loop() {
     assert_eq!(open.termination, Termination::PlanComplete);
     assert_eq!(open.max_lag_deg, 0.0);
     let closed = |kind: EstimatorKind| -> f64 {
-        let errors: Vec<f64> = (0..4)
+        let errors: Vec<f64> = (0..8)
+            .into_par_iter()
             .map(|i| {
                 let mut s = scene.clone();
                 s.seed = scene.seed + i;
@@ -43,8 +45,8 @@ fn ultrasound_closed_loop_beats_open_loop() {
 /// The torsion scene's shaft lags by the band of its physics (6 to 7°/r over the
 /// trial: at most t_f L (L/2 + L_f) / GJ at the final depth), unseen by the images;
 /// lag compensation with the scene's η does better than without on average over the
-/// scene's target and five moved by 5 mm (measured: 1.02 against 1.11 mm; per target it
-/// loses on two of the six, the scene's own among them).
+/// scene's target and five moved by 5 mm (measured: 0.72 against 1.02 mm; per target it
+/// loses on one of the six).
 #[test]
 fn shaft_torsion_lags_and_compensation_helps() {
     use rayon::prelude::*;

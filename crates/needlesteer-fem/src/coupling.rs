@@ -167,6 +167,11 @@ impl Accumulator {
         Self::add(&mut self.stiffness, p, q, m);
     }
 
+    /// Adds the stiffness block `m` (N/m) of node `n` with itself.
+    pub(crate) fn node_stiffness(&mut self, n: usize, m: Matrix3<f64>) {
+        *self.stiffness.entry((n, n)).or_insert_with(Matrix3::zeros) += m;
+    }
+
     /// Adds a point's own damping block `m` (N·s/m; `p = q`: the full matrix over its
     /// node pairs).
     pub(crate) fn damping(&mut self, p: &Embedded, q: &Embedded, m: Matrix3<f64>) {

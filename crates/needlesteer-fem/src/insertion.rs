@@ -11,11 +11,27 @@
 //! `κ_i = 2/(l_a + l_b) · ((q_{i+1} − q_i)/l_b − (q_i − q_{i−1})/l_a)` at every path
 //! vertex with rest neighbour spacings `l_a`, `l_b` (for uniform spacing
 //! `E_b = EI/(2 l³) Σ |q_{i+1} − 2 q_i + q_{i−1}|²`, the same energy as
-//! [`crate::needle::Rod`] to second order in the turning angle). As the path points are
-//! tissue points, `E_b` is a function of the tissue's node positions: its gradient and
-//! (constant) Hessian enter the tissue's implicit step as [`External`] terms
-//! ([`crate::coupling`]), so the needle bends the tissue and the tissue bends the needle
-//! in one solve.
+//! [`crate::needle::Rod`] to second order in the turning angle). The points `q_i` of
+//! this energy are tissue points: the mean positions of balls of tissue of radius `R_b`
+//! about the path points' rest positions ([`crate::spread`], default 1.25 cm, the
+//! tip load's radius), so `E_b` is a function of the tissue's node positions and its
+//! gradient, each path point's bending force spread over its ball, enters the tissue's
+//! implicit step as [`External`] forces ([`crate::coupling`]): the needle bends the
+//! tissue and the tissue bends the needle in one solve. The embedded path itself holds
+//! the needle to the cut shape, so a bevel curvature `κ` in a straight needle leaves a
+//! moment `EIκ` that the needle's free end hands to the tissue: on the path points
+//! themselves a couple of about `±1.2 N` on points 2.5 mm apart, whose displacement has
+//! no converged value (Figure 8's target, 1.4 mm from the tip, moved 0.49, 0.57 and
+//! 0.70 mm at 12, 16 and 20 hexes per side). A real needle hands it over along the
+//! length over which the tissue carries it, `(4 EI/E)^(1/4)` ≈ 1 cm for a rod on a
+//! foundation of the tissue's modulus; the balls spread it over about that length.
+//! The implicit part is the diagonal `Σ_i s_i |d_i(n)| ‖d_i‖₁ I` per node `n`, where
+//! `s_i d_i d_iᵀ ⊗ I` is vertex `i`'s Hessian (`d_i(n) = Σ_a c_a W_a(n)`, the
+//! curvature stencil over the balls' node weights): it bounds the Hessian from above
+//! (diagonal dominance), so the linearized step stays stable, and it adds nothing to
+//! the solver's pattern (the balls' blocks would couple every pair of their nodes and
+//! fill the factor). With `R_b = 0` the path points themselves carry the energy and the
+//! exact (constant) Hessian is used.
 //!
 //! **Cutting.** The needle is axially rigid: its tip lies at arc length `L` (the fed
 //! length) along the path from the guide. When `L` exceeds the path's current length
@@ -123,13 +139,19 @@ pub struct NeedleParams {
     /// last segment's turn; see [`crate::spread`] and the module documentation).
     #[cfg_attr(feature = "serde", serde(skip))]
     pub tip_load_radius: f64,
+    /// Radius `R_b` of the ball of tissue over which each path point's bending force is
+    /// spread, m: the needle's bending energy is that of the polyline through the
+    /// balls' mean positions ([`crate::spread`]; `0`: the path points themselves).
+    #[cfg_attr(feature = "serde", serde(skip))]
+    pub bending_load_radius: f64,
 }
 
 impl Default for NeedleParams {
     /// A 0.5 mm nitinol wire (`E = 50 GPa`, `EI = 1.53e-4 N m²`) with 2.5 mm segments,
     /// the calibrated bevel radius, cutting force 1 N, friction coefficient 0.1 on a
     /// clamping load of 100 N/m, viscous friction 200 N·s/m², slip speed 0.1 mm/s,
-    /// contact stiffness 2·10⁴ N/m, the tip force spread over a ball of 1.25 cm.
+    /// contact stiffness 2·10⁴ N/m, the tip and bending forces spread over balls of
+    /// 1.25 cm.
     fn default() -> Self {
         Self {
             bending_stiffness: crate::needle::wire_bending_stiffness(50e9, 0.5e-3),
@@ -142,21 +164,27 @@ impl Default for NeedleParams {
             stick_speed: 1e-4,
             contact_stiffness: 2e4,
             tip_load_radius: TIP_LOAD_RADIUS,
+            bending_load_radius: BENDING_LOAD_RADIUS,
         }
     }
 }
 
 /// The bevel radius `r_b` (m) that gives a 5 cm turning radius in free insertion into
 /// the default tissue on the 729-node mesh, found by `needlesteer calibrate-needle
-/// --tune` (see [`crate::calibration`]; 4.874 cm tuned, a 4.994 cm turning radius at
+/// --tune` (see [`crate::calibration`]; 4.908 cm tuned, a 5.002 cm turning radius at
 /// the rounded value).
-pub const CALIBRATED_BEVEL_RADIUS: f64 = 0.0487;
+pub const CALIBRATED_BEVEL_RADIUS: f64 = 0.0491;
 
 /// The default radius of the tip load's support, m: 1.25 cm, where the linear tissue
 /// model's strain under the 1 N cutting force, about `F/(E R²)` = 11 % at 60 kPa, is
 /// still small (at the needle's own radius, 0.25 mm, the estimate is 270, far outside
 /// any linear model).
 pub const TIP_LOAD_RADIUS: f64 = 0.0125;
+
+/// The default radius of the bending forces' support, m: the tip load's, about the
+/// length `(4 EI/E)^(1/4)` ≈ 1 cm over which the tissue takes the needle's end moment
+/// (see the module documentation).
+pub const BENDING_LOAD_RADIUS: f64 = TIP_LOAD_RADIUS;
 
 impl NeedleParams {
     /// Checks every value, naming the first bad one.
@@ -171,6 +199,7 @@ impl NeedleParams {
         positive("stick speed", self.stick_speed)?;
         positive("contact stiffness", self.contact_stiffness)?;
         non_negative("tip load radius", self.tip_load_radius)?;
+        non_negative("bending load radius", self.bending_load_radius)?;
         Ok(())
     }
 }
@@ -244,6 +273,9 @@ pub struct Insertion {
     /// The line-load quadrature of each committed segment `path[k] → path[k + 1]`
     /// ([`crate::line::segment_quadrature`]), as far as it has been computed.
     shaft: Vec<Vec<(Embedded, f64)>>,
+    /// The bending load's ball about each committed path point's rest position
+    /// ([`NeedleParams::bending_load_radius`]), as far as it has been computed.
+    balls: Vec<Option<Spread>>,
 }
 
 impl Insertion {
@@ -292,6 +324,7 @@ impl Insertion {
             tissue,
             params,
             shaft: Vec::new(),
+            balls: Vec::new(),
         })
     }
 
@@ -348,10 +381,13 @@ impl Insertion {
         (self.path.len() - 1) as f64 * self.params.segment + self.front.map_or(0.0, |(_, s)| s)
     }
 
-    /// The needle's bending energy `E_b` at the current tissue positions, J.
+    /// The needle's bending energy `E_b` at the current tissue positions, J: that of
+    /// the polyline through the bending load's balls ([`NeedleParams::bending_load_radius`]).
     pub fn bending_energy(&self) -> f64 {
         let (verts, seg) = self.vertices();
         let pts: Vec<Point3<f64>> = verts.iter().map(|p| self.position(p)).collect();
+        let front = self.front_bending_ball(&verts);
+        let q = self.bending_points(&pts, &self.bending_supports(&verts, front.as_ref()));
         let l = self.params.segment;
         let mut e = 0.0;
         for i in 1..verts.len() - 1 {
@@ -359,11 +395,54 @@ impl Insertion {
             if lb < 0.25 * l {
                 continue;
             }
-            let kappa =
-                ((pts[i + 1] - pts[i]) / lb - (pts[i] - pts[i - 1]) / la) * (2.0 / (la + lb));
+            let kappa = ((q[i + 1] - q[i]) / lb - (q[i] - q[i - 1]) / la) * (2.0 / (la + lb));
             e += self.params.bending_stiffness * (la + lb) / 4.0 * kappa.norm_squared();
         }
         e
+    }
+
+    /// The ball of the bending load about rest point of `e`, if the radius is positive.
+    fn bending_ball(&self, e: &Embedded) -> Option<Spread> {
+        let rest = e.position(&self.tissue.mesh().nodes);
+        Spread::ball(&self.tissue, &rest, self.params.bending_load_radius)
+    }
+
+    /// The cutting front's bending ball (none without a front).
+    fn front_bending_ball(&self, verts: &[Vertex]) -> Option<Spread> {
+        match (verts.last(), self.front) {
+            (Some(Vertex::Material(e)), Some(_)) => self.bending_ball(e),
+            _ => None,
+        }
+    }
+
+    /// The bending load's support of every polyline vertex: the cached ball of a
+    /// committed point, `front` for the cutting front, `None` for the guide points.
+    fn bending_supports<'a>(
+        &'a self,
+        verts: &[Vertex],
+        front: Option<&'a Spread>,
+    ) -> Vec<Option<&'a Spread>> {
+        let mut s: Vec<Option<&Spread>> = vec![None, None];
+        s.extend(self.balls.iter().map(Option::as_ref));
+        s.resize(verts.len(), None);
+        if self.front.is_some() {
+            s[verts.len() - 1] = front;
+        }
+        s
+    }
+
+    /// The points whose polyline carries the bending energy: each vertex's ball's mean
+    /// position, or the vertex itself.
+    fn bending_points(
+        &self,
+        pts: &[Point3<f64>],
+        supports: &[Option<&Spread>],
+    ) -> Vec<Point3<f64>> {
+        let x = self.tissue.positions();
+        pts.iter()
+            .zip(supports)
+            .map(|(p, s)| s.map_or(*p, |s| s.position(x)))
+            .collect()
     }
 
     /// Inserted length: the length fed past the entry point, m.
@@ -454,12 +533,13 @@ impl Insertion {
             self.heading,
             self.bevel,
         );
-        let shaft = self.shaft.len();
+        let (shaft, balls) = (self.shaft.len(), self.balls.len());
         let result = self.advance(h, speed);
         if result.is_err() {
             (self.feed, self.path, self.front, self.heading, self.bevel) = saved;
-            // The step may have cached the quadrature of segments it cut.
+            // The step may have cached the quadrature and balls of points it cut.
             self.shaft.truncate(shaft);
+            self.balls.truncate(balls);
         }
         result
     }
@@ -490,7 +570,16 @@ impl Insertion {
         let ball = self.tip_ball(&verts);
         let ball_before = ball.as_ref().and_then(|b| self.mean_rotation(b));
         let tip_force = (k_c * (self.feed - self.path_length(&pts))).max(0.0);
-        let (ext, friction_force) = self.external(&verts, &seg, &pts, speed, ball.as_ref());
+        // The front's bending ball is the tip load's when the radii agree.
+        let shared = ball
+            .as_ref()
+            .filter(|t| t.radius() == self.params.bending_load_radius);
+        let own = match shared {
+            Some(_) => None,
+            None => self.front_bending_ball(&verts),
+        };
+        let front = own.as_ref().or(shared);
+        let (ext, friction_force) = self.external(&verts, &seg, &pts, speed, ball.as_ref(), front);
         self.tissue.step_coupled(h, &ext)?;
         self.time += h;
         self.min_volume_ratio = self
@@ -582,23 +671,30 @@ impl Insertion {
         pts: &[Point3<f64>],
         speed: f64,
         ball: Option<&Spread>,
+        front: Option<&Spread>,
     ) -> (External, f64) {
         let mut acc = Accumulator::default();
-        self.bending_terms(&mut acc, verts, seg, pts);
+        let supports = self.bending_supports(verts, front);
+        self.bending_terms(&mut acc, verts, seg, pts, &supports);
         self.contact_terms(&mut acc, verts, pts, ball);
         let friction = self.friction_terms(&mut acc, seg, pts, speed);
         (acc.finish(), friction)
     }
 
-    /// Bending: the forces `−∂E_b/∂q` on every path point and the (constant) Hessian
-    /// blocks of `E_b`, vertex by vertex of the polyline.
+    /// Bending: the forces `−∂E_b/∂q` on the polyline through the bending balls' mean
+    /// positions `q`, each spread over its ball (its consistent node loads), and the
+    /// (constant) Hessian blocks of `E_b` on the path points themselves, vertex by
+    /// vertex of the polyline (the implicit part: the balls' blocks would couple every
+    /// pair of their nodes and fill the factor).
     fn bending_terms(
         &self,
         acc: &mut Accumulator,
         verts: &[Vertex],
         seg: &[f64],
         pts: &[Point3<f64>],
+        supports: &[Option<&Spread>],
     ) {
+        let q = self.bending_points(pts, supports);
         let p = &self.params;
         let l = p.segment;
         let mut bend = vec![Vector3::zeros(); verts.len()];
@@ -612,22 +708,56 @@ impl Insertion {
                 -2.0 / ((la + lb) * la) - 2.0 / ((la + lb) * lb),
                 2.0 / ((la + lb) * lb),
             ];
-            let kappa = pts[i - 1].coords * c[0] + pts[i].coords * c[1] + pts[i + 1].coords * c[2];
+            let kappa = q[i - 1].coords * c[0] + q[i].coords * c[1] + q[i + 1].coords * c[2];
             let scale = p.bending_stiffness * (la + lb) / 2.0;
             for (a, ca) in c.iter().enumerate() {
                 bend[i - 1 + a] -= kappa * (scale * ca);
-                for (b, cb) in c.iter().enumerate() {
-                    if let (Vertex::Material(ea), Vertex::Material(eb)) =
-                        (&verts[i - 1 + a], &verts[i - 1 + b])
-                    {
-                        acc.stiffness(ea, eb, Matrix3::identity() * (scale * ca * cb));
+            }
+            if p.bending_load_radius > 0.0 {
+                // The vertex's term is `scale/2 |Σ_a c_a q_a|²` with `q_a = Σ_n w_a(n) x_n`:
+                // its Hessian is `scale d dᵀ ⊗ I` with `d_n = Σ_a c_a w_a(n)`, bounded by
+                // the diagonal `scale |d_n| ‖d‖₁` (diagonally dominant difference).
+                let mut d: Vec<(usize, f64)> = Vec::new();
+                for (a, ca) in c.iter().enumerate() {
+                    match (&verts[i - 1 + a], supports[i - 1 + a]) {
+                        (Vertex::Material(_), Some(s)) => {
+                            d.extend(s.weights().iter().map(|(n, w)| (*n, ca * w)));
+                        }
+                        (Vertex::Material(e), None) => {
+                            d.extend(e.nodes.iter().zip(&e.weights).map(|(n, w)| (*n, ca * w)));
+                        }
+                        (Vertex::Fixed(_), _) => {}
+                    }
+                }
+                d.sort_by_key(|(n, _)| *n);
+                let mut merged: Vec<(usize, f64)> = Vec::with_capacity(d.len());
+                for (n, w) in d {
+                    match merged.last_mut() {
+                        Some((m, v)) if *m == n => *v += w,
+                        _ => merged.push((n, w)),
+                    }
+                }
+                let norm1: f64 = merged.iter().map(|(_, w)| w.abs()).sum();
+                for (n, w) in merged {
+                    acc.node_stiffness(n, Matrix3::identity() * (scale * w.abs() * norm1));
+                }
+            } else {
+                for (a, ca) in c.iter().enumerate() {
+                    for (b, cb) in c.iter().enumerate() {
+                        if let (Vertex::Material(ea), Vertex::Material(eb)) =
+                            (&verts[i - 1 + a], &verts[i - 1 + b])
+                        {
+                            acc.stiffness(ea, eb, Matrix3::identity() * (scale * ca * cb));
+                        }
                     }
                 }
             }
         }
-        for (v, f) in verts.iter().zip(&bend) {
-            if let Vertex::Material(e) = v {
-                acc.force(e, *f);
+        for ((v, f), s) in verts.iter().zip(&bend).zip(supports) {
+            match (v, s) {
+                (Vertex::Material(_), Some(s)) => acc.spread_force(s.weights().iter().copied(), *f),
+                (Vertex::Material(e), None) => acc.force(e, *f),
+                (Vertex::Fixed(_), _) => {}
             }
         }
     }
@@ -719,6 +849,10 @@ impl Insertion {
             let pieces = self.segment_pieces(&self.path[k], &self.path[k + 1]);
             self.shaft.push(pieces);
         }
+        for k in self.balls.len()..self.path.len() {
+            let ball = self.bending_ball(&self.path[k]);
+            self.balls.push(ball);
+        }
     }
 }
 
@@ -726,6 +860,7 @@ impl Insertion {
 mod tests {
     use super::*;
     use crate::Material;
+    use nalgebra::DMatrix;
 
     fn needle(cells: usize, params: NeedleParams) -> Insertion {
         let t = Tissue::paper_cube(cells, Material::default()).unwrap();
@@ -831,28 +966,113 @@ mod tests {
         assert!(dent > 1e-3, "the tissue is pushed in by {dent} m");
     }
 
-    /// The needle's forces on the tissue are minus the gradient of its bending energy,
-    /// and the stiffness blocks are the derivative of those forces (finite differences,
-    /// on a curved path after a free insertion).
-    #[test]
-    fn coupling_forces_and_stiffness_derive_from_the_bending_energy() {
+    /// A needle on a curved path after a free insertion into a 4-cell cube, with the
+    /// tip contact off (the gap closed) and no friction: only bending loads the tissue.
+    fn bent_needle(bending_load_radius: f64) -> Insertion {
         let params = NeedleParams {
             friction_coefficient: 0.0,
             viscous_friction: 0.0,
             bevel_radius: 0.03,
+            bending_load_radius,
             ..NeedleParams::default()
         };
         let mut ins = needle(4, params);
         for _ in 0..150 {
             ins.step(0.02, 0.01).unwrap();
         }
-        // Only bending (the tip contact is off when the gap is closed).
         ins.feed = ins.path_length(&ins.path_points()) - 1e-6;
-        let ext = |ins: &Insertion| {
-            let (v, seg) = ins.vertices();
-            let pts: Vec<Point3<f64>> = v.iter().map(|p| ins.position(p)).collect();
-            ins.external(&v, &seg, &pts, 0.0, None).0
+        ins
+    }
+
+    /// The needle's external terms at the current state (at rest speed).
+    fn external_now(ins: &Insertion) -> External {
+        let (v, seg) = ins.vertices();
+        let pts: Vec<Point3<f64>> = v.iter().map(|p| ins.position(p)).collect();
+        let front = ins.front_bending_ball(&v);
+        ins.external(&v, &seg, &pts, 0.0, None, front.as_ref()).0
+    }
+
+    /// With the bending forces spread over balls, they are still minus the gradient of
+    /// the bending energy (of the polyline through the balls' mean positions), and the
+    /// implicit stiffness, a diagonal, bounds its Hessian: `D − ∇²E_b` is positive
+    /// semidefinite (finite differences over every loaded node), so the linearized
+    /// step over-estimates the stiffness and stays stable.
+    #[test]
+    fn spread_bending_forces_derive_from_the_energy_and_their_stiffness_bounds_the_hessian() {
+        let mut ins = bent_needle(0.03);
+        let e0 = external_now(&ins);
+        let nodes: Vec<usize> = e0.forces.iter().map(|(n, _)| *n).collect();
+        let points = external_now(&bent_needle(0.0)).forces.len();
+        assert!(
+            nodes.len() > points,
+            "balls spread the load: {} nodes, {points} with point loads",
+            nodes.len()
+        );
+        let index = |n: usize| nodes.iter().position(|m| *m == n);
+        let m = 3 * nodes.len();
+        let (mut hessian, mut bound) = (DMatrix::zeros(m, m), DMatrix::zeros(m, m));
+        for (a, b, k) in &e0.stiffness {
+            assert_eq!(a, b, "the implicit stiffness is diagonal");
+            let i = index(*a).expect("a stiffness block on a loaded node");
+            bound.view_mut((3 * i, 3 * i), (3, 3)).copy_from(k);
+        }
+        let delta = 1e-7;
+        let x0 = ins.tissue.positions().to_vec();
+        let force = |e: &External, n: usize| {
+            e.forces
+                .iter()
+                .find(|(m, _)| *m == n)
+                .map_or(Vector3::zeros(), |x| x.1)
         };
+        let mut scale: f64 = 0.0;
+        for (j, node) in nodes.iter().enumerate() {
+            let f0 = force(&e0, *node);
+            for axis in 0..3 {
+                let mut plus = x0.clone();
+                plus[*node][axis] += delta;
+                let mut minus = x0.clone();
+                minus[*node][axis] -= delta;
+                ins.tissue.set_positions(&plus).unwrap();
+                let (ep, fp) = (ins.bending_energy(), external_now(&ins));
+                ins.tissue.set_positions(&minus).unwrap();
+                let (em, fm) = (ins.bending_energy(), external_now(&ins));
+                ins.tissue.set_positions(&x0).unwrap();
+                let grad = (ep - em) / (2.0 * delta);
+                assert!(
+                    (grad + f0[axis]).abs() < 1e-6 * f0.norm().max(1.0),
+                    "node {node} axis {axis}: {grad} vs {}",
+                    -f0[axis]
+                );
+                for (i, n) in nodes.iter().enumerate() {
+                    let col = -(force(&fp, *n) - force(&fm, *n)) / (2.0 * delta);
+                    hessian
+                        .view_mut((3 * i, 3 * j + axis), (3, 1))
+                        .copy_from(&col);
+                }
+            }
+            scale = scale.max(bound[(3 * j, 3 * j)]);
+        }
+        let hessian = (&hessian + hessian.transpose()) * 0.5;
+        let lowest = (&bound - &hessian).symmetric_eigen().eigenvalues.min();
+        assert!(
+            lowest > -1e-6 * scale,
+            "D - H has eigenvalue {lowest} (scale {scale})"
+        );
+        // The bound is not vacuous: it is within a small factor of the Hessian's norm.
+        let top = hessian.symmetric_eigen().eigenvalues.max();
+        assert!(
+            top > 0.0 && scale < 50.0 * top,
+            "bound {scale} vs Hessian {top}"
+        );
+    }
+
+    /// With point loads (no balls), the needle's forces on the tissue are minus the
+    /// gradient of its bending energy, and the stiffness blocks are the derivative of
+    /// those forces (finite differences, on a curved path after a free insertion).
+    #[test]
+    fn coupling_forces_and_stiffness_derive_from_the_bending_energy() {
+        let mut ins = bent_needle(0.0);
+        let ext = external_now;
         let e0 = ext(&ins);
         let node = e0
             .forces
