@@ -92,15 +92,22 @@ fn baselines(a: &ExperimentArgs) -> Result<()> {
 
 /// `needlesteer experiment NAME`.
 pub fn experiment(a: &ExperimentArgs) -> Result<()> {
-    if !a.cells.is_empty() && !matches!(a.name, ExperimentName::MeshConvergence) {
-        return Err(input_error!("--cells applies to mesh-convergence only"));
+    if !matches!(a.name, ExperimentName::MeshConvergence) {
+        if !a.cells.is_empty() {
+            return Err(input_error!("--cells applies to mesh-convergence only"));
+        }
+        if a.closed_targets.is_some() {
+            return Err(input_error!(
+                "--closed-targets applies to mesh-convergence only"
+            ));
+        }
     }
     if matches!(a.name, ExperimentName::Baselines) {
         return baselines(a);
     }
     if matches!(a.name, ExperimentName::MeshConvergence) {
         use needlesteer_experiments::deformable::{
-            convergence_markdown, mesh_convergence, CONVERGENCE_CELLS,
+            convergence_markdown, mesh_convergence, ConvergenceSetup, CONVERGENCE_CELLS,
         };
         if a.shard.is_some() || a.seed.is_some() || a.grid.is_some() {
             return Err(input_error!(
@@ -112,8 +119,12 @@ pub fn experiment(a: &ExperimentArgs) -> Result<()> {
         } else {
             a.cells.iter().map(|&c| c as usize).collect()
         };
+        let setup = ConvergenceSetup {
+            cells,
+            closed_targets: a.closed_targets.map_or(1, |n| n as usize),
+        };
         let bars = Bars::default();
-        let c = with_threads(a.threads, || mesh_convergence(&cells, &bars))??;
+        let c = with_threads(a.threads, || mesh_convergence(&setup, &bars))??;
         if a.json {
             outln!("{}", serde_json::to_string(&c)?);
         } else {

@@ -495,6 +495,15 @@ fn experiment_baselines_json() {
     let o = run(&["experiment", "fig9", "--cells", "8"]);
     assert_eq!(o.status.code(), Some(2));
     assert!(String::from_utf8_lossy(&o.stderr).contains("mesh-convergence only"));
+    // Its closed-loop targets: 1 to 6, for it alone.
+    for n in ["0", "7"] {
+        let o = run(&["experiment", "mesh-convergence", "--closed-targets", n]);
+        assert_eq!(o.status.code(), Some(2), "{n}");
+        assert!(String::from_utf8_lossy(&o.stderr).contains(n));
+    }
+    let o = run(&["experiment", "fig9", "--closed-targets", "2"]);
+    assert_eq!(o.status.code(), Some(2));
+    assert!(String::from_utf8_lossy(&o.stderr).contains("mesh-convergence only"));
 }
 
 /// `run` of a user's scenario, sharded and merged, equals the whole run.

@@ -78,3 +78,45 @@ fn bad_scenes_are_reported_with_key_and_line() {
     let e = Scene::parse(&bad, "s.toml").unwrap_err().to_string();
     assert!(e.contains("needle.cutting_force_n"), "{e}");
 }
+
+/// The mesh study's closed-loop metric over several targets is the mean of those
+/// trials run one by one (the scene's own target, then its nearby targets in order),
+/// and its open-loop metrics are those of the scene's own target.
+#[test]
+fn mesh_study_closed_loop_over_targets_is_the_mean_of_the_single_trials() {
+    use needlesteer_experiments::deformable::{mesh_convergence, ConvergenceSetup};
+    let setup = ConvergenceSetup {
+        cells: vec![2, 3],
+        closed_targets: 2,
+    };
+    let study = mesh_convergence(&setup, &needlesteer_experiments::progress::Silent).unwrap();
+    let metric = |name: &str| {
+        study
+            .metrics
+            .iter()
+            .find(|m| m.name == name)
+            .unwrap_or_else(|| panic!("no metric {name}"))
+            .values
+            .clone()
+    };
+    let closed = metric("Figure 8: closed-loop error, mean over 2 targets, mm");
+    let open = metric("Figure 8: open-loop error, mm");
+    for (k, cells) in [2, 3].into_iter().enumerate() {
+        let scene = Scene {
+            cells,
+            ..Scene::builtin("fig8").unwrap()
+        };
+        let errors: Vec<f64> = scene.nearby_targets()[..2]
+            .iter()
+            .map(|s| {
+                run_trial_fem(s, Mode::Closed, f64::INFINITY, &mut Quiet)
+                    .unwrap()
+                    .final_error_mm
+            })
+            .collect();
+        assert_eq!(closed[k], (errors[0] + errors[1]) / 2.0, "{cells} cells");
+        assert_ne!(errors[0], errors[1], "two different trials");
+        let own = run_trial_fem(&scene, Mode::Open, f64::INFINITY, &mut Quiet).unwrap();
+        assert_eq!(open[k], own.final_error_mm, "{cells} cells");
+    }
+}

@@ -11,6 +11,12 @@
 //!
 //! **Goal.** A metric meets it when it changes by at most 10 % from 12 to 16 cells, or
 //! by at most 0.1 mm when its value is below 1 mm.
+//!
+//! **Closed loop over several targets.** One closed-loop trial's final error is decided
+//! within its last refresh (1 mm of insertion) and changes by tenths of a millimetre
+//! with any small change of the physics, the mesh among them; with
+//! [`ConvergenceSetup::closed_targets`] above one, the closed-loop metric is the mean
+//! over the scene's target and the next targets of [`Scene::nearby_targets`].
 
 use super::observer::Quiet;
 use super::scene::{Mode, Scene};
@@ -99,12 +105,43 @@ fn metric(name: &str, cells: &[usize], values: Vec<f64>, mm: bool) -> Metric {
     }
 }
 
-/// Runs the study on `cells` (hexes per side, at least two meshes), ticking `progress`
-/// once per trial or calibration.
+/// What the study runs.
+#[derive(Debug, Clone, PartialEq, Eq)]
+pub struct ConvergenceSetup {
+    /// The meshes, hexes per side, ascending (at least two).
+    pub cells: Vec<usize>,
+    /// Closed-loop trials per scene and mesh, 1 to [`MAX_CLOSED_TARGETS`]: the scene's
+    /// own target, then the nearby targets in order ([`Scene::nearby_targets`]).
+    pub closed_targets: usize,
+}
+
+impl Default for ConvergenceSetup {
+    /// [`CONVERGENCE_CELLS`], one closed-loop target.
+    fn default() -> Self {
+        Self {
+            cells: CONVERGENCE_CELLS.to_vec(),
+            closed_targets: 1,
+        }
+    }
+}
+
+/// The most closed-loop targets per scene and mesh: the scene's own and its five
+/// nearby targets.
+pub const MAX_CLOSED_TARGETS: usize = super::scene::NEARBY_TARGET_SHIFTS.len();
+
+/// Runs the study of `setup`, ticking `progress` once per trial or calibration.
 pub fn mesh_convergence(
-    cells: &[usize],
+    setup: &ConvergenceSetup,
     progress: &dyn Progress,
 ) -> Result<Convergence, ExperimentError> {
+    let cells = &setup.cells[..];
+    if !(1..=MAX_CLOSED_TARGETS).contains(&setup.closed_targets) {
+        return Err(ExperimentError::OutOfRange {
+            name: "closed-loop targets",
+            value: setup.closed_targets as f64,
+            limit: "1 to 6",
+        });
+    }
     if cells.len() < 2 {
         return Err(ExperimentError::OutOfRange {
             name: "number of meshes",
@@ -119,21 +156,30 @@ pub fn mesh_convergence(
             limit: "more than the mesh before it (ascending)",
         });
     }
-    let scenes = [Scene::builtin("fig8")?, Scene::builtin("fig1")?];
-    let jobs: Vec<(usize, usize, Mode)> = cells
+    let scenes: Vec<Vec<Scene>> = [Scene::builtin("fig8")?, Scene::builtin("fig1")?]
+        .iter()
+        .map(Scene::nearby_targets)
+        .collect();
+    let targets = setup.closed_targets;
+    // (mesh, scene, mode, target)
+    let jobs: Vec<(usize, usize, Mode, usize)> = cells
         .iter()
         .flat_map(|&c| {
-            (0..scenes.len()).flat_map(move |s| [(c, s, Mode::Closed), (c, s, Mode::Open)])
+            (0..scenes.len()).flat_map(move |s| {
+                (0..targets)
+                    .map(move |t| (c, s, Mode::Closed, t))
+                    .chain([(c, s, Mode::Open, 0)])
+            })
         })
         .collect();
     progress.begin("mesh convergence", jobs.len() + cells.len(), "runs");
     let trials: Vec<TrialOutcome> = jobs
         .par_iter()
-        .map(|&(c, s, mode)| {
+        .map(|&(c, s, mode, target)| {
             crate::interrupt::check()?;
             let scene = Scene {
                 cells: c,
-                ..scenes[s].clone()
+                ..scenes[s][target].clone()
             };
             let t = run_trial_fem(&scene, mode, f64::INFINITY, &mut Quiet);
             progress.tick();
@@ -157,17 +203,22 @@ pub fn mesh_convergence(
         .iter()
         .enumerate()
         .map(|(k, &c)| {
-            let at = |s: usize, mode: Mode| {
+            let at = |s: usize, mode: Mode| -> Vec<TrialOutcome> {
                 jobs.iter()
                     .zip(&trials)
-                    .find(|((jc, js, jm), _)| *jc == c && *js == s && *jm == mode)
+                    .filter(|((jc, js, jm, _), _)| *jc == c && *js == s && *jm == mode)
                     .map(|(_, t)| t.clone())
-                    .expect("every mesh ran every scene in both modes")
+                    .collect()
+            };
+            let one = |s: usize| {
+                at(s, Mode::Open)
+                    .pop()
+                    .expect("every mesh ran every scene open loop")
             };
             MeshRuns {
                 cells: c,
                 closed: [at(0, Mode::Closed), at(1, Mode::Closed)],
-                open: [at(0, Mode::Open), at(1, Mode::Open)],
+                open: [one(0), one(1)],
                 radius_cm: radii[k],
             }
         })
@@ -181,8 +232,9 @@ pub fn mesh_convergence(
 pub struct MeshRuns {
     /// Hexes per side.
     pub cells: usize,
-    /// Closed-loop trials: Figure 8, Figure 1.
-    pub closed: [TrialOutcome; 2],
+    /// Closed-loop trials: Figure 8, Figure 1, each on the same number (at least one)
+    /// of targets, the scene's own first.
+    pub closed: [Vec<TrialOutcome>; 2],
     /// Open-loop trials: Figure 8, Figure 1.
     pub open: [TrialOutcome; 2],
     /// Free-insertion turning radius, cm.
@@ -209,10 +261,19 @@ pub fn table(runs: &[MeshRuns]) -> Convergence {
             col(&|r| r.open[s].final_error_mm),
             true,
         ));
+        let targets = runs.first().map_or(1, |r| r.closed[s].len());
+        let name = if targets > 1 {
+            format!("{label}: closed-loop error, mean over {targets} targets, mm")
+        } else {
+            format!("{label}: closed-loop error, mm")
+        };
         metrics.push(metric(
-            &format!("{label}: closed-loop error, mm"),
+            &name,
             &cells,
-            col(&|r| r.closed[s].final_error_mm),
+            col(&|r| {
+                let e = &r.closed[s];
+                e.iter().map(|t| t.final_error_mm).sum::<f64>() / e.len().max(1) as f64
+            }),
             true,
         ));
         metrics.push(metric(

@@ -31,7 +31,7 @@ mod trial;
 
 pub use convergence::{
     convergence_markdown, mesh_convergence, observed_order, table as convergence_table,
-    Convergence, MeshRuns, Metric, CONVERGENCE_CELLS,
+    Convergence, ConvergenceSetup, MeshRuns, Metric, CONVERGENCE_CELLS, MAX_CLOSED_TARGETS,
 };
 pub use fig9::{fig9, fig9_targets, Fig9Row};
 pub use observer::{boundary_grid, Frame, Observer, Quiet, TissueTraceRow, VtkFrames};

@@ -144,7 +144,7 @@ pub fn reproduce_section(
                 let (f8, f1) = (&all[2 * k], &all[2 * k + 1]);
                 super::MeshRuns {
                     cells,
-                    closed: [f8.0.clone(), f1.0.clone()],
+                    closed: [vec![f8.0.clone()], vec![f1.0.clone()]],
                     open: [f8.1.clone(), f1.1.clone()],
                     radius_cm: calibration[k].1,
                 }
