@@ -306,7 +306,12 @@ pub fn deformable_markdown(d: &DeformableReport) -> String {
              The Figure 8 and Figure 1 trials and the free-insertion turning radius on meshes \
              of 6, 8, 12 and 16 hexes per side (`needlesteer experiment mesh-convergence`). \
              Goal: a change of at most 10 % from 12 to 16 cells, or 0.1 mm where the value \
-             is below 1 mm; the observed order is fitted to the three finest meshes.\n\n",
+             is below 1 mm; the observed order is fitted to the three finest meshes. The \
+             closed-loop rows are one trial each, at the scene's own target: one trial's \
+             final error is decided within its last refresh (1 mm) and moves by tenths of a \
+             millimetre with any small change of the physics, the mesh among them; \
+             `needlesteer experiment mesh-convergence --closed-targets 6` makes them the \
+             mean over the scene's target and five moved by 5 mm (six times the closed-loop trials).\n\n",
         );
         s.push_str(c);
         s.push('\n');

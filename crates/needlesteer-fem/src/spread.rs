@@ -25,6 +25,10 @@
 //! ([`Spread::mean_gradient`], a weighted least-squares affine fit of the node
 //! positions), whose polar rotation is the tissue's mean rotation around the point: the
 //! rotation that turns the needle's tip ([`crate::insertion`]).
+//!
+//! The needle uses spread points twice ([`crate::insertion`]): for its tip's contact
+//! force, and for each path point of its bending energy (the energy of the polyline
+//! through the spread points, whose forces are then spread by construction).
 
 use crate::embedding::{locate_rest, Embedded};
 use crate::Tissue;
