@@ -683,9 +683,10 @@ impl Insertion {
 
     /// Bending: the forces `−∂E_b/∂q` on the polyline through the bending balls' mean
     /// positions `q`, each spread over its ball (its consistent node loads), and the
-    /// (constant) Hessian blocks of `E_b` on the path points themselves, vertex by
-    /// vertex of the polyline (the implicit part: the balls' blocks would couple every
-    /// pair of their nodes and fill the factor).
+    /// implicit stiffness vertex by vertex of the polyline: with balls, the diagonal that
+    /// bounds the Hessian (see the module documentation; the balls' blocks would couple
+    /// every pair of their nodes and fill the factor), without, the exact (constant)
+    /// Hessian blocks on the path points.
     fn bending_terms(
         &self,
         acc: &mut Accumulator,
