@@ -160,9 +160,10 @@ pub struct ExperimentArgs {
     #[arg(long, value_delimiter = ',', value_parser = clap::value_parser!(u32).range(2..=32))]
     pub cells: Vec<u32>,
     /// mesh-convergence only: closed-loop trials per scene and mesh, 1 to 6 (the
-    /// scene's target, then targets moved by 5 mm); the closed-loop metric is their
-    /// mean [default: 1].
-    #[arg(long, value_name = "N", value_parser = clap::value_parser!(u32).range(1..=6))]
+    /// scene's target, then targets moved by 5 mm in y, z or both); the closed-loop
+    /// metric is their mean [default: 1].
+    #[arg(long, value_name = "N", value_parser = clap::value_parser!(u32)
+        .range(1..=needlesteer_experiments::deformable::MAX_CLOSED_TARGETS as i64))]
     pub closed_targets: Option<u32>,
 }
 

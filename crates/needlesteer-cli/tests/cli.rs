@@ -499,7 +499,11 @@ fn experiment_baselines_json() {
     for n in ["0", "7"] {
         let o = run(&["experiment", "mesh-convergence", "--closed-targets", n]);
         assert_eq!(o.status.code(), Some(2), "{n}");
-        assert!(String::from_utf8_lossy(&o.stderr).contains(n));
+        let err = String::from_utf8_lossy(&o.stderr);
+        assert!(
+            err.contains(&format!("'{n}' for '--closed-targets")),
+            "{err}"
+        );
     }
     let o = run(&["experiment", "fig9", "--closed-targets", "2"]);
     assert_eq!(o.status.code(), Some(2));

@@ -311,7 +311,7 @@ pub fn deformable_markdown(d: &DeformableReport) -> String {
              final error is decided within its last refresh (1 mm) and moves by tenths of a \
              millimetre with any small change of the physics, the mesh among them; \
              `needlesteer experiment mesh-convergence --closed-targets 6` makes them the \
-             mean over the scene's target and five moved by 5 mm (six times the closed-loop trials).\n\n",
+             mean over the scene's target and five moved by 5 mm in y, z or both (six times the closed-loop trials).\n\n",
         );
         s.push_str(c);
         s.push('\n');

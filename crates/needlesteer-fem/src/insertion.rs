@@ -51,10 +51,11 @@
 //! tissue around the tip: by the change, over the step, of the tissue's mean rotation
 //! over the same ball (the polar rotation of the ball's least-squares deformation
 //! gradient, [`Spread::mean_gradient`]). The needle's last segment alone turns with the
-//! tissue of one element, and that element carries the bending moment of the needle's
-//! free end: the discrete bending forces there are a couple `±EIκ/l` (about 1.2 N on
-//! points 2.5 mm apart at the calibrated curvature), and the rotation under a
-//! concentrated couple has no converged value (with the last segment's turn, the
+//! tissue of one element, and with the bending forces at the path points themselves
+//! (`R_b = 0`) that element carries the bending moment of the needle's free end: a
+//! couple `±EIκ/l` (about 1.2 N on points 2.5 mm apart at the calibrated curvature),
+//! and the rotation under a concentrated couple has no converged value (with the last
+//! segment's turn and point bending forces, the
 //! free-insertion turning radius was 5.03, 4.92 and 5.27 cm at 12, 16 and 20 hexes per
 //! side, Figure 8's open-loop error 3.04, 3.08 and 3.52 mm). The ball's radius is about
 //! the length over which the tissue carries that moment, `(4 EI/E)^(1/4)` ≈ 1 cm for a
@@ -274,7 +275,7 @@ pub struct Insertion {
     /// ([`crate::line::segment_quadrature`]), as far as it has been computed.
     shaft: Vec<Vec<(Embedded, f64)>>,
     /// The bending load's ball about each committed path point's rest position
-    /// ([`NeedleParams::bending_load_radius`]), as far as it has been computed.
+    /// ([`NeedleParams::bending_load_radius`]), one per point of `path`.
     balls: Vec<Option<Spread>>,
 }
 
@@ -312,6 +313,8 @@ impl Insertion {
         )?;
         let l = params.segment;
         let min_volume_ratio = tissue.min_volume_ratio();
+        let rest = p0.position(&tissue.mesh().nodes);
+        let entry_ball = Spread::ball(&tissue, &rest, params.bending_load_radius);
         Ok(Self {
             guide: [entry - heading * (2.0 * l), entry - heading * l],
             path: vec![p0],
@@ -324,7 +327,7 @@ impl Insertion {
             tissue,
             params,
             shaft: Vec::new(),
-            balls: Vec::new(),
+            balls: vec![entry_ball],
         })
     }
 
@@ -424,10 +427,10 @@ impl Insertion {
     ) -> Vec<Option<&'a Spread>> {
         let mut s: Vec<Option<&Spread>> = vec![None, None];
         s.extend(self.balls.iter().map(Option::as_ref));
-        s.resize(verts.len(), None);
         if self.front.is_some() {
-            s[verts.len() - 1] = front;
+            s.push(front);
         }
+        debug_assert_eq!(s.len(), verts.len(), "a ball for every path point");
         s
     }
 
@@ -843,8 +846,9 @@ impl Insertion {
         segment_quadrature(&self.tissue, &a.position(rest), &b.position(rest))
     }
 
-    /// Brings the committed segments' line-load quadrature up to the path (which only
-    /// grows within a step; [`Insertion::step`] drops what an undone step cached).
+    /// Brings the committed segments' line-load quadrature and the committed points'
+    /// bending balls up to the path (which only grows within a step;
+    /// [`Insertion::step`] drops what an undone step cached).
     fn update_shaft(&mut self) {
         for k in self.shaft.len()..self.path.len().saturating_sub(1) {
             let pieces = self.segment_pieces(&self.path[k], &self.path[k + 1]);
@@ -922,6 +926,30 @@ mod tests {
             let fresh = ins.segment_pieces(&ins.path[k], &ins.path[k + 1]);
             assert_eq!(*cached, fresh, "segment {k}");
         }
+        // So are the cached bending balls.
+        assert_eq!(ins.balls.len(), ins.path.len());
+        for (k, cached) in ins.balls.iter().enumerate() {
+            assert_eq!(*cached, ins.bending_ball(&ins.path[k]), "point {k}");
+        }
+    }
+
+    /// The cutting front's bending ball, which a step takes from the tip load's when
+    /// the two radii agree, is the one it would build (the same rest point and radius).
+    #[test]
+    fn the_tip_ball_serves_as_the_front_bending_ball() {
+        let mut ins = needle(6, NeedleParams::default());
+        let mut fronts = 0;
+        for _ in 0..100 {
+            ins.step(0.02, 0.01).unwrap();
+            let (v, _) = ins.vertices();
+            if ins.front.is_some() {
+                fronts += 1;
+                let own = ins.front_bending_ball(&v);
+                assert!(own.is_some());
+                assert_eq!(ins.tip_ball(&v), own);
+            }
+        }
+        assert!(fronts > 10, "{fronts} steps with a cutting front");
     }
 
     /// The cutting-force threshold holds. The tip only advances into new tissue

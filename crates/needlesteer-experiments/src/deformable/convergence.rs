@@ -128,6 +128,8 @@ impl Default for ConvergenceSetup {
 /// The most closed-loop targets per scene and mesh: the scene's own and its five
 /// nearby targets.
 pub const MAX_CLOSED_TARGETS: usize = super::scene::NEARBY_TARGET_SHIFTS.len();
+// The error message and the CLI's range say 6.
+const _: () = assert!(MAX_CLOSED_TARGETS == 6);
 
 /// Runs the study of `setup`, ticking `progress` once per trial or calibration.
 pub fn mesh_convergence(
@@ -139,7 +141,7 @@ pub fn mesh_convergence(
         return Err(ExperimentError::OutOfRange {
             name: "closed-loop targets",
             value: setup.closed_targets as f64,
-            limit: "1 to 6",
+            limit: "1 to 6 (the scene's target and its five nearby targets)",
         });
     }
     if cells.len() < 2 {
@@ -233,7 +235,8 @@ pub struct MeshRuns {
     /// Hexes per side.
     pub cells: usize,
     /// Closed-loop trials: Figure 8, Figure 1, each on the same number (at least one)
-    /// of targets, the scene's own first.
+    /// of targets on every mesh, the scene's own first (the metric's name gives the
+    /// first mesh's number; an empty list gives a NaN mean).
     pub closed: [Vec<TrialOutcome>; 2],
     /// Open-loop trials: Figure 8, Figure 1.
     pub open: [TrialOutcome; 2],
@@ -272,7 +275,8 @@ pub fn table(runs: &[MeshRuns]) -> Convergence {
             &cells,
             col(&|r| {
                 let e = &r.closed[s];
-                e.iter().map(|t| t.final_error_mm).sum::<f64>() / e.len().max(1) as f64
+                // No trial has no mean (NaN), not 0.
+                e.iter().map(|t| t.final_error_mm).sum::<f64>() / e.len() as f64
             }),
             true,
         ));
