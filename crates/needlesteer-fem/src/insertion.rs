@@ -212,6 +212,18 @@ enum Vertex {
     Material(Embedded),
 }
 
+/// Calls `f(node, weight)` for the node weights that carry the load of polyline vertex
+/// `v`: its ball's with a `support`, its tet's without, none for a guide point.
+fn for_each_weight(v: &Vertex, support: Option<&Spread>, mut f: impl FnMut(usize, f64)) {
+    match (v, support) {
+        (Vertex::Material(_), Some(s)) => s.weights().iter().for_each(|&(n, w)| f(n, w)),
+        (Vertex::Material(e), None) => {
+            e.nodes.iter().zip(&e.weights).for_each(|(&n, &w)| f(n, w));
+        }
+        (Vertex::Fixed(_), _) => {}
+    }
+}
+
 /// What one step did.
 #[derive(Debug, Clone, Copy, PartialEq)]
 pub struct StepReport {
@@ -723,15 +735,8 @@ impl Insertion {
                 // the diagonal `scale |d_n| ‖d‖₁` (diagonally dominant difference).
                 let mut d: Vec<(usize, f64)> = Vec::new();
                 for (a, ca) in c.iter().enumerate() {
-                    match (&verts[i - 1 + a], supports[i - 1 + a]) {
-                        (Vertex::Material(_), Some(s)) => {
-                            d.extend(s.weights().iter().map(|(n, w)| (*n, ca * w)));
-                        }
-                        (Vertex::Material(e), None) => {
-                            d.extend(e.nodes.iter().zip(&e.weights).map(|(n, w)| (*n, ca * w)));
-                        }
-                        (Vertex::Fixed(_), _) => {}
-                    }
+                    let k = i - 1 + a;
+                    for_each_weight(&verts[k], supports[k], |n, w| d.push((n, ca * w)));
                 }
                 d.sort_by_key(|(n, _)| *n);
                 let mut merged: Vec<(usize, f64)> = Vec::with_capacity(d.len());
@@ -758,11 +763,7 @@ impl Insertion {
             }
         }
         for ((v, f), s) in verts.iter().zip(&bend).zip(supports) {
-            match (v, s) {
-                (Vertex::Material(_), Some(s)) => acc.spread_force(s.weights().iter().copied(), *f),
-                (Vertex::Material(e), None) => acc.force(e, *f),
-                (Vertex::Fixed(_), _) => {}
-            }
+            for_each_weight(v, *s, |n, w| acc.spread_force([(n, w)], *f));
         }
     }
 
