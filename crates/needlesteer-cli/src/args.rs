@@ -2,7 +2,7 @@
 //! the curvature radius r); twist rates are in rad per that unit.
 
 use clap::{Args, Parser, Subcommand, ValueEnum};
-use needlesteer_fem::mesh::MAX_CELLS;
+use needlesteer_fem::mesh::{DEFAULT_CELLS, MAX_CELLS};
 use std::path::PathBuf;
 
 /// Closed-loop steering of bevel-tip flexible needles along helical paths
@@ -89,7 +89,7 @@ pub struct TissueArgs {
     /// result.json into DIR.
     #[arg(long, value_name = "DIR")]
     pub out: Option<PathBuf>,
-    /// Override the scene's hexes per side (8: 729 nodes; 16: 4913 nodes).
+    /// Override the scene's hexes per side ((cells + 1)³ nodes: 8 gives 729, 12 gives 2197, 16 gives 4913).
     #[arg(long, value_parser = clap::value_parser!(u32).range(1..=MAX_CELLS as i64))]
     pub cells: Option<u32>,
     /// Override the scene's time step, s.
@@ -104,8 +104,8 @@ pub struct CalibrateArgs {
     /// Print one JSON line: {"radius_cm":..,"bevel_radius_cm":..,...}.
     #[arg(long)]
     pub json: bool,
-    /// Hexes per side of the 10 cm cube (8: the paper's 729-node mesh).
-    #[arg(long, default_value_t = 8, value_parser = clap::value_parser!(u32).range(1..=MAX_CELLS as i64))]
+    /// Hexes per side of the 10 cm cube (the default mesh's unless given).
+    #[arg(long, default_value_t = DEFAULT_CELLS as u32, value_parser = clap::value_parser!(u32).range(1..=MAX_CELLS as i64))]
     pub cells: u32,
     /// Tune the bevel radius until the turning radius is 5 cm (within 0.01 cm).
     #[arg(long)]
@@ -434,8 +434,8 @@ pub struct BenchArgs {
     /// JSON (compare.json) into DIR.
     #[arg(long, value_name = "DIR", requires = "compare")]
     pub out: Option<std::path::PathBuf>,
-    /// With --suite tissue: hexes per side of the mesh [default: the scene's 8].
-    #[arg(long, value_parser = clap::value_parser!(u32).range(1..=32))]
+    /// With --suite tissue: hexes per side of the mesh [default: the scene's].
+    #[arg(long, value_parser = clap::value_parser!(u32).range(1..=MAX_CELLS as i64))]
     pub cells: Option<u32>,
 }
 

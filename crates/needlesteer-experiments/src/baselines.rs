@@ -14,8 +14,9 @@
 //!   The baselines do not know the workspace; their collisions are measured and
 //!   reported;
 //! - **deformable conditions** (errors in mm): the FEM scenes `fig8`, `fig1`,
-//!   `fig8-imaging`, `fig8-ultrasound` and `fig8-torsion` on their default mesh, one
-//!   trial each.
+//!   `fig8-imaging`, `fig8-ultrasound` and `fig8-torsion` on the sweep mesh
+//!   ([`needlesteer_fem::mesh::SWEEP_CELLS`] hexes per side: the comparison runs five
+//!   controllers on each), one trial each.
 //!
 //! Metrics per row: mean, standard deviation (population), median and 95th percentile
 //! (nearest rank) of the final error; success rate (error ≤ 2 % r, 1 mm at
@@ -489,7 +490,7 @@ fn rigid_row(
     Ok(summarize(controller, condition, trials, radius))
 }
 
-/// The FEM trial of `controller` in `scene` (its default mesh).
+/// The FEM trial of `controller` in `scene` (on the scene's mesh).
 fn tissue_trial(controller: ControllerKind, scene: &Scene) -> Result<Counted, ExperimentError> {
     let mut policy = controller.policy(&scene.controller, scene.estimator, &cube_workspace())?;
     let t = run_policy_fem(scene, policy.as_mut(), f64::INFINITY, &mut Quiet)?;
@@ -544,7 +545,10 @@ pub fn run(
                 }
             }
             None => {
-                let scene = Scene::builtin(condition.name())?;
+                let scene = Scene {
+                    cells: needlesteer_fem::mesh::SWEEP_CELLS,
+                    ..Scene::builtin(condition.name())?
+                };
                 let r_mm = scene.radius * 1e3;
                 let trials = ControllerKind::ALL
                     .par_iter()

@@ -2,6 +2,7 @@
 
 use crate::deformable::TrialOutcome;
 use crate::paper::Row;
+use needlesteer_fem::mesh::SWEEP_CELLS;
 
 /// How far above the paper's mean a reproduced row may lie, % r.
 pub const PAPER_MARGIN_PCT_R: f64 = 0.5;
@@ -145,7 +146,8 @@ pub type TrialPair = (TrialOutcome, TrialOutcome, Option<(f64, f64)>);
 pub struct DeformableReport {
     /// Per scene: closed loop, open loop, the paper's (closed, open) errors in mm.
     pub trials: Vec<TrialPair>,
-    /// The same trials at half the mesh spacing (empty if not run).
+    /// The same trials on the other meshes of the convergence study, finest first
+    /// (empty if not run).
     pub refined: Vec<(TrialOutcome, TrialOutcome)>,
     /// Turning-radius calibration: hexes per side, measured radius (cm), bevel radius (cm).
     pub calibration: Vec<(usize, f64, f64)>,
@@ -222,9 +224,12 @@ pub fn deformable_markdown(d: &DeformableReport) -> String {
     }
     s.push('\n');
     if d.refined.is_empty() {
-        s.push_str("Mesh convergence at half the spacing: not run in quick mode (run the full report, or `needlesteer tissue --cells 16`).\n\n");
+        s.push_str("Trials on the other meshes: not run in quick mode (run the full report, or `needlesteer tissue --cells 16`).\n\n");
     } else {
-        s.push_str("Mesh convergence (half the spacing, 4913 nodes, same needle):\n\n");
+        s.push_str(&format!(
+            "Against the finest mesh ({} nodes, same needle):\n\n",
+            d.refined[0].0.nodes
+        ));
         for ((c, o, _), (c2, o2)) in d.trials.iter().zip(&d.refined) {
             s.push_str(&format!(
                 "- {}: closed {:.2} -> {:.2} mm, open {:.2} -> {:.2} mm, improvement {:.0} % -> {:.0} %, target displacement {:.2} -> {:.2} mm\n",
@@ -271,8 +276,9 @@ pub fn deformable_markdown(d: &DeformableReport) -> String {
     ] {
         let Some((raw, filtered)) = pair else { continue };
         s.push_str(&format!(
-            "- {scene}, closed loop over {} imaging seeds: mean {:.2} mm on the raw images ({}), mean {:.2} mm with the Kalman filter, noise learned online ({}).\n",
+            "- {scene}, closed loop over {} imaging seeds on the sweep mesh ({SWEEP_CELLS} hexes per side, {} nodes): mean {:.2} mm on the raw images ({}), mean {:.2} mm with the Kalman filter, noise learned online ({}).\n",
             raw.len(),
+            (SWEEP_CELLS + 1).pow(3),
             crate::stats::mean(raw),
             list(raw),
             crate::stats::mean(filtered),

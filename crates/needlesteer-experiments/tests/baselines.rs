@@ -5,6 +5,7 @@ use needlesteer_control::{SlidingMode, Termination};
 use needlesteer_experiments::baselines::{self, BaselineOptions, Condition, ControllerKind};
 use needlesteer_experiments::deformable::{run_policy_fem, Quiet, Scene};
 use needlesteer_experiments::Silent;
+use needlesteer_fem::mesh::SWEEP_CELLS;
 use std::collections::HashSet;
 
 fn rigid() -> Vec<Condition> {
@@ -115,7 +116,10 @@ fn the_table_does_not_depend_on_the_thread_count() {
 /// inserted length.
 #[test]
 fn sliding_mode_steers_in_deformable_tissue() {
-    let scene = Scene::builtin("fig8").unwrap();
+    let scene = Scene {
+        cells: SWEEP_CELLS,
+        ..Scene::builtin("fig8").unwrap()
+    };
     let mut sm = SlidingMode::new(&scene.controller).unwrap();
     let t = run_policy_fem(&scene, &mut sm, f64::INFINITY, &mut Quiet).unwrap();
     assert_eq!(t.termination, Termination::Passed);

@@ -2,12 +2,16 @@
 
 use needlesteer_control::Termination;
 use needlesteer_experiments::deformable::{run_trial_fem, Mode, Quiet, Scene};
+use needlesteer_fem::mesh::SWEEP_CELLS;
 
 /// Closed loop beats open loop by at least 80 % in both shipped scenes, the Figure 8
 /// closed-loop error is at most 1.5 mm, and no element inverts.
 fn closed_loop_beats_open_loop(name: &str) {
     {
-        let scene = Scene::builtin(name).unwrap();
+        let scene = Scene {
+            cells: SWEEP_CELLS,
+            ..Scene::builtin(name).unwrap()
+        };
         let closed = run_trial_fem(&scene, Mode::Closed, 0.05, &mut Quiet).unwrap();
         let open = run_trial_fem(&scene, Mode::Open, 0.05, &mut Quiet).unwrap();
         for r in [&closed, &open] {
@@ -17,8 +21,8 @@ fn closed_loop_beats_open_loop(name: &str) {
                 r.mode,
                 r.min_volume_ratio
             );
-            assert_eq!(r.nodes, 729);
-            assert_eq!(r.tets, 3072);
+            assert_eq!(r.nodes, (SWEEP_CELLS + 1).pow(3));
+            assert_eq!(r.tets, 6 * SWEEP_CELLS.pow(3));
             assert!(r.inserted_length_mm > 50.0);
         }
         assert_eq!(closed.termination, Termination::Converged, "{name}");
@@ -119,4 +123,33 @@ fn mesh_study_closed_loop_over_targets_is_the_mean_of_the_single_trials() {
         let own = run_trial_fem(&scene, Mode::Open, f64::INFINITY, &mut Quiet).unwrap();
         assert_eq!(open[k], own.final_error_mm, "{cells} cells");
     }
+}
+
+/// Every shipped tissue scene runs on the default mesh, and a scene file without
+/// `[tissue] cells` gets it too.
+#[test]
+fn shipped_scenes_use_the_default_mesh() {
+    use needlesteer_fem::mesh::DEFAULT_CELLS;
+    for name in [
+        "fig8",
+        "fig1",
+        "fig8-imaging",
+        "fig8-ultrasound",
+        "fig8-torsion",
+    ] {
+        assert_eq!(Scene::builtin(name).unwrap().cells, DEFAULT_CELLS, "{name}");
+    }
+    let text = std::fs::read_to_string(concat!(
+        env!("CARGO_MANIFEST_DIR"),
+        "/../../scenarios/tissue-fig8.toml"
+    ))
+    .unwrap();
+    let without: String = text
+        .lines()
+        .filter(|l| !l.trim_start().starts_with("cells"))
+        .map(|l| format!("{l}\n"))
+        .collect();
+    assert_ne!(without, text);
+    let scene = Scene::parse(&without, "tissue-fig8.toml without cells").unwrap();
+    assert_eq!(scene.cells, DEFAULT_CELLS);
 }

@@ -7,10 +7,14 @@
 
 use needlesteer_control::{EstimatorKind, Termination};
 use needlesteer_experiments::deformable::{run_trial_fem, Mode, Quiet, Scene};
+use needlesteer_fem::mesh::SWEEP_CELLS;
 use rayon::prelude::*;
 
 fn run(kind: EstimatorKind, lag: bool, seed: u64) -> (f64, Termination) {
-    let mut scene = Scene::builtin("fig8-imaging").unwrap();
+    let mut scene = Scene {
+        cells: SWEEP_CELLS,
+        ..Scene::builtin("fig8-imaging").unwrap()
+    };
     scene.estimator.kind = kind;
     scene.controller.lag_compensation = lag;
     scene.seed += seed;

@@ -3,6 +3,7 @@
 
 use needlesteer_control::{EstimatorKind, Termination};
 use needlesteer_experiments::deformable::{run_trial_fem, Mode, Quiet, Scene};
+use needlesteer_fem::mesh::SWEEP_CELLS;
 
 /// The ultrasound scene images one frame per mm and hides the roll; under its noise,
 /// over eight imaging seeds, the closed loop on the raw images and through the Kalman
@@ -13,7 +14,10 @@ use needlesteer_experiments::deformable::{run_trial_fem, Mode, Quiet, Scene};
 #[test]
 fn ultrasound_closed_loop_beats_open_loop() {
     use rayon::prelude::*;
-    let scene = Scene::builtin("fig8-ultrasound").unwrap();
+    let scene = Scene {
+        cells: SWEEP_CELLS,
+        ..Scene::builtin("fig8-ultrasound").unwrap()
+    };
     assert!(!scene.roll_imaged);
     assert!((scene.controller.refresh - 0.001).abs() < 1e-15);
     assert!(scene.imaging.is_some());
@@ -50,7 +54,10 @@ fn ultrasound_closed_loop_beats_open_loop() {
 #[test]
 fn shaft_torsion_lags_and_compensation_helps() {
     use rayon::prelude::*;
-    let scene = Scene::builtin("fig8-torsion").unwrap();
+    let scene = Scene {
+        cells: SWEEP_CELLS,
+        ..Scene::builtin("fig8-torsion").unwrap()
+    };
     let torsion = scene.torsion.unwrap();
     assert!(!scene.roll_imaged);
     let runs: Vec<(f64, f64)> = scene

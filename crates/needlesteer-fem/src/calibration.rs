@@ -80,7 +80,7 @@ pub fn fit_circle(points: &[Point3<f64>]) -> Option<CircleFit> {
 /// The conditions of a calibration run.
 #[derive(Debug, Clone, Copy, PartialEq)]
 pub struct CalibrationSetup {
-    /// Hexes per side of the 10 cm cube (8: the paper's 729-node mesh).
+    /// Hexes per side of the 10 cm cube ([`crate::mesh::DEFAULT_CELLS`] by default).
     pub cells: usize,
     /// Tissue material.
     pub material: Material,
@@ -95,10 +95,10 @@ pub struct CalibrationSetup {
 }
 
 impl Default for CalibrationSetup {
-    /// The paper's mesh and tissue, the default needle, 6 cm at 1 cm/s in 20 ms steps.
+    /// The default mesh and tissue, the default needle, 6 cm at 1 cm/s in 20 ms steps.
     fn default() -> Self {
         Self {
-            cells: 8,
+            cells: crate::mesh::DEFAULT_CELLS,
             material: Material::default(),
             needle: NeedleParams::default(),
             length: 0.06,

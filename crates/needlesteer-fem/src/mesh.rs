@@ -8,6 +8,15 @@ use needlesteer_math::positive;
 /// and time per step grow with its cube.
 pub const MAX_CELLS: usize = 32;
 
+/// The default mesh of the 10 cm cube, hexes per side (729 nodes, 3072 tets): the
+/// resolution of a single trial unless a scene or a flag says otherwise.
+pub const DEFAULT_CELLS: usize = 8;
+
+/// The sweep mesh, hexes per side (8: 729 nodes, 3072 tets): the resolution of the
+/// studies that run many trials (Figure 9's targets, the imaging seeds, the baselines'
+/// tissue rows) and of the tests of properties that do not depend on the mesh.
+pub const SWEEP_CELLS: usize = 8;
+
 /// A tetrahedral mesh: rest node positions and tetrahedra (node indices, positively
 /// oriented).
 #[derive(Debug, Clone, PartialEq)]

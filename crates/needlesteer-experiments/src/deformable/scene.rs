@@ -98,7 +98,7 @@ struct PaperFile {
 pub use needlesteer_fem::mesh::MAX_CELLS;
 
 fn default_cells() -> usize {
-    8
+    needlesteer_fem::mesh::DEFAULT_CELLS
 }
 
 fn default_radius_cm() -> f64 {

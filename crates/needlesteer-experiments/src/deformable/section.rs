@@ -10,6 +10,7 @@ use crate::progress::Progress;
 use crate::stats::{mean, median};
 use crate::{figures, report, ExperimentError};
 use needlesteer_fem::calibration::{self, CalibrationSetup};
+use needlesteer_fem::mesh::{DEFAULT_CELLS, SWEEP_CELLS};
 use std::path::Path;
 
 /// Insertion between the snapshots a written trial keeps for the viewer, m (the VTK
@@ -69,9 +70,17 @@ pub fn reproduce_section(
 ) -> Result<String, ExperimentError> {
     let dir = out.join("tissue");
     let scenes = [Scene::builtin("fig8")?, Scene::builtin("fig1")?];
-    // The default mesh first, then (full mode) half its spacing and the other meshes of
-    // the convergence study.
-    let meshes: Vec<usize> = if quick { vec![8] } else { vec![8, 16, 6, 12] };
+    // The default mesh first, then (full mode) the other meshes of the convergence
+    // study, finest first.
+    let mut meshes = vec![DEFAULT_CELLS];
+    if !quick {
+        let mut others: Vec<usize> = super::CONVERGENCE_CELLS
+            .into_iter()
+            .filter(|&c| c != DEFAULT_CELLS)
+            .collect();
+        others.sort_unstable_by(|a, b| b.cmp(a));
+        meshes.extend(others);
+    }
     let seeds = if quick { 2 } else { IMAGING_SEEDS };
     // The trials on every mesh (the 16-cell ones run longest) beside everything else
     // of the section, so that both cores stay busy to the end.
@@ -108,23 +117,7 @@ pub fn reproduce_section(
         },
     );
     let all = all?;
-    let (calibration, imaging, (us_raw, us_filtered), others, fig9) = side?;
-    // The sensing table: the ultrasound open loop, its closed loops at the scene's own
-    // seed (the imaging study's first), then the torsion trials.
-    let mut sensing = others;
-    sensing.splice(
-        1..1,
-        [
-            (
-                "ultrasound, closed loop, raw images".to_string(),
-                us_raw[0].clone(),
-            ),
-            (
-                "ultrasound, closed loop, Kalman filter".to_string(),
-                us_filtered[0].clone(),
-            ),
-        ],
-    );
+    let (calibration, imaging, (us_raw, us_filtered), sensing, fig9) = side?;
     let errors = |v: &[TrialOutcome]| v.iter().map(|t| t.final_error_mm).collect::<Vec<_>>();
     let imaging = (errors(&imaging.0), errors(&imaging.1));
     let ultrasound = (errors(&us_raw), errors(&us_filtered));
@@ -179,10 +172,10 @@ pub fn reproduce_section(
     }))
 }
 
-/// The realistic-sensing and torsion trials of the report besides the ultrasound
-/// scene's closed loops (those are the first seed of its imaging study): Figure 8 under
-/// ultrasound in open loop, and with shaft torsion closed, with and without lag
-/// compensation given the scene's η = 6°/r; in parallel.
+/// The realistic-sensing and torsion trials of the report, on the scenes' own (the
+/// default) mesh: Figure 8 under ultrasound in open loop and in closed loop on the raw
+/// images and through the Kalman filter, and with shaft torsion closed, with and
+/// without lag compensation given the scene's η = 6°/r; in parallel.
 pub fn sensing_trials() -> Result<Vec<(String, TrialOutcome)>, ExperimentError> {
     use needlesteer_control::EstimatorKind;
     use rayon::prelude::*;
@@ -197,6 +190,16 @@ pub fn sensing_trials() -> Result<Vec<(String, TrialOutcome)>, ExperimentError> 
     };
     let jobs: Vec<(&str, Scene, Mode)> = vec![
         ("ultrasound, open loop", us.clone(), Mode::Open),
+        (
+            "ultrasound, closed loop, raw images",
+            with(&us, EstimatorKind::None, false),
+            Mode::Closed,
+        ),
+        (
+            "ultrasound, closed loop, Kalman filter",
+            with(&us, EstimatorKind::Kalman, false),
+            Mode::Closed,
+        ),
         (
             "torsion, closed loop",
             with(&tor, EstimatorKind::None, false),
@@ -219,10 +222,10 @@ pub fn sensing_trials() -> Result<Vec<(String, TrialOutcome)>, ExperimentError> 
 /// Imaging seeds of the noisy Figure 8 study (full mode; quick mode runs 2).
 pub const IMAGING_SEEDS: u64 = 8;
 
-/// The noisy-imaging scene `name`, closed loop, on the raw images and through the
-/// Kalman filter, for `seeds` imaging seeds (the scene's seed and those after it); the
-/// first seed's trials are written under `dir`. The trials, without and with the
-/// filter, seed by seed.
+/// The noisy-imaging scene `name` on the sweep mesh ([`SWEEP_CELLS`]), closed loop,
+/// on the raw images and through the Kalman filter, for `seeds` imaging seeds (the
+/// scene's seed and those after it); the first seed's trials are written under `dir`.
+/// The trials, without and with the filter, seed by seed.
 fn imaging_pair(
     name: &str,
     dir: &Path,
@@ -230,7 +233,10 @@ fn imaging_pair(
 ) -> Result<(Vec<TrialOutcome>, Vec<TrialOutcome>), ExperimentError> {
     use needlesteer_control::EstimatorKind;
     use rayon::prelude::*;
-    let base = Scene::builtin(name)?;
+    let base = Scene {
+        cells: SWEEP_CELLS,
+        ..Scene::builtin(name)?
+    };
     let jobs: Vec<(u64, EstimatorKind)> = (0..seeds)
         .flat_map(|i| [(i, EstimatorKind::None), (i, EstimatorKind::Kalman)])
         .collect();
@@ -305,11 +311,16 @@ fn trial_figures(scenes: &[Scene]) -> Vec<(String, String)> {
         for mode in [Mode::Closed, Mode::Open] {
             figures.push((
                 format!(
-                    "{title} ({}), {} loop, 729 nodes",
+                    "{title} ({}), {} loop, {} nodes",
                     sc.description,
+                    mode.as_str(),
+                    (DEFAULT_CELLS + 1).pow(3)
+                ),
+                format!(
+                    "tissue/{}-{}-{DEFAULT_CELLS}cells/trial.png",
+                    sc.name,
                     mode.as_str()
                 ),
-                format!("tissue/{}-{}-8cells/trial.png", sc.name, mode.as_str()),
             ));
         }
     }
@@ -321,6 +332,8 @@ fn trial_figures(scenes: &[Scene]) -> Vec<(String, String)> {
 pub struct Fig9Summary {
     /// Targets per side.
     pub grid: usize,
+    /// Hexes per side of the mesh.
+    pub cells: usize,
     /// Mean and median final error in deformable tissue, mm.
     pub deformable_mean_mm: f64,
     /// Median, mm.
@@ -342,19 +355,21 @@ impl std::fmt::Display for Fig9Summary {
         let s = self;
         write!(
             f,
-        "fig9 ({0}x{0} targets at y = 5 cm): deformable mean {1:.2} mm (median {2:.2}), rigid mean {3:.2} mm (median {4:.2}); {5} targets within 1 mm in both; {6:.0} s",
+        "fig9 ({0}x{0} targets at y = 5 cm, {7} hexes per side): deformable mean {1:.2} mm (median {2:.2}), rigid mean {3:.2} mm (median {4:.2}); {5} targets within 1 mm in both; {6:.0} s",
         s.grid,
         s.deformable_mean_mm,
         s.deformable_median_mm,
         s.rigid_mean_mm,
         s.rigid_median_mm,
         s.both_within_1mm,
-        s.wall_time_s
+        s.wall_time_s,
+        s.cells
         )
     }
 }
 
-/// Runs Figure 9 on an `n × n` grid and writes `fig9.csv`, `fig9.json` and
+/// Runs Figure 9 on an `n × n` grid of targets, on the sweep mesh
+/// ([`SWEEP_CELLS`]), and writes `fig9.csv`, `fig9.json` and
 /// `fig9.png` into `out`.
 pub fn write_fig9(
     n: usize,
@@ -364,7 +379,7 @@ pub fn write_fig9(
     create_dir(out)?;
     let t0 = std::time::Instant::now();
     progress.begin("fig9", n * n, "targets");
-    let rows = fig9(n, 8, &|| progress.tick())?;
+    let rows = fig9(n, SWEEP_CELLS, &|| progress.tick())?;
     progress.end("");
     let def: Vec<f64> = rows.iter().map(|r| r.deformable_mm).collect();
     let rig: Vec<f64> = rows.iter().map(|r| r.rigid_mm).collect();
@@ -372,6 +387,7 @@ pub fn write_fig9(
     let (rm, rmed) = (mean(&rig), median(&rig));
     let s = Fig9Summary {
         grid: n,
+        cells: SWEEP_CELLS,
         deformable_mean_mm: dm,
         deformable_median_mm: dmed,
         rigid_mean_mm: rm,
