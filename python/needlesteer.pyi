@@ -161,5 +161,6 @@ def run_scenario(path: str, grid: Optional[int] = None, threads: Optional[int] =
 def tissue_trial(scene: str = "fig8", mode: str = "closed", cells: Optional[int] = None) -> Dict[str, Any]:
     """One deformable-tissue trial of a built-in scene ("fig8", "fig1", "fig8-imaging")
     or a scene file, closed or open loop: tissue --json's fields plus "trace" (arrays at
-    every refresh, mm) and "needle" ((n, 3) array, m). Releases the GIL; Ctrl-C raises
-    KeyboardInterrupt."""
+    every refresh, mm) and "needle" ((n, 3) array, m). cells overrides the hexes per
+    side (default: the scene's, 12, 2197 nodes, about 5 s). Releases the GIL; Ctrl-C
+    raises KeyboardInterrupt."""

@@ -704,7 +704,8 @@ fn run_scenario<'py>(
 /// `"trace"`, a dict of 1-D arrays at every refresh (`inserted_mm`, `tip_x_mm`, …,
 /// `distance_mm`, `twist_rad_per_m`, `tip_force_n`, `friction_n`), and `"needle"`, the
 /// final needle polyline as an (n, 3) array in metres (world frame of the tissue cube).
-/// `cells` overrides the mesh resolution (hexes per side).
+/// `cells` overrides the mesh resolution (hexes per side; the scenes' default 12 gives
+/// 2197 nodes and takes about 5 s, 8 gives 729 nodes and about 1.2 s).
 #[pyfunction]
 #[pyo3(signature = (scene = "fig8", mode = "closed", cells = None))]
 fn tissue_trial<'py>(

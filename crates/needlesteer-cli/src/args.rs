@@ -397,8 +397,8 @@ pub enum Suite {
     /// `needlesteer_control::workspace::bench_obstacles`); targets inside an obstacle are
     /// skipped.
     Obstacles,
-    /// The deformable-tissue simulator: the Figure 8 closed-loop trial on the 729-node
-    /// mesh; every simulation step timed (steps/s, phase breakdown, tail latency).
+    /// The deformable-tissue simulator: the Figure 8 closed-loop trial on the scene's
+    /// (default 2197-node) mesh; every simulation step timed (steps/s, phase breakdown, tail latency).
     Tissue,
 }
 

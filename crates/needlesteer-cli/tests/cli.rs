@@ -621,17 +621,19 @@ fn reproduce_quick_writes_the_report() {
         "no deformable section"
     );
     assert!(report.contains("Turning-radius calibration"));
+    let cells = needlesteer_fem::mesh::DEFAULT_CELLS;
+    let trials = ["fig8-closed", "fig8-open", "fig1-closed", "fig1-open"]
+        .map(|t| format!("tissue/{t}-{cells}cells/trial.png"));
     for fig in [
         "fig4/fig4.png",
         "fig5/fig5.png",
         "fig7/fig7-x0.png",
         "fig7/fig7-x1.png",
         "fig7/fig7-x2.png",
-        "tissue/fig8-closed-8cells/trial.png",
-        "tissue/fig8-open-8cells/trial.png",
-        "tissue/fig1-closed-8cells/trial.png",
-        "tissue/fig1-open-8cells/trial.png",
-    ] {
+    ]
+    .into_iter()
+    .chain(trials.iter().map(String::as_str))
+    {
         assert!(report.contains(fig), "{fig} not embedded");
         assert!(dir.join(fig).exists(), "{fig} missing");
     }
@@ -740,8 +742,10 @@ fn tissue_trial_json_and_outputs() {
             "missing {key} in {v}"
         );
     }
-    assert_eq!(v["nodes"], 729);
-    assert_eq!(v["tets"], 3072);
+    // The default mesh.
+    let cells = needlesteer_fem::mesh::DEFAULT_CELLS;
+    assert_eq!(v["nodes"], (cells + 1).pow(3));
+    assert_eq!(v["tets"], 6 * cells.pow(3));
     assert!(v["final_error_mm"].as_f64().unwrap() <= 1.5, "{v}");
     // At 1 cm/s, the simulated time is the inserted length over the speed.
     let sim = v["sim_time_s"].as_f64().unwrap();

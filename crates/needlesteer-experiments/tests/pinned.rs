@@ -52,7 +52,10 @@ fn table1_reference_row_at_grid_10_is_bit_identical() {
 
 #[test]
 fn fig8_closed_loop_error_is_bit_identical() {
-    let scene = Scene::builtin("fig8").unwrap();
+    let scene = Scene {
+        cells: needlesteer_fem::mesh::SWEEP_CELLS,
+        ..Scene::builtin("fig8").unwrap()
+    };
     let r = run_trial_fem(&scene, Mode::Closed, f64::INFINITY, &mut Quiet).unwrap();
     assert_eq!(r.final_error_mm, 0.03114463642918527);
 }

@@ -305,7 +305,7 @@ mod tests {
     }
 
     /// The calibrated needle turns with a radius of 5 cm ± 0.3 cm in free
-    /// insertion into the default tissue on the paper's 729-node mesh.
+    /// insertion into the default tissue on the default mesh.
     #[test]
     fn calibrated_turning_radius_is_five_cm() {
         let c = free_insertion(&CalibrationSetup::default()).unwrap();

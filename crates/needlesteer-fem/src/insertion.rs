@@ -171,9 +171,10 @@ impl Default for NeedleParams {
 }
 
 /// The bevel radius `r_b` (m) that gives a 5 cm turning radius in free insertion into
-/// the default tissue on the 729-node mesh, found by `needlesteer calibrate-needle
-/// --tune` (see [`crate::calibration`]; 4.908 cm tuned, a 5.002 cm turning radius at
-/// the rounded value).
+/// the default tissue on the 729-node sweep mesh, found by `needlesteer
+/// calibrate-needle --cells 8 --tune` (see [`crate::calibration`]; 4.908 cm tuned, a
+/// 5.002 cm turning radius at the rounded value). On the default 12-cell mesh the same
+/// needle turns with a radius of 5.029 cm.
 pub const CALIBRATED_BEVEL_RADIUS: f64 = 0.0491;
 
 /// The default radius of the tip load's support, m: 1.25 cm, where the linear tissue

@@ -9,8 +9,10 @@
 //!
 //! **Units: SI** (metres, kilograms, seconds, pascals, newtons), unlike the rest of
 //! needlesteer. The default scene is the paper's: a 10 cm cube `[0, 0.1]³ m`, `y` up,
-//! bottom face `y = 0` fixed, 8 × 8 × 8 hexes of 1.25 cm each split into 6 tetrahedra
-//! (729 nodes, 3072 tets), prostate-like material (`E = 60 kPa`).
+//! bottom face `y = 0` fixed, prostate-like material (`E = 60 kPa`), on the default mesh
+//! of 12 × 12 × 12 hexes of 0.83 cm each split into 6 tetrahedra (2197 nodes, 10 368
+//! tets; [`mesh::DEFAULT_CELLS`]); studies of many trials use the 729-node sweep mesh
+//! ([`mesh::SWEEP_CELLS`]).
 //!
 //! The needle ([`insertion`]) is a flexible bevel-tip needle that follows the path it
 //! cuts: a polyline of material points [`embedding`] in the tissue, whose bending

@@ -8,9 +8,14 @@ use needlesteer_math::positive;
 /// and time per step grow with its cube.
 pub const MAX_CELLS: usize = 32;
 
-/// The default mesh of the 10 cm cube, hexes per side (729 nodes, 3072 tets): the
-/// resolution of a single trial unless a scene or a flag says otherwise.
-pub const DEFAULT_CELLS: usize = 8;
+/// The default mesh of the 10 cm cube, hexes per side (2197 nodes, 10 368 tets, near
+/// the paper's 2763 vertices and 13 375 tets): the resolution of a single trial unless a
+/// scene or a flag says otherwise. The finest mesh of the convergence study whose trial
+/// metrics (target displacement, open-loop error, closed-loop error as the mean over six
+/// targets, turning radius) are within 10 % (or 0.1 mm below 1 mm) of those on 16
+/// cells, and that runs faster than real time (about 100 steps of 20 ms per second on
+/// two cores, against 25 on 16 cells).
+pub const DEFAULT_CELLS: usize = 12;
 
 /// The sweep mesh, hexes per side (8: 729 nodes, 3072 tets): the resolution of the
 /// studies that run many trials (Figure 9's targets, the imaging seeds, the baselines'
@@ -34,8 +39,9 @@ pub struct Mesh {
 impl Mesh {
     /// The cube `[0, size]³` with `cells` hexahedra per side, each split into 6
     /// tetrahedra around its main diagonal (the Freudenthal split, conforming between
-    /// neighbours): `(cells + 1)³` nodes and `6 cells³` tets. `Mesh::cube(0.1, 8)` is the
-    /// paper's 729-node, 3072-tet mesh.
+    /// neighbours): `(cells + 1)³` nodes and `6 cells³` tets. `Mesh::cube(0.1, 12)` is
+    /// the default 2197-node, 10 368-tet mesh ([`DEFAULT_CELLS`]), `Mesh::cube(0.1, 8)`
+    /// the 729-node sweep mesh ([`SWEEP_CELLS`]).
     pub fn cube(size: f64, cells: usize) -> Result<Self, FemError> {
         positive("size", size)?;
         if !(1..=MAX_CELLS).contains(&cells) {

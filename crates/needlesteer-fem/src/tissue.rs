@@ -204,8 +204,9 @@ impl Tissue {
         })
     }
 
-    /// The paper's tissue: the cube `[0, 0.1]³ m` with `cells` hexes per side (8 for
-    /// the paper's 729-node mesh), the bottom face `y = 0` fixed.
+    /// The paper's tissue: the cube `[0, 0.1]³ m` with `cells` hexes per side
+    /// ([`crate::mesh::DEFAULT_CELLS`] for the default mesh), the bottom face `y = 0`
+    /// fixed.
     pub fn paper_cube(cells: usize, material: Material) -> Result<Self, FemError> {
         let mesh = Mesh::cube(0.1, cells)?;
         Self::new(mesh, material, |p| [p.y <= 1e-12; 3])
