@@ -50,6 +50,17 @@ fn table1_reference_row_at_grid_10_is_bit_identical() {
     assert_eq!(summary.std_pct_r.to_bits(), 0x3fc928d70317d1f1); // 0.19655883456256576 % r
 }
 
+/// The Figure 8 closed loop on the default mesh (12 cells).
+#[test]
+fn fig8_closed_loop_error_on_the_default_mesh_is_bit_identical() {
+    let scene = Scene::builtin("fig8").unwrap();
+    assert_eq!(scene.cells, needlesteer_fem::mesh::DEFAULT_CELLS);
+    let r = run_trial_fem(&scene, Mode::Closed, f64::INFINITY, &mut Quiet).unwrap();
+    assert_eq!(r.final_error_mm, 0.24064007166085463);
+}
+
+/// The Figure 8 closed loop on the sweep mesh (8 cells), where the studies of many
+/// trials run.
 #[test]
 fn fig8_closed_loop_error_is_bit_identical() {
     let scene = Scene {
