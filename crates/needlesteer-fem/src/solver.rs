@@ -72,8 +72,10 @@ pub struct SolveStats {
 struct Pattern {
     csc: SymbolicSparseColMat<usize>,
     /// For each element entry in assembly order (the order of [`visit_entries`]), its
-    /// position in the CSC values.
-    slots: Vec<usize>,
+    /// position in the CSC values. Four bytes: the element pass reads them all at every
+    /// step (at 12 cells 0.8 million of them), and the finest mesh's pattern
+    /// ([`crate::mesh::MAX_CELLS`]: about 4.3 million entries) is far below `u32::MAX`.
+    slots: Vec<u32>,
     /// CSC slots of the lower-triangle entries of each externally coupled node block
     /// (row-major 3×3, or `usize::MAX` for entries on fixed DOFs or above the diagonal).
     extra_slots: HashMap<(usize, usize), [usize; 9]>,
@@ -138,6 +140,13 @@ impl std::fmt::Debug for Solver {
     }
 }
 
+/// A pattern whose entry `slot` does not fit the four-byte tissue slots.
+fn too_many_entries(slot: usize) -> FemError {
+    FemError::Factorization(format!(
+        "pattern entry {slot} past the 2^32 entries of the tissue slots"
+    ))
+}
+
 fn factorization_error(e: impl std::fmt::Debug) -> FemError {
     FemError::Factorization(format!("{e:?}"))
 }
@@ -183,7 +192,7 @@ impl Solver {
 
     /// The slots of the tissue entries, in assembly order: element entries in the
     /// order of [`visit_entries`].
-    pub(crate) fn tissue_slots(&self) -> &[usize] {
+    pub(crate) fn tissue_slots(&self) -> &[u32] {
         &self.pattern.slots
     }
 
@@ -359,7 +368,10 @@ impl Pattern {
             .map_err(factorization_error)?;
         let slots = pairs[..elements]
             .iter()
-            .map(|p| slot(&csc, p.row, p.col))
+            .map(|p| {
+                let s = slot(&csc, p.row, p.col)?;
+                u32::try_from(s).map_err(|_| too_many_entries(s))
+            })
             .collect::<Result<Vec<_>, _>>()?;
         Ok(Self {
             csc,
@@ -416,7 +428,8 @@ impl Pattern {
         }
         self.csc = SymbolicSparseColMat::new_checked(n, n, col_ptr, None, rows);
         for s in &mut self.slots {
-            *s = moved[*s];
+            let m = moved[*s as usize];
+            *s = u32::try_from(m).map_err(|_| too_many_entries(m))?;
         }
         for block in self.extra_slots.values_mut() {
             for s in block.iter_mut().filter(|s| **s != usize::MAX) {
@@ -739,6 +752,7 @@ mod tests {
         visit_entries(&tets, &dof, |_, r, c| want.push((r, c)));
         assert_eq!(solver.tissue_slots().len(), want.len());
         for (&k, &(r, c)) in solver.tissue_slots().iter().zip(&want) {
+            let k = k as usize;
             assert!(p.col_range(c).contains(&k) && p.row_idx()[k] == r);
         }
         for (a, b) in [far, near] {
@@ -761,7 +775,7 @@ mod tests {
         let mut vals = solver.zero_values();
         let old = Solver::new(nodes, &tets, &dof, n).unwrap();
         for (k, s) in old.tissue_slots().iter().enumerate() {
-            vals[solver.tissue_slots()[k]] = a.val()[*s];
+            vals[solver.tissue_slots()[k] as usize] = a.val()[*s as usize];
         }
         let diag = a.val()[slot(old.pattern(), 0, 0).unwrap()];
         for s in solver

@@ -353,7 +353,7 @@ impl Tissue {
         let a_m = a_m * self.material.density * self.tets[e].volume / 20.0;
         let entries: [f64; PACKED] = std::array::from_fn(|l| a_k * m[l] + a_m * CONSISTENT_MASS[l]);
         for (s, l) in slots.iter().zip(&self.entry_local[range]) {
-            vals[*s] += entries[usize::from(*l)];
+            vals[*s as usize] += entries[usize::from(*l)];
         }
     }
 
@@ -733,6 +733,7 @@ mod tests {
         assert_eq!(slots.len(), want.len());
         let p = t.solver.pattern();
         for (&k, &(r, c)) in slots.iter().zip(&want) {
+            let k = k as usize;
             assert!(p.col_range(c).contains(&k), "slot {k} outside column {c}");
             assert_eq!(p.row_idx()[k], r);
         }
