@@ -22,7 +22,11 @@ fn main() -> Result<(), Box<dyn std::error::Error>> {
     let name = args.next().unwrap_or_else(|| "fig8".into());
     let (eta, cells): (Vec<String>, Vec<String>) = args.partition(|a| a.starts_with("eta="));
     let cells: Vec<usize> = cells.iter().map(|a| a.parse()).collect::<Result<_, _>>()?;
-    let cells = if cells.is_empty() { vec![8] } else { cells };
+    let cells = if cells.is_empty() {
+        vec![needlesteer_fem::mesh::SWEEP_CELLS]
+    } else {
+        cells
+    };
     let mut base = Scene::builtin(&name)?;
     if let Some(eta) = eta.last() {
         base.controller.lag_compensation = true;

@@ -1,10 +1,11 @@
 //! The closed loop of an imaged deformable scene on the raw images and through the
 //! Kalman filter over N imaging seeds (the scene's seed, then the next ones): the means,
 //! and the mean of the per-seed differences (raw − filtered) with its standard error.
-//! Errors are final tip–target distances, mm.
+//! Errors are final tip–target distances, mm. The third argument is the mesh, hexes per
+//! side (default: the sweep mesh, 8; the scenes' own is 12).
 //!
 //! ```text
-//! cargo run --release -p needlesteer-experiments --example imaging_seeds -- fig8-ultrasound 16
+//! cargo run --release -p needlesteer-experiments --example imaging_seeds -- fig8-ultrasound 16 [CELLS]
 //! ```
 
 use needlesteer_control::EstimatorKind;
@@ -18,7 +19,16 @@ fn main() -> Result<(), Box<dyn std::error::Error>> {
     if seeds < 2 {
         return Err(format!("invalid seed count {seeds}: expected at least 2").into());
     }
-    let scene = Scene::builtin(&name)?;
+    let cells: usize = args
+        .next()
+        .map_or(Ok(needlesteer_fem::mesh::SWEEP_CELLS), |s| s.parse())?;
+    if !(1..=needlesteer_fem::mesh::MAX_CELLS).contains(&cells) {
+        return Err(format!("invalid mesh {cells}: expected 1 to 32 hexes per side").into());
+    }
+    let scene = Scene {
+        cells,
+        ..Scene::builtin(&name)?
+    };
     let run = |seed: u64, kind: EstimatorKind| {
         let mut s = scene.clone();
         s.seed = scene.seed + seed;
@@ -38,7 +48,7 @@ fn main() -> Result<(), Box<dyn std::error::Error>> {
         .sum::<f64>()
         / (n - 1.0);
     println!(
-        "{name}, {seeds} seeds: raw {:.3} mm, Kalman {:.3} mm, difference {diff:.3} mm (standard error {:.3})",
+        "{name}, {seeds} seeds, {cells} cells: raw {:.3} mm, Kalman {:.3} mm, difference {diff:.3} mm (standard error {:.3})",
         mean(|p| p.0),
         mean(|p| p.1),
         (var / n).sqrt()
