@@ -22,6 +22,8 @@ Regenerate the committed data (needs `ccx`, Debian package calculix-ccx 2.20):
 
     python3 validation/calculix/make_reference.py --cells 8 \
         --out crates/needlesteer-fem/tests/data/calculix
+    python3 validation/calculix/make_reference.py --cells 12 \
+        --out crates/needlesteer-fem/tests/data/calculix/cells12
 
 It writes u_point.csv, u_gravity.csv, u_corner.csv (node, ux, uy, uz as ccx prints
 them, m) and frequencies.csv (mode, frequency in Hz), and keeps the decks and ccx's

@@ -1,9 +1,11 @@
 //! The tissue against CalculiX 2.20 (C3D4 elements), an independent finite-element
 //! code: linear static displacements for three load cases, and the lowest six natural
-//! frequencies, on the paper's 729-node cube. The reference data were produced by
+//! frequencies, on the 729-node cube (the sweep mesh) and on the 2197-node default mesh
+//! (`data/calculix/cells12`). The reference data were produced by
 //! `validation/calculix/make_reference.py` (which documents how to regenerate them);
 //! these tests do not need `ccx`.
 
+use faer::sparse::SparseColMat;
 use faer::Side;
 use nalgebra::{Point3, Vector3};
 use needlesteer_fem::{Material, Tissue};
@@ -37,7 +39,12 @@ fn nearest(t: &Tissue, p: Point3<f64>) -> usize {
 /// The static displacement of the tissue under node forces `f`, against CalculiX's
 /// printed `u`: the largest difference relative to the largest |u|.
 fn static_mismatch(f: &[Vector3<f64>], reference: &str) -> (f64, f64) {
-    let mut t = Tissue::paper_cube(8, material()).unwrap();
+    static_mismatch_on(8, f, reference)
+}
+
+/// [`static_mismatch`] on the cube with `cells` hexes per side.
+fn static_mismatch_on(cells: usize, f: &[Vector3<f64>], reference: &str) -> (f64, f64) {
+    let mut t = Tissue::paper_cube(cells, material()).unwrap();
     t.solve_static(f).unwrap();
     let u_ref = rows(reference);
     assert_eq!(u_ref.len(), t.positions().len());
@@ -293,4 +300,158 @@ fn natural_frequencies_with_the_simulators_mass_are_within_1_percent() {
         .map(|(o, c)| (c - o) / c)
         .fold(0.0, f64::max);
     assert!(worst > 0.01, "lumped {lumped:?}");
+}
+
+/// The default mesh (12 cells, 2197 nodes) against CalculiX under the same three loads,
+/// to its print precision.
+#[test]
+fn the_default_mesh_matches_calculix_under_all_three_loads() {
+    use needlesteer_fem::mesh::DEFAULT_CELLS;
+    assert_eq!(
+        DEFAULT_CELLS, 12,
+        "the reference data in data/calculix/cells12 are of the 12-cell mesh: regenerate them for the new default"
+    );
+    let t = Tissue::paper_cube(DEFAULT_CELLS, material()).unwrap();
+    let n = t.positions().len();
+    let point = {
+        let mut f = vec![Vector3::zeros(); n];
+        f[nearest(&t, Point3::new(0.05, 0.1, 0.05))] = Vector3::new(0.0, -1.0, 0.0);
+        f
+    };
+    let gravity: Vec<Vector3<f64>> = t
+        .masses()
+        .iter()
+        .map(|m| Vector3::new(0.0, -9.81 * m, 0.0))
+        .collect();
+    let corner = {
+        let mut f = vec![Vector3::zeros(); n];
+        f[nearest(&t, Point3::new(0.1, 0.1, 0.1))] = Vector3::new(1.0, 0.0, 0.5);
+        f
+    };
+    for (name, f, reference) in [
+        (
+            "point",
+            point,
+            include_str!("data/calculix/cells12/u_point.csv"),
+        ),
+        (
+            "gravity",
+            gravity,
+            include_str!("data/calculix/cells12/u_gravity.csv"),
+        ),
+        (
+            "corner",
+            corner,
+            include_str!("data/calculix/cells12/u_corner.csv"),
+        ),
+    ] {
+        let (rel, max) = static_mismatch_on(DEFAULT_CELLS, &f, reference);
+        assert!(max > 1e-4, "{name}: {max} m");
+        assert!(rel < PRINT_PRECISION, "{name}: relative mismatch {rel:e}");
+    }
+}
+
+/// `A X` for the symmetric matrix whose lower triangle `a` holds.
+fn symmetric_times(a: &SparseColMat<usize, f64>, x: &faer::Mat<f64>) -> faer::Mat<f64> {
+    let (sym, vals) = (a.symbolic(), a.val());
+    let mut y = faer::Mat::<f64>::zeros(x.nrows(), x.ncols());
+    for c in 0..x.ncols() {
+        for j in 0..x.nrows() {
+            let range = sym.col_range(j);
+            for (i, v) in sym.row_idx()[range.clone()].iter().zip(&vals[range]) {
+                y[(*i, c)] += v * x[(j, c)];
+                if *i != j {
+                    y[(j, c)] += v * x[(*i, c)];
+                }
+            }
+        }
+    }
+    y
+}
+
+/// The lowest six natural frequencies (Hz) of `K φ = ω² M φ` at rest with the
+/// simulator's own (consistent) mass, for meshes too large for the dense eigensolver:
+/// subspace iteration on 12 vectors, `Y = K⁻¹ M X` with the sparse Cholesky factor of
+/// `K`, then Rayleigh–Ritz on the span of `Y` (the 12 × 12 problem through the Cholesky
+/// factor of `Yᵀ M Y`). Each Ritz value converges as `(λ_i / λ_13)^k`; the iteration
+/// stops when the six change by less than 1e-12 relative.
+fn sparse_frequencies(t: &Tissue) -> Vec<f64> {
+    use faer::linalg::solvers::Solve;
+    let (k, m) = (
+        t.system_matrix(0.0, 1.0).unwrap(),
+        t.system_matrix(1.0, 0.0).unwrap(),
+    );
+    let k_llt = k.sp_cholesky(Side::Lower).unwrap();
+    let (n, p) = (t.free_dofs(), 12);
+    // A fixed start: a cheap hash of (row, column) in [-1, 1).
+    let mut x = faer::Mat::<f64>::from_fn(n, p, |i, j| {
+        let h = (i as u64 * 2_654_435_761 + j as u64 * 40_503 + 12_345) % 1_000_003;
+        h as f64 / 500_001.5 - 1.0
+    });
+    let mut last = vec![0.0; 6];
+    for iteration in 0..200 {
+        let y = k_llt.solve(symmetric_times(&m, &x));
+        let (ky, my) = (symmetric_times(&k, &y), symmetric_times(&m, &y));
+        let (kr, mr) = (y.transpose() * &ky, y.transpose() * &my);
+        let lr = mr.llt(Side::Lower).unwrap();
+        let l = lr.L();
+        let mut a = kr;
+        l.solve_lower_triangular_in_place(&mut a);
+        let mut a = a.transpose().to_owned();
+        l.solve_lower_triangular_in_place(&mut a);
+        let eig = a.self_adjoint_eigen(Side::Lower).unwrap();
+        // Ritz vectors X = Y L⁻ᵀ Q, M-orthonormal.
+        let mut q = eig.U().to_owned();
+        l.transpose().solve_upper_triangular_in_place(&mut q);
+        x = &y * &q;
+        let s = eig.S().column_vector();
+        let now: Vec<f64> = (0..6).map(|i| s[i]).collect();
+        let change = now
+            .iter()
+            .zip(&last)
+            .map(|(a, b)| ((a - b) / a).abs())
+            .fold(0.0, f64::max);
+        last = now;
+        if iteration > 0 && change < 1e-12 {
+            break;
+        }
+    }
+    last.iter()
+        .map(|l| l.sqrt() / (2.0 * std::f64::consts::PI))
+        .collect()
+}
+
+/// On the 8-cell mesh the subspace iteration gives the dense eigensolver's six lowest
+/// frequencies (to 1e-9 relative): it can stand in for it on larger meshes.
+#[test]
+fn subspace_iteration_matches_the_dense_eigensolver() {
+    let t = Tissue::paper_cube(8, material()).unwrap();
+    let dense = frequencies(&t, MassMatrix::Simulator);
+    let sparse = sparse_frequencies(&t);
+    for (d, s) in dense.iter().zip(&sparse) {
+        assert!(
+            (d - s).abs() < 1e-9 * d,
+            "dense {dense:?}, subspace {sparse:?}"
+        );
+    }
+}
+
+/// On the default mesh the simulator's mass and stiffness give CalculiX's lowest six
+/// frequencies within 1 % (measured: 0.05 % to 0.30 % below, as on 8 cells the gap
+/// between the exact consistent mass and CalculiX's one-point rule).
+#[test]
+fn default_mesh_frequencies_are_within_1_percent_of_calculix() {
+    let t = Tissue::paper_cube(needlesteer_fem::mesh::DEFAULT_CELLS, material()).unwrap();
+    let theirs: Vec<f64> = rows(include_str!("data/calculix/cells12/frequencies.csv"))
+        .iter()
+        .map(|r| r[1])
+        .collect();
+    let ours = sparse_frequencies(&t);
+    eprintln!("ours {ours:?}, CalculiX {theirs:?}");
+    for (o, c) in ours.iter().zip(&theirs) {
+        assert!(
+            (o - c).abs() < 0.01 * c,
+            "ours {ours:?}, CalculiX {theirs:?}"
+        );
+    }
 }
