@@ -130,7 +130,7 @@ fn baselines_section(
     Ok(format!(
         "## Baselines: sliding mode, duty cycling and the helical MPC on the same trials\n\n\
          Rigid conditions on a {grid} x {grid} grid over region R (errors in % r), the FEM \
-         scenes{} on their default mesh (one trial each, errors in mm). Success: final error \
+         scenes{} on the 8-cell sweep mesh (one trial each, errors in mm). Success: final error \
          at most 2 % r (1 mm at r = 5 cm). Rotation: mean total base rotation per trial. \
          Step times are wall times while the trials ran in parallel. The data are in \
          baselines/baselines.csv and baselines.json.\n\n{}\n\

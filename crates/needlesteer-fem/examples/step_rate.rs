@@ -1,4 +1,4 @@
-//! Steps per second of the paper's 729-node tissue (and the 4913-node refinement).
+//! Steps per second of the 729-node sweep-mesh tissue (and the 4913-node refinement).
 //! Run: `cargo run --release -p needlesteer-fem --example step_rate`.
 use nalgebra::Vector3;
 use needlesteer_fem::{Material, Tissue};
