@@ -171,11 +171,11 @@ impl Default for NeedleParams {
 }
 
 /// The bevel radius `r_b` (m) that gives a 5 cm turning radius in free insertion into
-/// the default tissue on the 729-node sweep mesh, found by `needlesteer
-/// calibrate-needle --cells 8 --tune` (see [`crate::calibration`]; 4.908 cm tuned, a
-/// 5.002 cm turning radius at the rounded value). On the default 12-cell mesh the same
-/// needle turns with a radius of 5.029 cm.
-pub const CALIBRATED_BEVEL_RADIUS: f64 = 0.0491;
+/// the default tissue on the default mesh ([`crate::mesh::DEFAULT_CELLS`]), found by
+/// `needlesteer calibrate-needle --tune` (see [`crate::calibration`]; 4.881 cm tuned, a
+/// 4.999 cm turning radius at the rounded value; 4.972 cm on the 8-cell sweep mesh,
+/// 5.023 cm on 16 cells).
+pub const CALIBRATED_BEVEL_RADIUS: f64 = 0.0488;
 
 /// The default radius of the tip load's support, m: 1.25 cm, where the linear tissue
 /// model's strain under the 1 N cutting force, about `F/(E R²)` = 11 % at 60 kPa, is
