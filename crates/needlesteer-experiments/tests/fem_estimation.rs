@@ -2,8 +2,9 @@
 //! scene imaged with noise (0.8 mm, 2°) ends by the controller's own rule with every
 //! option (lag compensation too, which has no torsional lag to find here), and over
 //! eight imaging seeds the Kalman filter does better than the raw
-//! images on average (measured: 0.63 against 1.44 mm; one seed alone can go either
-//! way: at the scene's own seed the filter ends at 0.88 mm, the raw images at 0.79 mm).
+//! images on average (measured on the sweep mesh: 0.67 against 1.50 mm; one seed alone
+//! can go either way: at the scene's own seed the filter ends at 2.36 mm, the raw images
+//! at 0.60 mm).
 
 use needlesteer_control::{EstimatorKind, Termination};
 use needlesteer_experiments::deformable::{run_trial_fem, Mode, Quiet, Scene};

@@ -8,9 +8,9 @@ use needlesteer_fem::mesh::SWEEP_CELLS;
 /// The ultrasound scene images one frame per mm and hides the roll; under its noise,
 /// over eight imaging seeds, the closed loop on the raw images and through the Kalman
 /// filter both beat open-loop execution on average, and every trial ends by its own
-/// rule. (Measured: open 1.30 mm, raw 1.09 mm, Kalman 0.75 mm; which of the two closed
-/// loops ends nearer is not asserted: their paired difference, 0.34 mm, is 1.5 standard
-/// errors, and over the first four seeds the raw images end at 1.31 mm.)
+/// rule. (Measured on the sweep mesh: open 1.41 mm, raw 0.89 mm, Kalman 0.56 mm; which
+/// of the two closed loops ends nearer is not asserted: their paired difference, 0.33 mm,
+/// is 1.2 standard errors.)
 #[test]
 fn ultrasound_closed_loop_beats_open_loop() {
     use rayon::prelude::*;
@@ -49,8 +49,8 @@ fn ultrasound_closed_loop_beats_open_loop() {
 /// The torsion scene's shaft lags by the band of its physics (6 to 7°/r over the
 /// trial: at most t_f L (L/2 + L_f) / GJ at the final depth), unseen by the images;
 /// lag compensation with the scene's η does better than without on average over the
-/// scene's target and five moved by 5 mm (measured: 0.72 against 1.02 mm; per target it
-/// loses on one of the six).
+/// scene's target and five moved by 5 mm (measured on the sweep mesh: 0.75 against
+/// 0.89 mm; per target it loses on two of the six).
 #[test]
 fn shaft_torsion_lags_and_compensation_helps() {
     use rayon::prelude::*;

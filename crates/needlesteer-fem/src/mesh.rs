@@ -10,11 +10,13 @@ pub const MAX_CELLS: usize = 32;
 
 /// The default mesh of the 10 cm cube, hexes per side (2197 nodes, 10 368 tets, near
 /// the paper's 2763 vertices and 13 375 tets): the resolution of a single trial unless a
-/// scene or a flag says otherwise. The finest mesh of the convergence study whose trial
-/// metrics (target displacement, open-loop error, closed-loop error as the mean over six
-/// targets, turning radius) are within 10 % (or 0.1 mm below 1 mm) of those on 16
-/// cells, and that runs faster than real time (about 100 steps of 20 ms per second on
-/// two cores, against 25 on 16 cells).
+/// scene or a flag says otherwise. The finest mesh of the convergence study that runs
+/// faster than real time (about 100 steps of 20 ms per second on two cores, against 25
+/// on 16 cells), and one whose target displacements, open-loop errors, tip forces and
+/// turning radius are within 10 % (or 0.1 mm below 1 mm) of those on 16 cells. The
+/// closed-loop errors, decided within a trial's last millimetre, spread between nearby
+/// targets by more than that (0.03 to 0.87 mm on 12 cells in Figure 1), so their means
+/// over six targets meet the goal or miss it by about one standard error.
 pub const DEFAULT_CELLS: usize = 12;
 
 /// The sweep mesh, hexes per side (8: 729 nodes, 3072 tets): the resolution of the
