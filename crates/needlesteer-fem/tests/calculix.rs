@@ -68,12 +68,39 @@ fn static_mismatch_on(cells: usize, f: &[Vector3<f64>], reference: &str) -> (f64
 /// displacement is agreement to its print precision.
 const PRINT_PRECISION: f64 = 2e-6;
 
+/// A single node force `f` (N) at the node nearest `p` (m), as `make_reference.py` puts it.
+fn node_load(t: &Tissue, p: Point3<f64>, f: Vector3<f64>) -> Vec<Vector3<f64>> {
+    let mut loads = vec![Vector3::zeros(); t.positions().len()];
+    loads[nearest(t, p)] = f;
+    loads
+}
+
+/// The point load case: (0, −1, 0) N on the top-centre node.
+fn point_load(t: &Tissue) -> Vec<Vector3<f64>> {
+    node_load(
+        t,
+        Point3::new(0.05, 0.1, 0.05),
+        Vector3::new(0.0, -1.0, 0.0),
+    )
+}
+
+/// The gravity case: the node masses times g along −y.
+fn gravity_load(t: &Tissue) -> Vec<Vector3<f64>> {
+    t.masses()
+        .iter()
+        .map(|m| Vector3::new(0.0, -9.81 * m, 0.0))
+        .collect()
+}
+
+/// The lateral corner case: (1, 0, 0.5) N on the top corner node (0.1, 0.1, 0.1) m.
+fn corner_load(t: &Tissue) -> Vec<Vector3<f64>> {
+    node_load(t, Point3::new(0.1, 0.1, 0.1), Vector3::new(1.0, 0.0, 0.5))
+}
+
 #[test]
 fn a_point_load_matches_calculix() {
     let t = Tissue::paper_cube(8, material()).unwrap();
-    let mut f = vec![Vector3::zeros(); t.positions().len()];
-    f[nearest(&t, Point3::new(0.05, 0.1, 0.05))] = Vector3::new(0.0, -1.0, 0.0);
-    let (rel, max) = static_mismatch(&f, include_str!("data/calculix/u_point.csv"));
+    let (rel, max) = static_mismatch(&point_load(&t), include_str!("data/calculix/u_point.csv"));
     assert!(max > 1e-4, "the load moves the tissue ({max} m)");
     assert!(rel < PRINT_PRECISION, "relative mismatch {rel:e}");
 }
@@ -84,12 +111,10 @@ fn a_point_load_matches_calculix() {
 #[test]
 fn gravity_matches_calculix() {
     let t = Tissue::paper_cube(8, material()).unwrap();
-    let f: Vec<Vector3<f64>> = t
-        .masses()
-        .iter()
-        .map(|m| Vector3::new(0.0, -9.81 * m, 0.0))
-        .collect();
-    let (rel, max) = static_mismatch(&f, include_str!("data/calculix/u_gravity.csv"));
+    let (rel, max) = static_mismatch(
+        &gravity_load(&t),
+        include_str!("data/calculix/u_gravity.csv"),
+    );
     assert!(max > 1e-4, "{max} m");
     assert!(rel < PRINT_PRECISION, "relative mismatch {rel:e}");
 }
@@ -97,9 +122,7 @@ fn gravity_matches_calculix() {
 #[test]
 fn a_lateral_corner_load_matches_calculix() {
     let t = Tissue::paper_cube(8, material()).unwrap();
-    let mut f = vec![Vector3::zeros(); t.positions().len()];
-    f[nearest(&t, Point3::new(0.1, 0.1, 0.1))] = Vector3::new(1.0, 0.0, 0.5);
-    let (rel, max) = static_mismatch(&f, include_str!("data/calculix/u_corner.csv"));
+    let (rel, max) = static_mismatch(&corner_load(&t), include_str!("data/calculix/u_corner.csv"));
     assert!(max > 1e-4, "{max} m");
     assert!(rel < PRINT_PRECISION, "relative mismatch {rel:e}");
 }
@@ -201,19 +224,25 @@ fn mass(t: &Tissue, kind: MassMatrix) -> faer::Mat<f64> {
     md
 }
 
+/// `L⁻¹ K L⁻ᵀ` for a lower-triangular `L` and a symmetric `K`: `X = L⁻¹ K`, then
+/// `L⁻¹ Xᵀ`.
+fn congruence(l: faer::MatRef<'_, f64>, k: faer::Mat<f64>) -> faer::Mat<f64> {
+    let mut x = k;
+    l.solve_lower_triangular_in_place(&mut x);
+    let mut a = x.transpose().to_owned();
+    l.solve_lower_triangular_in_place(&mut a);
+    a
+}
+
 /// The lowest six natural frequencies (Hz) of `K φ = ω² M φ` at rest, through the
 /// Cholesky factor `M = L Lᵀ`: the eigenvalues of `L⁻¹ K L⁻ᵀ`.
 fn frequencies(t: &Tissue, kind: MassMatrix) -> Vec<f64> {
     let k = stiffness(t);
     let m = mass(t, kind);
     let llt = m.llt(Side::Lower).unwrap();
-    let l = llt.L();
-    // X = L⁻¹ K, then A = L⁻¹ Xᵀ = L⁻¹ K L⁻ᵀ (K symmetric).
-    let mut x = k;
-    l.solve_lower_triangular_in_place(&mut x);
-    let mut a = x.transpose().to_owned();
-    l.solve_lower_triangular_in_place(&mut a);
-    let ev = a.self_adjoint_eigenvalues(Side::Lower).unwrap();
+    let ev = congruence(llt.L(), k)
+        .self_adjoint_eigenvalues(Side::Lower)
+        .unwrap();
     ev.iter()
         .take(6)
         .map(|l| l.sqrt() / (2.0 * std::f64::consts::PI))
@@ -312,36 +341,20 @@ fn the_default_mesh_matches_calculix_under_all_three_loads() {
         "the reference data in data/calculix/cells12 are of the 12-cell mesh: regenerate them for the new default"
     );
     let t = Tissue::paper_cube(DEFAULT_CELLS, material()).unwrap();
-    let n = t.positions().len();
-    let point = {
-        let mut f = vec![Vector3::zeros(); n];
-        f[nearest(&t, Point3::new(0.05, 0.1, 0.05))] = Vector3::new(0.0, -1.0, 0.0);
-        f
-    };
-    let gravity: Vec<Vector3<f64>> = t
-        .masses()
-        .iter()
-        .map(|m| Vector3::new(0.0, -9.81 * m, 0.0))
-        .collect();
-    let corner = {
-        let mut f = vec![Vector3::zeros(); n];
-        f[nearest(&t, Point3::new(0.1, 0.1, 0.1))] = Vector3::new(1.0, 0.0, 0.5);
-        f
-    };
     for (name, f, reference) in [
         (
             "point",
-            point,
+            point_load(&t),
             include_str!("data/calculix/cells12/u_point.csv"),
         ),
         (
             "gravity",
-            gravity,
+            gravity_load(&t),
             include_str!("data/calculix/cells12/u_gravity.csv"),
         ),
         (
             "corner",
-            corner,
+            corner_load(&t),
             include_str!("data/calculix/cells12/u_corner.csv"),
         ),
     ] {
@@ -395,11 +408,7 @@ fn sparse_frequencies(t: &Tissue) -> Vec<f64> {
         let (kr, mr) = (y.transpose() * &ky, y.transpose() * &my);
         let lr = mr.llt(Side::Lower).unwrap();
         let l = lr.L();
-        let mut a = kr;
-        l.solve_lower_triangular_in_place(&mut a);
-        let mut a = a.transpose().to_owned();
-        l.solve_lower_triangular_in_place(&mut a);
-        let eig = a.self_adjoint_eigen(Side::Lower).unwrap();
+        let eig = congruence(l, kr).self_adjoint_eigen(Side::Lower).unwrap();
         // Ritz vectors X = Y L⁻ᵀ Q, M-orthonormal.
         let mut q = eig.U().to_owned();
         l.transpose().solve_upper_triangular_in_place(&mut q);
