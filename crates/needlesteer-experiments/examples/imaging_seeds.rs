@@ -22,9 +22,6 @@ fn main() -> Result<(), Box<dyn std::error::Error>> {
     let cells: usize = args
         .next()
         .map_or(Ok(needlesteer_fem::mesh::SWEEP_CELLS), |s| s.parse())?;
-    if !(1..=needlesteer_fem::mesh::MAX_CELLS).contains(&cells) {
-        return Err(format!("invalid mesh {cells}: expected 1 to 32 hexes per side").into());
-    }
     let scene = Scene {
         cells,
         ..Scene::builtin(&name)?

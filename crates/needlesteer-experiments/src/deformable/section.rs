@@ -287,7 +287,7 @@ fn trial_pairs(
                 cells,
                 ..sc.clone()
             };
-            let sub = dir.join(format!("{}-{}-{}cells", scene.name, mode.as_str(), cells));
+            let sub = dir.join(trial_folder(&scene.name, mode, cells));
             write_trial(&scene, mode, &sub, &mut Quiet)
         })
         .collect::<Result<_, ExperimentError>>()?;
@@ -297,6 +297,12 @@ fn trial_pairs(
         pairs.push((closed, open));
     }
     Ok(pairs)
+}
+
+/// The folder of scene `name`'s trial in `mode` on `cells` hexes per side, under the
+/// report's `tissue/`: `fig8-closed-12cells`.
+fn trial_folder(name: &str, mode: Mode, cells: usize) -> String {
+    format!("{name}-{}-{cells}cells", mode.as_str())
 }
 
 /// The report's figures of the trials on the default mesh: caption, file.
@@ -317,9 +323,8 @@ fn trial_figures(scenes: &[Scene]) -> Vec<(String, String)> {
                     (DEFAULT_CELLS + 1).pow(3)
                 ),
                 format!(
-                    "tissue/{}-{}-{DEFAULT_CELLS}cells/trial.png",
-                    sc.name,
-                    mode.as_str()
+                    "tissue/{}/trial.png",
+                    trial_folder(&sc.name, mode, DEFAULT_CELLS)
                 ),
             ));
         }
