@@ -41,6 +41,7 @@ pub mod plant;
 pub mod sensing;
 mod solver;
 pub mod spread;
+mod subtree_solve;
 pub mod tissue;
 pub mod torsion;
 pub mod vtk;

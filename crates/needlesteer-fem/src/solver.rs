@@ -15,23 +15,29 @@
 //! (to a relative residual of [`PCG_TOLERANCE`] in a static solve, of
 //! [`STEP_PCG_TOLERANCE`] in a time step) for up to [`MAX_FACTOR_AGE`] solves,
 //! and is computed anew when it is older or conjugate gradients do not converge within
-//! [`MAX_PCG_ITERATIONS`] iterations. When an external term couples a node pair for the
+//! [`MAX_PCG_ITERATIONS`] iterations. The factor's triangular solves run on the two
+//! subtrees below the top separator at once ([`crate::subtree_solve`]), and the
+//! products with `A` on two halves of its columns: on two threads when the rayon pool
+//! has them, with the same arithmetic whatever the number of threads. When an external
+//! term couples a node pair for the
 //! first time, the pattern grows in place: the new entries are merged into their
 //! columns and every slot moves along. The factor of the smaller pattern stays the
 //! preconditioner (it is a factor of the same order and size); the grown pattern is
 //! analysed when the factor is next computed.
 
 use crate::element::Tet;
+use crate::subtree_solve::SubtreeSolve;
 use crate::FemError;
 use faer::dyn_stack::{MemBuffer, MemStack};
 use faer::perm::PermRef;
+use faer::sparse::linalg::cholesky::supernodal::SupernodalLltRef;
 use faer::sparse::linalg::cholesky::{
-    factorize_symbolic_cholesky, CholeskySymbolicParams, LltRef, SymbolicCholesky,
+    factorize_symbolic_cholesky, CholeskySymbolicParams, SymbolicCholesky, SymbolicCholeskyRaw,
     SymmetricOrdering,
 };
 use faer::sparse::linalg::SupernodalThreshold;
 use faer::sparse::{Pair, SparseColMatRef, SymbolicSparseColMat};
-use faer::{Conj, MatMut, Par, Side};
+use faer::{Par, Side};
 use nalgebra::Point3;
 use std::collections::HashMap;
 
@@ -100,7 +106,11 @@ struct Factor {
     matrix: Vec<f32>,
     work: Vec<f32>,
     factor_scratch: MemBuffer,
-    solve_scratch: MemBuffer,
+    /// The solves' split of the supernodes into two independent subtrees.
+    subtree: SubtreeSolve,
+    /// The analysis's order of the DOFs (forward, inverse): the fill-reducing order,
+    /// with faer's postorder of the elimination tree.
+    perm: Order,
     /// Solves since `values` was computed, `None` before the first factorization.
     age: Option<usize>,
 }
@@ -339,6 +349,19 @@ fn block_slots(
     result.map(|()| out)
 }
 
+/// The supernodal part of an analysis (always there: [`analyse`] forces it).
+fn supernodal(
+    symbolic: &SymbolicCholesky<usize>,
+) -> Result<&faer::sparse::linalg::cholesky::supernodal::SymbolicSupernodalCholesky<usize>, FemError>
+{
+    match symbolic.raw() {
+        SymbolicCholeskyRaw::Supernodal(s) => Ok(s),
+        SymbolicCholeskyRaw::Simplicial(_) => Err(FemError::Factorization(
+            "the symbolic analysis is simplicial, not supernodal".into(),
+        )),
+    }
+}
+
 /// The supernodal symbolic Cholesky analysis of `pattern` in the order `order`.
 fn analyse(
     pattern: &SymbolicSparseColMat<usize>,
@@ -452,6 +475,11 @@ impl Factor {
     fn new(pattern: &Pattern, order: &Order) -> Result<Self, FemError> {
         let symbolic = analyse(&pattern.csc, order)?;
         let n = pattern.csc.ncols();
+        let subtree = SubtreeSolve::new(supernodal(&symbolic)?);
+        let perm = symbolic.perm().ok_or_else(|| {
+            FemError::Factorization("the symbolic analysis has no fill-reducing order".into())
+        })?;
+        let perm = (perm.arrays().0.to_vec(), perm.arrays().1.to_vec());
         Ok(Self {
             values: vec![0.0; symbolic.len_val()],
             matrix: vec![0.0; pattern.csc.row_idx().len()],
@@ -459,7 +487,8 @@ impl Factor {
             factor_scratch: MemBuffer::new(
                 symbolic.factorize_numeric_llt_scratch::<f32>(Par::Seq, Default::default()),
             ),
-            solve_scratch: MemBuffer::new(symbolic.solve_in_place_scratch::<f32>(1, Par::Seq)),
+            subtree,
+            perm,
             symbolic,
             version: pattern.version,
             age: None,
@@ -489,22 +518,21 @@ impl Factor {
         Ok(())
     }
 
-    /// `v ← (L Lᵀ)⁻¹ v` with the stored factor.
+    /// `v ← (L Lᵀ)⁻¹ v` with the stored factor: permuted into the factor's order, solved
+    /// on two subtrees at once ([`SubtreeSolve`]), permuted back.
     fn precondition(&mut self, v: &mut [f64]) {
-        for (w, x) in self.work.iter_mut().zip(v.iter()) {
-            *w = *x as f32;
+        // Factor::new accepts supernodal analyses only.
+        let SymbolicCholeskyRaw::Supernodal(symbolic) = self.symbolic.raw() else {
+            return;
+        };
+        let (fwd, inv) = (&self.perm.0, &self.perm.1);
+        for (w, f) in self.work.iter_mut().zip(fwd) {
+            *w = v[*f] as f32;
         }
-        let llt = LltRef::new(&self.symbolic, &self.values);
-        let n = self.work.len();
-        let b = MatMut::from_column_major_slice_mut(&mut self.work, n, 1);
-        llt.solve_in_place_with_conj(
-            Conj::No,
-            b,
-            Par::Seq,
-            MemStack::new(&mut self.solve_scratch),
-        );
-        for (x, w) in v.iter_mut().zip(&self.work) {
-            *x = f64::from(*w);
+        let l = SupernodalLltRef::new(symbolic, &self.values);
+        self.subtree.solve(l, &mut self.work);
+        for (x, i) in v.iter_mut().zip(inv) {
+            *x = f64::from(self.work[*i]);
         }
     }
 }
@@ -512,19 +540,46 @@ impl Factor {
 /// `A x` for the symmetric matrix whose lower triangle has CSC values `vals` on
 /// `pattern` (each column's first entry is its diagonal: the pattern holds the whole
 /// diagonal and its rows are sorted).
+///
+/// The columns split where half the entries are behind (on two threads when the rayon
+/// pool has them): the first part's products go into a whole-length buffer, the second
+/// part's (rows from the split on) into one of its own, added in order: the same sums
+/// whatever the number of threads.
 fn times(pattern: &SymbolicSparseColMat<usize>, vals: &[f64], x: &[f64]) -> Vec<f64> {
-    let mut y = vec![0.0; x.len()];
+    let cols = pattern.col_ptr();
+    let n = x.len();
+    let split = cols[..n].partition_point(|&c| c < cols[n] / 2);
+    let (mut y, upper) = rayon::join(
+        || times_columns(pattern, vals, x, 0..split),
+        || times_columns(pattern, vals, x, split..n),
+    );
+    for (a, b) in y[split..].iter_mut().zip(&upper) {
+        *a += b;
+    }
+    y
+}
+
+/// The products of the columns `range` of [`times`], indexed from `range.start` (a
+/// column's entries lie on and below its diagonal).
+fn times_columns(
+    pattern: &SymbolicSparseColMat<usize>,
+    vals: &[f64],
+    x: &[f64],
+    range: std::ops::Range<usize>,
+) -> Vec<f64> {
+    let offset = range.start;
+    let mut y = vec![0.0; x.len() - offset];
     let (cols, rows) = (pattern.col_ptr(), pattern.row_idx());
-    for j in 0..x.len() {
+    for j in range {
         let (start, end) = (cols[j], cols[j + 1]);
         debug_assert_eq!(rows[start], j);
         let xj = x[j];
         let mut yj = vals[start] * xj;
         for (&i, &v) in rows[start + 1..end].iter().zip(&vals[start + 1..end]) {
-            y[i] += v * xj;
+            y[i - offset] += v * xj;
             yj += v * x[i];
         }
-        y[j] += yj;
+        y[j - offset] += yj;
     }
     y
 }
@@ -706,6 +761,78 @@ mod tests {
             (MAX_FACTOR_AGE + 2, 2)
         );
         assert!(stats.pcg_iterations >= MAX_FACTOR_AGE);
+    }
+
+    /// The preconditioner's solve on two subtrees at once agrees with faer's serial
+    /// supernodal solve (the same factor, single precision) to its rounding, on a
+    /// pattern that splits evenly and on one grown by a coupling of two far nodes, and
+    /// `L Lᵀ y = b` holds to the factor's precision.
+    #[test]
+    fn subtree_solve_matches_the_serial_supernodal_solve() {
+        use crate::{Material, Tissue};
+        use faer::sparse::linalg::cholesky::LltRef;
+        let t = Tissue::paper_cube(6, Material::default()).unwrap();
+        let (tets, dof) = t.solver_parts();
+        let n = t.free_dofs();
+        let mut solver = Solver::new(&t.mesh().nodes, &tets, &dof, n).unwrap();
+        let b: Vec<f64> = (0..n).map(|i| ((i * 7919) % 13) as f64 - 6.0).collect();
+        let check = |solver: &mut Solver, vals: &[f64]| {
+            let [a, bb, top] = solver.factor.subtree.group_sizes();
+            assert!(a > 0 && bb > 0, "groups {a} / {bb} / {top}");
+            assert!(a.min(bb) * 3 > a.max(bb), "balanced: {a} / {bb}");
+            let mut split = b.clone();
+            solver.factor.precondition(&mut split);
+            let f = &mut solver.factor;
+            let mut serial: Vec<f32> = b.iter().map(|v| *v as f32).collect();
+            let mut scratch = MemBuffer::new(f.symbolic.solve_in_place_scratch::<f32>(1, Par::Seq));
+            LltRef::new(&f.symbolic, &f.values).solve_in_place_with_conj(
+                faer::Conj::No,
+                faer::MatMut::from_column_major_slice_mut(&mut serial, n, 1),
+                Par::Seq,
+                MemStack::new(&mut scratch),
+            );
+            let serial: Vec<f64> = serial.iter().map(|v| f64::from(*v)).collect();
+            assert_close(&split, &serial, 1e-5);
+            let ay = times(&solver.pattern.csc, vals, &split);
+            let res = ay.iter().zip(&b).map(|(x, y)| (x - y).powi(2)).sum::<f64>();
+            let norm = b.iter().map(|y| y * y).sum::<f64>();
+            assert!(
+                (res / norm).sqrt() < 1e-4,
+                "residual {}",
+                (res / norm).sqrt()
+            );
+        };
+        let a = t.system_matrix(1.0, 4e-4).unwrap();
+        solver.factor.factorize(&solver.pattern, a.val()).unwrap();
+        check(&mut solver, a.val());
+        // Two far free nodes on either side of the top separator (z = 0.05 m), coupled.
+        let nodes = &t.mesh().nodes;
+        let far = |z: f64| {
+            (0..nodes.len())
+                .find(|&i| {
+                    (nodes[i] - Point3::new(0.05, 0.1, z)).norm() < 1e-9 && dof[3 * i].is_some()
+                })
+                .unwrap()
+        };
+        let pair = (far(0.1), far(0.0));
+        solver.ensure_blocks(&dof, [pair].into_iter()).unwrap();
+        solver.factor = Factor::new(&solver.pattern, &solver.order).unwrap();
+        // The same matrix on the grown pattern (the coupling's entries zero).
+        let mut vals = solver.zero_values();
+        for c in 0..n {
+            for k in a.symbolic().col_range(c) {
+                let r = a.symbolic().row_idx()[k];
+                vals[slot(&solver.pattern.csc, r, c).unwrap()] = a.val()[k];
+            }
+        }
+        solver.factor.factorize(&solver.pattern, &vals).unwrap();
+        check(&mut solver, &vals);
+        // The node on the far side became an ancestor of the near one: it joined the
+        // top, and the near one stayed in the first group.
+        let column = |node: usize| solver.factor.perm.1[dof[3 * node].unwrap()];
+        let (col_b, col_top) = solver.factor.subtree.group_columns();
+        assert!(column(pair.0) >= col_top, "{} < {col_top}", column(pair.0));
+        assert!(column(pair.1) < col_b);
     }
 
     fn assert_close(got: &[f64], want: &[f64], rel: f64) {

@@ -1,0 +1,346 @@
+//! Triangular solves with a supernodal Cholesky factor on two independent subtrees.
+//!
+//! Applying the preconditioner `(L Lᵀ)⁻¹` of [`crate::solver`] is a forward solve
+//! `L y = b` and a backward solve `Lᵀ x = y`, supernode by supernode. Supernode `s`
+//! (columns `C_s`, rows below its diagonal block `R_s`, all of them columns of its
+//! ancestors in the elimination tree) does, forward,
+//!
+//! ```text
+//! y[C_s] ← L[C_s, C_s]⁻¹ y[C_s],     y[R_s] ← y[R_s] − L[R_s, C_s] y[C_s],
+//! ```
+//!
+//! and backward, in reverse order,
+//!
+//! ```text
+//! x[C_s] ← L[C_s, C_s]⁻ᵀ (x[C_s] − L[R_s, C_s]ᵀ x[R_s]).
+//! ```
+//!
+//! A nested-dissection order makes the elimination tree branch below the top
+//! separator: the supernodes split into a group `A`, a group `B` and the top `T`, such
+//! that no supernode of `A` touches a column of `B` or the reverse (every `R_s` of `A`
+//! lies in `A ∪ T`, of `B` in `B ∪ T`). Forward, `A` and `B` run at once (on two
+//! threads when the rayon pool has them), each subtracting its updates of the top's
+//! rows into a buffer of its own; the two buffers are added to the top's right-hand
+//! side in a fixed order, then `T` runs. Backward, `T` runs first, then `A` and `B` at
+//! once, each reading the top's solution. The arithmetic is the same whatever the
+//! number of threads. The dense kernels are faer's (the same calls as its own serial
+//! solve).
+//!
+//! The split is found from the elimination tree of the supernodes (descend from the
+//! root while it has one child; split the children of the first branching supernode
+//! into two groups of about equal factor size) and then checked on the row patterns.
+//! An external term that couples nodes on the two sides makes one of them an ancestor
+//! of the other, and it joins the top; a factor whose tree does not branch is solved
+//! with everything in `T`, serially.
+
+use faer::linalg::matmul::matmul;
+use faer::linalg::triangular_solve::{
+    solve_lower_triangular_in_place, solve_upper_triangular_in_place,
+};
+use faer::sparse::linalg::cholesky::supernodal::{SupernodalLltRef, SymbolicSupernodalCholesky};
+use faer::{Accum, MatMut, MatRef, Par};
+use std::ops::Range;
+
+/// The split of a supernodal factor's supernodes into two independent groups and the
+/// top, with the scratch buffers of a solve.
+pub(crate) struct SubtreeSolve {
+    /// Supernodes of group `A`, of group `B` and of the top `T` (consecutive).
+    groups: [Range<usize>; 3],
+    /// First column of `B` and of `T` (`A`'s columns start at 0).
+    col_b: usize,
+    col_top: usize,
+    /// Each group's rows-below buffer (the longest `R_s` of the group).
+    tmp: [Vec<f32>; 3],
+    /// `A`'s and `B`'s updates of the top's rows in a forward solve.
+    top_updates: [Vec<f32>; 2],
+}
+
+impl SubtreeSolve {
+    /// The split of the factor `symbolic` (or everything in the top when it has none).
+    pub(crate) fn new(symbolic: &SymbolicSupernodalCholesky<usize>) -> Self {
+        let n_super = symbolic.n_supernodes();
+        let n = symbolic.nrows();
+        let split = find_split(symbolic).filter(|&(a, b)| is_valid_split(symbolic, a, b));
+        let (a, b) = split.unwrap_or((0, 0));
+        let begin = |s: usize| {
+            if s < n_super {
+                symbolic.supernode_begin()[s]
+            } else {
+                n
+            }
+        };
+        let (col_b, col_top) = (begin(a), begin(b));
+        let groups = [0..a, a..b, b..n_super];
+        let tmp = groups.clone().map(|g| {
+            let longest = g.map(|s| symbolic.nnz_per_super()[s]).max();
+            vec![0.0; longest.unwrap_or(0)]
+        });
+        Self {
+            groups,
+            col_b,
+            col_top,
+            tmp,
+            top_updates: [vec![0.0; n - col_top], vec![0.0; n - col_top]],
+        }
+    }
+
+    /// How many supernodes each of `A`, `B` and the top holds.
+    #[cfg(test)]
+    pub(crate) fn group_sizes(&self) -> [usize; 3] {
+        self.groups.clone().map(|g| g.len())
+    }
+
+    /// The first column of `B` and of the top.
+    #[cfg(test)]
+    pub(crate) fn group_columns(&self) -> (usize, usize) {
+        (self.col_b, self.col_top)
+    }
+
+    /// `x ← (L Lᵀ)⁻¹ x` for the factor `l` that `self` was made for, `x` in the factor's
+    /// (permuted) order.
+    pub(crate) fn solve(&mut self, l: SupernodalLltRef<'_, usize, f32>, x: &mut [f32]) {
+        let (col_b, col_top) = (self.col_b, self.col_top);
+        let [ga, gb, gt] = self.groups.clone();
+        let [tmp_a, tmp_b, tmp_t] = &mut self.tmp;
+        let [up_a, up_b] = &mut self.top_updates;
+        let (xa, rest) = x.split_at_mut(col_b);
+        let (xb, xt) = rest.split_at_mut(col_top - col_b);
+        up_a.fill(0.0);
+        up_b.fill(0.0);
+        rayon::join(
+            || forward(l, ga.clone(), Part::new(xa, 0, col_top), up_a, tmp_a),
+            || forward(l, gb.clone(), Part::new(xb, col_b, col_top), up_b, tmp_b),
+        );
+        for ((x, a), b) in xt.iter_mut().zip(up_a.iter()).zip(up_b.iter()) {
+            *x += *a + *b;
+        }
+        let n = col_top + xt.len();
+        forward(l, gt.clone(), Part::new(xt, col_top, n), &mut [], tmp_t);
+        backward(l, gt, Part::new(xt, col_top, n), &[], tmp_t);
+        let top: &[f32] = xt;
+        rayon::join(
+            || backward(l, ga, Part::new(xa, 0, col_top), top, tmp_a),
+            || backward(l, gb, Part::new(xb, col_b, col_top), top, tmp_b),
+        );
+    }
+}
+
+/// The columns a group owns: `x[start..start + x.len()]` of the whole right-hand side;
+/// rows from `top` on belong to the top.
+struct Part<'a> {
+    x: &'a mut [f32],
+    start: usize,
+    top: usize,
+}
+
+impl<'a> Part<'a> {
+    fn new(x: &'a mut [f32], start: usize, top: usize) -> Self {
+        Self { x, start, top }
+    }
+}
+
+/// The forward solve of the supernodes `group`, its updates of rows from `part.top` on
+/// subtracted into `top_updates` (indexed from `part.top`).
+fn forward(
+    l: SupernodalLltRef<'_, usize, f32>,
+    group: Range<usize>,
+    part: Part<'_>,
+    top_updates: &mut [f32],
+    tmp: &mut [f32],
+) {
+    for s in group {
+        let node = l.supernode(s);
+        let m = node.val();
+        let size = m.ncols();
+        let (diag, below) = m.split_at_row(size);
+        let pattern = node.pattern();
+        let c = node.start() - part.start;
+        let mut xs = MatMut::from_column_major_slice_mut(&mut part.x[c..c + size], size, 1);
+        solve_lower_triangular_in_place(diag, xs.as_mut(), Par::Seq);
+        let t = MatMut::from_column_major_slice_mut(&mut tmp[..pattern.len()], pattern.len(), 1);
+        matmul(t, Accum::Replace, below, xs.as_ref(), 1.0, Par::Seq);
+        for (&i, &u) in pattern.iter().zip(tmp.iter()) {
+            if i < part.top {
+                part.x[i - part.start] -= u;
+            } else {
+                top_updates[i - part.top] -= u;
+            }
+        }
+    }
+}
+
+/// The backward solve of the supernodes `group` (in reverse order), reading the rows
+/// from `part.top` on from `top` (the top's solution, indexed from `part.top`).
+fn backward(
+    l: SupernodalLltRef<'_, usize, f32>,
+    group: Range<usize>,
+    part: Part<'_>,
+    top: &[f32],
+    tmp: &mut [f32],
+) {
+    for s in group.rev() {
+        let node = l.supernode(s);
+        let m = node.val();
+        let size = m.ncols();
+        let (diag, below) = m.split_at_row(size);
+        let pattern = node.pattern();
+        for (t, &i) in tmp.iter_mut().zip(pattern) {
+            *t = if i < part.top {
+                part.x[i - part.start]
+            } else {
+                top[i - part.top]
+            };
+        }
+        let c = node.start() - part.start;
+        let mut xs = MatMut::from_column_major_slice_mut(&mut part.x[c..c + size], size, 1);
+        let t = MatRef::from_column_major_slice(&tmp[..pattern.len()], pattern.len(), 1);
+        matmul(
+            xs.as_mut(),
+            Accum::Add,
+            below.transpose(),
+            t,
+            -1.0,
+            Par::Seq,
+        );
+        solve_upper_triangular_in_place(diag.transpose(), xs, Par::Seq);
+    }
+}
+
+/// The elimination tree's split: `A` = supernodes `0..a`, `B` = `a..b`, the top `b..`,
+/// if the tree branches.
+fn find_split(symbolic: &SymbolicSupernodalCholesky<usize>) -> Option<(usize, usize)> {
+    let n_super = symbolic.n_supernodes();
+    let begin = symbolic.supernode_begin();
+    // The parent of a supernode holds the first row below its diagonal block.
+    let parent: Vec<Option<usize>> = (0..n_super)
+        .map(|s| {
+            let first = symbolic.supernode(s).pattern().iter().min().copied()?;
+            Some(begin.partition_point(|&b| b <= first) - 1)
+        })
+        .collect();
+    let mut children = vec![Vec::new(); n_super];
+    let mut roots = Vec::new();
+    for (s, p) in parent.iter().enumerate() {
+        match p {
+            Some(p) => children[*p].push(s),
+            None => roots.push(s),
+        }
+    }
+    // Descend from the root along single children to the first branching.
+    let mut branch = roots;
+    while branch.len() == 1 {
+        branch = std::mem::take(&mut children[branch[0]]);
+    }
+    if branch.len() < 2 {
+        return None;
+    }
+    // Each child's subtree is the range ending at it (a postorder); cut the children
+    // where the factor values before the cut first reach half of all below the branch.
+    branch.sort_unstable();
+    let last = *branch.last()?;
+    let vals = symbolic.col_ptr_for_val();
+    let half = vals[last + 1] / 2;
+    let cut = branch[..branch.len() - 1]
+        .iter()
+        .position(|&c| vals[c + 1] >= half)
+        .unwrap_or(branch.len() - 2);
+    Some((branch[cut] + 1, last + 1))
+}
+
+/// Whether no supernode of `0..a` touches a column of `a..b` and none of `a..b` one of
+/// `0..a` (the rows of every supernode lie in its own group or the top), `a..b` not
+/// empty.
+fn is_valid_split(symbolic: &SymbolicSupernodalCholesky<usize>, a: usize, b: usize) -> bool {
+    let n_super = symbolic.n_supernodes();
+    if !(0 < a && a < b && b <= n_super) {
+        return false;
+    }
+    let col = |s: usize| {
+        if s < n_super {
+            symbolic.supernode_begin()[s]
+        } else {
+            symbolic.nrows()
+        }
+    };
+    let (col_b, col_top) = (col(a), col(b));
+    (0..b).all(|s| {
+        let own = if s < a { 0..col_b } else { col_b..col_top };
+        symbolic
+            .supernode(s)
+            .pattern()
+            .iter()
+            .all(|i| own.contains(i) || *i >= col_top)
+    })
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use faer::dyn_stack::{MemBuffer, MemStack};
+    use faer::sparse::linalg::cholesky::{
+        factorize_symbolic_cholesky, CholeskySymbolicParams, SymbolicCholeskyRaw, SymmetricOrdering,
+    };
+    use faer::sparse::linalg::SupernodalThreshold;
+    use faer::sparse::{SparseColMat, Triplet};
+    use faer::Side;
+
+    /// A chain (a tridiagonal matrix in its own order) has an elimination tree that
+    /// never branches: everything is in the top, and the solve is the serial one,
+    /// checked against the exact solution of `A x = b`.
+    #[test]
+    fn a_tree_without_branches_is_solved_serially_and_exactly() {
+        let n = 40;
+        let mut t = Vec::new();
+        for i in 0..n {
+            t.push(Triplet::new(i, i, 4.0f32));
+            if i + 1 < n {
+                t.push(Triplet::new(i + 1, i, -1.0f32));
+            }
+        }
+        let a = SparseColMat::<usize, f32>::try_new_from_triplets(n, n, &t).unwrap();
+        let id: Vec<usize> = (0..n).collect();
+        let symbolic = factorize_symbolic_cholesky(
+            a.symbolic(),
+            Side::Lower,
+            SymmetricOrdering::Custom(faer::perm::PermRef::new_checked(&id, &id, n)),
+            CholeskySymbolicParams {
+                supernodal_flop_ratio_threshold: SupernodalThreshold::FORCE_SUPERNODAL,
+                ..Default::default()
+            },
+        )
+        .unwrap();
+        let SymbolicCholeskyRaw::Supernodal(sn) = symbolic.raw() else {
+            panic!("forced supernodal")
+        };
+        let mut values = vec![0.0f32; symbolic.len_val()];
+        let mut scratch = MemBuffer::new(
+            symbolic.factorize_numeric_llt_scratch::<f32>(Par::Seq, Default::default()),
+        );
+        symbolic
+            .factorize_numeric_llt(
+                &mut values,
+                a.as_ref(),
+                Side::Lower,
+                Default::default(),
+                Par::Seq,
+                MemStack::new(&mut scratch),
+                Default::default(),
+            )
+            .unwrap();
+        let mut split = SubtreeSolve::new(sn);
+        assert_eq!(split.group_sizes(), [0, 0, sn.n_supernodes()]);
+        // x = (1, 2, …, n): b = A x.
+        let x: Vec<f32> = (1..=n).map(|i| i as f32).collect();
+        let mut b: Vec<f32> = (0..n)
+            .map(|i| {
+                let left = if i > 0 { x[i - 1] } else { 0.0 };
+                let right = if i + 1 < n { x[i + 1] } else { 0.0 };
+                4.0 * x[i] - left - right
+            })
+            .collect();
+        split.solve(SupernodalLltRef::new(sn, &values), &mut b);
+        for (got, want) in b.iter().zip(&x) {
+            assert!((got - want).abs() < 1e-5 * n as f32, "{got} vs {want}");
+        }
+    }
+}
