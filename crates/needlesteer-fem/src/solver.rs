@@ -132,10 +132,12 @@ pub const MAX_FRESH_PCG_ITERATIONS: usize = 100;
 pub const PCG_TOLERANCE: f64 = 1e-10;
 
 /// Relative residual at which conjugate gradients stop in a time step (the unknown is
-/// the step's velocity change `Δv`). The Figure 8 and Figure 1 trials' final errors and target
-/// displacements at 10⁻⁵ agree with those at 10⁻⁸ to 2·10⁻⁶ of their values (open and
-/// closed loop on 8 and 12 cells, open loop on 16 cells), with 27 % (8 cells) and 29 %
-/// (12 cells) fewer iterations.
+/// the step's velocity change `Δv`). The Figure 8 and Figure 1 trials' target
+/// displacements and open-loop final errors at 10⁻⁵ agree with those at 10⁻⁸ to
+/// 1.5·10⁻⁶ of their values on 8 and 12 cells, the closed-loop final errors to
+/// 1.5·10⁻⁶ but for Figure 1 on 8 cells, 0.52010 against 0.52030 mm (the controller's
+/// decisions amplify the difference); 27 % (8 cells) and 29 % (12 cells) fewer
+/// iterations. A looser 10⁻⁴ saved at most 8 % of the wall time.
 pub const STEP_PCG_TOLERANCE: f64 = 1e-5;
 
 impl std::fmt::Debug for Solver {
