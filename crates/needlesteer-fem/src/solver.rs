@@ -30,7 +30,7 @@ use crate::subtree_solve::SubtreeSolve;
 use crate::FemError;
 use faer::dyn_stack::{MemBuffer, MemStack};
 use faer::perm::PermRef;
-use faer::sparse::linalg::cholesky::supernodal::SupernodalLltRef;
+use faer::sparse::linalg::cholesky::supernodal::{SupernodalLltRef, SymbolicSupernodalCholesky};
 use faer::sparse::linalg::cholesky::{
     factorize_symbolic_cholesky, CholeskySymbolicParams, SymbolicCholesky, SymbolicCholeskyRaw,
     SymmetricOrdering,
@@ -354,8 +354,7 @@ fn block_slots(
 /// The supernodal part of an analysis (always there: [`analyse`] forces it).
 fn supernodal(
     symbolic: &SymbolicCholesky<usize>,
-) -> Result<&faer::sparse::linalg::cholesky::supernodal::SymbolicSupernodalCholesky<usize>, FemError>
-{
+) -> Result<&SymbolicSupernodalCholesky<usize>, FemError> {
     match symbolic.raw() {
         SymbolicCholeskyRaw::Supernodal(s) => Ok(s),
         SymbolicCholeskyRaw::Simplicial(_) => Err(FemError::Factorization(
