@@ -62,14 +62,7 @@ impl SubtreeSolve {
         let n = symbolic.nrows();
         let split = find_split(symbolic).filter(|&(a, b)| is_valid_split(symbolic, a, b));
         let (a, b) = split.unwrap_or((0, 0));
-        let begin = |s: usize| {
-            if s < n_super {
-                symbolic.supernode_begin()[s]
-            } else {
-                n
-            }
-        };
-        let (col_b, col_top) = (begin(a), begin(b));
+        let (col_b, col_top) = (first_column(symbolic, a), first_column(symbolic, b));
         let groups = [0..a, a..b, b..n_super];
         let tmp = groups.clone().map(|g| {
             let longest = g.map(|s| symbolic.nnz_per_super()[s]).max();
@@ -206,6 +199,15 @@ fn backward(
     }
 }
 
+/// The first column of supernode `s`, or the factor's size for `s` past the last.
+fn first_column(symbolic: &SymbolicSupernodalCholesky<usize>, s: usize) -> usize {
+    symbolic
+        .supernode_begin()
+        .get(s)
+        .copied()
+        .unwrap_or(symbolic.nrows())
+}
+
 /// The elimination tree's split: `A` = supernodes `0..a`, `B` = `a..b`, the top `b..`,
 /// if the tree branches.
 fn find_split(symbolic: &SymbolicSupernodalCholesky<usize>) -> Option<(usize, usize)> {
@@ -255,14 +257,7 @@ fn is_valid_split(symbolic: &SymbolicSupernodalCholesky<usize>, a: usize, b: usi
     if !(0 < a && a < b && b <= n_super) {
         return false;
     }
-    let col = |s: usize| {
-        if s < n_super {
-            symbolic.supernode_begin()[s]
-        } else {
-            symbolic.nrows()
-        }
-    };
-    let (col_b, col_top) = (col(a), col(b));
+    let (col_b, col_top) = (first_column(symbolic, a), first_column(symbolic, b));
     (0..b).all(|s| {
         let own = if s < a { 0..col_b } else { col_b..col_top };
         symbolic
