@@ -108,9 +108,6 @@ struct Factor {
     factor_scratch: MemBuffer,
     /// The solves' split of the supernodes into two independent subtrees.
     subtree: SubtreeSolve,
-    /// The analysis's order of the DOFs (forward, inverse): the fill-reducing order,
-    /// with faer's postorder of the elimination tree.
-    perm: Order,
     /// Solves since `values` was computed, `None` before the first factorization.
     age: Option<usize>,
 }
@@ -477,10 +474,11 @@ impl Factor {
         let symbolic = analyse(&pattern.csc, order)?;
         let n = pattern.csc.ncols();
         let subtree = SubtreeSolve::new(supernodal(&symbolic)?);
-        let perm = symbolic.perm().ok_or_else(|| {
-            FemError::Factorization("the symbolic analysis has no fill-reducing order".into())
-        })?;
-        let perm = (perm.arrays().0.to_vec(), perm.arrays().1.to_vec());
+        if symbolic.perm().is_none() {
+            return Err(FemError::Factorization(
+                "the symbolic analysis has no fill-reducing order".into(),
+            ));
+        }
         Ok(Self {
             values: vec![0.0; symbolic.len_val()],
             matrix: vec![0.0; pattern.csc.row_idx().len()],
@@ -489,7 +487,6 @@ impl Factor {
                 symbolic.factorize_numeric_llt_scratch::<f32>(Par::Seq, Default::default()),
             ),
             subtree,
-            perm,
             symbolic,
             version: pattern.version,
             age: None,
@@ -519,14 +516,15 @@ impl Factor {
         Ok(())
     }
 
-    /// `v ← (L Lᵀ)⁻¹ v` with the stored factor: permuted into the factor's order, solved
-    /// on two subtrees at once ([`SubtreeSolve`]), permuted back.
+    /// `v ← (L Lᵀ)⁻¹ v` with the stored factor: permuted into the analysis's order (the
+    /// fill-reducing order with faer's postorder of the elimination tree), solved on two
+    /// subtrees at once ([`SubtreeSolve`]), permuted back.
     fn precondition(&mut self, v: &mut [f64]) {
-        // Factor::new accepts supernodal analyses only.
-        let SymbolicCholeskyRaw::Supernodal(symbolic) = self.symbolic.raw() else {
+        // Factor::new accepts only supernodal analyses with an order.
+        let (Ok(symbolic), Some(perm)) = (supernodal(&self.symbolic), self.symbolic.perm()) else {
             return;
         };
-        let (fwd, inv) = (&self.perm.0, &self.perm.1);
+        let (fwd, inv) = perm.arrays();
         for (w, f) in self.work.iter_mut().zip(fwd) {
             *w = v[*f] as f32;
         }
@@ -830,7 +828,8 @@ mod tests {
         check(&mut solver, &vals);
         // The node on the far side became an ancestor of the near one: it joined the
         // top, and the near one stayed in the first group.
-        let column = |node: usize| solver.factor.perm.1[dof[3 * node].unwrap()];
+        let inv = solver.factor.symbolic.perm().unwrap().arrays().1;
+        let column = |node: usize| inv[dof[3 * node].unwrap()];
         let (col_b, col_top) = solver.factor.subtree.group_columns();
         assert!(column(pair.0) >= col_top, "{} < {col_top}", column(pair.0));
         assert!(column(pair.1) < col_b);
