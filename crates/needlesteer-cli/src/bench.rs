@@ -300,9 +300,10 @@ pub struct TissueBench {
     /// Median and 99th-percentile step, milliseconds (the same as `step`).
     pub p50_step_ms: f64,
     pub p99_step_ms: f64,
-    /// Mean per step, milliseconds: element forces, matrix fill, Cholesky and solve.
+    /// Mean per step, milliseconds: element forces, external terms and right-hand side,
+    /// the linear solve.
     pub elements_ms: f64,
-    pub matrix_ms: f64,
+    pub rhs_ms: f64,
     pub solve_ms: f64,
     /// Symbolic analyses (one more at a factorization after the pattern grew), the
     /// pattern's growths (as the needle couples new node pairs) and their total time, s.
@@ -353,7 +354,7 @@ fn bench_tissue(a: &BenchArgs) -> Result<()> {
         p99_step_ms: step.p99_us / 1e3,
         step,
         elements_ms: 1e3 * r.timings.elements_s / n,
-        matrix_ms: 1e3 * r.timings.matrix_s / n,
+        rhs_ms: 1e3 * r.timings.rhs_s / n,
         solve_ms: 1e3 * r.timings.solve_s / n,
         analyses: r.analyses,
         pattern_growths: r.timings.solver.pattern_growths,
@@ -374,13 +375,13 @@ fn bench_tissue(a: &BenchArgs) -> Result<()> {
             out.sim_time_s / out.wall_time_s
         );
         outln!(
-            "  per step: mean {:.2} ms, p50 {:.2} ms, p99 {:.2} ms, max {:.2} ms; elements {:.2} ms, matrix {:.2} ms, Cholesky + solve {:.2} ms",
+            "  per step: mean {:.2} ms, p50 {:.2} ms, p99 {:.2} ms, max {:.2} ms; elements {:.2} ms, external terms and right-hand side {:.2} ms, solve (products, factor, assembly) {:.2} ms",
             out.step.mean_us / 1e3,
             out.step.p50_us / 1e3,
             out.step.p99_us / 1e3,
             out.step.max_us / 1e3,
             out.elements_ms,
-            out.matrix_ms,
+            out.rhs_ms,
             out.solve_ms
         );
         outln!(

@@ -12,7 +12,7 @@
 //! block `(n_a, n_b)`.
 
 use crate::embedding::Embedded;
-use crate::solver::Solver;
+use crate::solver::Pattern;
 use crate::FemError;
 use nalgebra::{Matrix3, Vector3};
 use needlesteer_math::finite;
@@ -91,19 +91,42 @@ impl External {
         ke_v
     }
 
-    /// Adds `h² K_e + h C_e` to the CSC values `vals` through the solver's slots of the
-    /// external blocks (which [`Solver::ensure_blocks`] must have made for them).
-    pub(crate) fn add_matrix_blocks(&self, h: f64, solver: &Solver, vals: &mut [f64]) {
+    /// Adds `h² K_e + h C_e` to the CSC values `vals` through the pattern's slots of the
+    /// external blocks (which [`crate::solver::Solver::ensure_blocks`] must have made
+    /// for them).
+    pub(crate) fn add_matrix_blocks(&self, h: f64, pattern: &Pattern, vals: &mut [f64]) {
         for (blocks, scale) in [(&self.stiffness, h * h), (&self.damping, h)] {
             for &(a, b, ref k) in blocks {
                 if a < b {
                     continue;
                 }
-                let slots = solver.extra_slots(a, b);
+                let slots = pattern.extra_slots(a, b);
                 for (e, s) in slots.iter().enumerate() {
                     if *s != usize::MAX {
                         vals[*s] += scale * k[(e / 3, e % 3)];
                     }
+                }
+            }
+        }
+    }
+
+    /// Adds `(h² K_e + h C_e) p` to `y` (node vectors: `p` in m/s, `y` in N·s), the
+    /// matrix of [`External::add_matrix_blocks`]: a block `(a, b)`, `a > b`, acts as
+    /// itself on `p_b` and transposed on `p_a`, a diagonal block by its lower triangle
+    /// mirrored. Entries on fixed DOFs must see zeros in `p` and be ignored in `y`.
+    pub(crate) fn add_matrix_times(&self, h: f64, p: &[Vector3<f64>], y: &mut [Vector3<f64>]) {
+        for (blocks, scale) in [(&self.stiffness, h * h), (&self.damping, h)] {
+            for &(a, b, ref k) in blocks {
+                if a < b {
+                    continue;
+                }
+                if a == b {
+                    let lower = k.lower_triangle();
+                    let m = lower + lower.transpose() - Matrix3::from_diagonal(&k.diagonal());
+                    y[a] += m * p[a] * scale;
+                } else {
+                    y[a] += k * p[b] * scale;
+                    y[b] += k.transpose() * p[a] * scale;
                 }
             }
         }

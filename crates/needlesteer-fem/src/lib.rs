@@ -42,6 +42,7 @@ pub mod sensing;
 mod solver;
 pub mod spread;
 mod subtree_solve;
+mod system;
 pub mod tissue;
 pub mod torsion;
 pub mod vtk;

@@ -15,13 +15,15 @@
 //! (to a relative residual of [`PCG_TOLERANCE`] in a static solve, of
 //! [`STEP_PCG_TOLERANCE`] in a time step) for up to [`MAX_FACTOR_AGE`] solves,
 //! and is computed anew when it is older or conjugate gradients do not converge within
-//! [`MAX_PCG_ITERATIONS`] iterations. The factor's triangular solves run on the two
-//! subtrees below the top separator at once ([`crate::subtree_solve`]), and the
-//! products with `A` on two halves of its columns: on two threads when the rayon pool
-//! has them, with the same arithmetic whatever the number of threads. When an external
-//! term couples a node pair for the
-//! first time, the pattern grows in place: the new entries are merged into their
-//! columns and every slot moves along. The factor of the smaller pattern stays the
+//! [`MAX_PCG_ITERATIONS`] iterations. A solve sees the matrix as an [`Operator`]: its
+//! products, and its values when a factorization needs them. A time step's matrix is
+//! applied element by element and assembled only then ([`crate::system`]); a matrix
+//! given by its values is multiplied on two halves of its columns. The factor's
+//! triangular solves run on the two subtrees below the top separator at once
+//! ([`crate::subtree_solve`]). Both run on two threads when the rayon pool has them,
+//! with the same arithmetic whatever the number of threads. When an external term
+//! couples a node pair for the first time, the pattern grows in place: the new entries
+//! are merged into their columns and every slot moves along. The factor of the smaller pattern stays the
 //! preconditioner (it is a factor of the same order and size); the grown pattern is
 //! analysed when the factor is next computed.
 
@@ -39,6 +41,7 @@ use faer::sparse::linalg::SupernodalThreshold;
 use faer::sparse::{Pair, SparseColMatRef, SymbolicSparseColMat};
 use faer::{Par, Side};
 use nalgebra::Point3;
+use std::borrow::Cow;
 use std::collections::HashMap;
 
 /// A permutation of the free DOFs: (forward, inverse).
@@ -75,7 +78,7 @@ pub struct SolveStats {
 }
 
 /// A pattern with its slots.
-struct Pattern {
+pub(crate) struct Pattern {
     csc: SymbolicSparseColMat<usize>,
     /// For each element entry in assembly order (the order of [`visit_entries`]), its
     /// position in the CSC values. Four bytes: the element pass reads them all at every
@@ -194,24 +197,9 @@ impl Solver {
         &self.pattern.csc
     }
 
-    /// Zeroed CSC values for the pattern.
-    pub(crate) fn zero_values(&self) -> Vec<f64> {
-        vec![0.0; self.pattern.csc.row_idx().len()]
-    }
-
-    /// The slots of the tissue entries, in assembly order: element entries in the
-    /// order of [`visit_entries`].
-    pub(crate) fn tissue_slots(&self) -> &[u32] {
-        &self.pattern.slots
-    }
-
-    /// The slots of node block `(a, b)`, `a ≥ b`, of an external term (see
-    /// [`Solver::ensure_blocks`]); `usize::MAX` marks entries not stored.
-    ///
-    /// # Panics
-    /// If the block was never passed to [`Solver::ensure_blocks`].
-    pub(crate) fn extra_slots(&self, a: usize, b: usize) -> [usize; 9] {
-        self.pattern.extra_slots[&(a, b)]
+    /// The pattern with its slots.
+    pub(crate) fn slots(&self) -> &Pattern {
+        &self.pattern
     }
 
     /// Makes sure every node block `(a, b)` (`a ≥ b`) of `blocks` has slots, growing
@@ -245,60 +233,123 @@ impl Solver {
         Ok(Some(t0.elapsed().as_secs_f64()))
     }
 
-    /// Solves `A y = rhs` in place for the matrix with CSC values `vals`, to the relative
-    /// residual `tolerance`: by conjugate gradients preconditioned with the last numeric
-    /// factorization while it is at most [`MAX_FACTOR_AGE`] solves old and converges within
-    /// [`MAX_PCG_ITERATIONS`] iterations (the corotated matrix changes slowly from step
-    /// to step), else by conjugate gradients on a fresh factorization `A = L Lᵀ` (on a
-    /// fresh analysis if the pattern grew since the last).
+    /// Solves `A y = rhs` in place for the matrix with CSC values `vals` on the
+    /// pattern, to the relative residual `tolerance` (see [`Solver::solve_operator`]).
     pub(crate) fn solve(
         &mut self,
         vals: &[f64],
         rhs: &mut [f64],
         tolerance: f64,
     ) -> Result<(), FemError> {
-        self.stats.solves += 1;
-        if self.factor.age.is_some_and(|a| a < MAX_FACTOR_AGE)
-            && self.iterate(vals, rhs, tolerance, MAX_PCG_ITERATIONS).1
-        {
-            self.factor.age = self.factor.age.map(|a| a + 1);
-            return Ok(());
-        }
-        if self.factor.version != self.pattern.version {
-            self.factor = Factor::new(&self.pattern, &self.order)?;
-            self.stats.analyses += 1;
-        }
-        self.factor.factorize(&self.pattern, vals)?;
-        self.stats.factorizations += 1;
-        let (k, converged) = self.iterate(vals, rhs, tolerance, MAX_FRESH_PCG_ITERATIONS);
-        if converged {
-            Ok(())
-        } else {
-            Err(FemError::Factorization(format!(
-                "conjugate gradients on a fresh factor did not reach a relative residual of {tolerance:e} in {k} iterations"
-            )))
-        }
-    }
-
-    /// Conjugate gradients with the current factor ([`pcg`]), counted.
-    fn iterate(
-        &mut self,
-        vals: &[f64],
-        rhs: &mut [f64],
-        tolerance: f64,
-        max_iterations: usize,
-    ) -> (usize, bool) {
-        let (k, converged) = pcg(
+        let a = Assembled {
+            csc: &self.pattern.csc,
+            vals,
+        };
+        solve_parts(
+            &self.order,
             &self.pattern,
             &mut self.factor,
-            vals,
+            &mut self.stats,
+            &a,
             rhs,
             tolerance,
-            max_iterations,
-        );
-        self.stats.pcg_iterations += k;
-        (k, converged)
+        )
     }
+
+    /// Solves `A y = rhs` in place to the relative residual `tolerance`: by conjugate
+    /// gradients preconditioned with the last numeric factorization while it is at most
+    /// [`MAX_FACTOR_AGE`] solves old and converges within [`MAX_PCG_ITERATIONS`]
+    /// iterations (the corotated matrix changes slowly from step to step), else by
+    /// conjugate gradients on a fresh factorization `A = L Lᵀ` of `a`'s values (on a
+    /// fresh analysis if the pattern grew since the last).
+    pub(crate) fn solve_operator(
+        &mut self,
+        a: &dyn Operator,
+        rhs: &mut [f64],
+        tolerance: f64,
+    ) -> Result<(), FemError> {
+        solve_parts(
+            &self.order,
+            &self.pattern,
+            &mut self.factor,
+            &mut self.stats,
+            a,
+            rhs,
+            tolerance,
+        )
+    }
+}
+
+/// A symmetric positive definite system matrix over the free DOFs as the solver uses
+/// it: products, and the values on the pattern when a factorization needs them.
+pub(crate) trait Operator {
+    /// `A x`, `x` over the free DOFs.
+    fn times(&self, x: &[f64]) -> Vec<f64>;
+    /// The CSC values of `A`'s lower triangle on `pattern`.
+    fn values(&self, pattern: &Pattern) -> Cow<'_, [f64]>;
+}
+
+/// A matrix given by its CSC values.
+struct Assembled<'a> {
+    csc: &'a SymbolicSparseColMat<usize>,
+    vals: &'a [f64],
+}
+
+impl Operator for Assembled<'_> {
+    fn times(&self, x: &[f64]) -> Vec<f64> {
+        times(self.csc, self.vals, x)
+    }
+
+    fn values(&self, _pattern: &Pattern) -> Cow<'_, [f64]> {
+        Cow::Borrowed(self.vals)
+    }
+}
+
+/// [`Solver::solve_operator`] on the solver's parts.
+fn solve_parts(
+    order: &Order,
+    pattern: &Pattern,
+    factor: &mut Factor,
+    stats: &mut SolveStats,
+    a: &dyn Operator,
+    rhs: &mut [f64],
+    tolerance: f64,
+) -> Result<(), FemError> {
+    stats.solves += 1;
+    if factor.age.is_some_and(|age| age < MAX_FACTOR_AGE)
+        && iterate(factor, stats, a, rhs, tolerance, MAX_PCG_ITERATIONS).1
+    {
+        factor.age = factor.age.map(|age| age + 1);
+        return Ok(());
+    }
+    if factor.version != pattern.version {
+        *factor = Factor::new(pattern, order)?;
+        stats.analyses += 1;
+    }
+    factor.factorize(pattern, &a.values(pattern))?;
+    stats.factorizations += 1;
+    let (k, converged) = iterate(factor, stats, a, rhs, tolerance, MAX_FRESH_PCG_ITERATIONS);
+    if converged {
+        Ok(())
+    } else {
+        Err(FemError::Factorization(format!(
+            "conjugate gradients on a fresh factor did not reach a relative residual of {tolerance:e} in {k} iterations"
+        )))
+    }
+}
+
+/// Conjugate gradients with the current factor ([`pcg`]), counted.
+fn iterate(
+    factor: &mut Factor,
+    stats: &mut SolveStats,
+    a: &dyn Operator,
+    rhs: &mut [f64],
+    tolerance: f64,
+    max_iterations: usize,
+) -> (usize, bool) {
+    let (k, converged) = pcg(factor, a, rhs, tolerance, max_iterations);
+    stats.pcg_iterations += k;
+    (k, converged)
 }
 
 /// The fill-reducing order of the free DOFs: nested dissection of the nodes, each
@@ -379,6 +430,26 @@ fn analyse(
 }
 
 impl Pattern {
+    /// Zeroed CSC values for the pattern.
+    pub(crate) fn zero_values(&self) -> Vec<f64> {
+        vec![0.0; self.csc.row_idx().len()]
+    }
+
+    /// The slots of the tissue entries, in assembly order: element entries in the
+    /// order of [`visit_entries`].
+    pub(crate) fn tissue_slots(&self) -> &[u32] {
+        &self.slots
+    }
+
+    /// The slots of node block `(a, b)`, `a ≥ b`, of an external term (see
+    /// [`Solver::ensure_blocks`]); `usize::MAX` marks entries not stored.
+    ///
+    /// # Panics
+    /// If the block was never passed to [`Solver::ensure_blocks`].
+    pub(crate) fn extra_slots(&self, a: usize, b: usize) -> [usize; 9] {
+        self.extra_slots[&(a, b)]
+    }
+
     /// The pattern of the tissue entries, with their slots.
     fn new(tets: &[Tet], dof: &[Option<usize>], free: usize) -> Result<Self, FemError> {
         let mut pairs = Vec::new();
@@ -583,14 +654,13 @@ fn times_columns(
     y
 }
 
-/// Preconditioned conjugate gradients for `A y = rhs` (`A` with CSC values `vals` on
-/// `pattern`) from the factor's solution, preconditioned by the factor, for at most
-/// `max_iterations`. Returns the iterations and whether they reached the relative
-/// residual `tolerance`; only then does `rhs` hold `y` (else it is unchanged).
+/// Preconditioned conjugate gradients for `A y = rhs` from the factor's solution,
+/// preconditioned by the factor, for at most `max_iterations`. Returns the iterations
+/// and whether they reached the relative residual `tolerance`; only then does `rhs`
+/// hold `y` (else it is unchanged).
 fn pcg(
-    pattern: &Pattern,
     factor: &mut Factor,
-    vals: &[f64],
+    a: &dyn Operator,
     rhs: &mut [f64],
     tolerance: f64,
     max_iterations: usize,
@@ -605,7 +675,7 @@ fn pcg(
     let tol = tolerance * norm_b;
     let mut x = b.clone();
     factor.precondition(&mut x);
-    let ax = times(&pattern.csc, vals, &x);
+    let ax = a.times(&x);
     let mut r: Vec<f64> = b.iter().zip(&ax).map(|(b, a)| b - a).collect();
     let mut converged = dot(&r, &r).sqrt() <= tol;
     let mut z = r.clone();
@@ -615,7 +685,7 @@ fn pcg(
     let mut iterations = 0;
     while !converged && iterations < max_iterations {
         iterations += 1;
-        let ap = times(&pattern.csc, vals, &p);
+        let ap = a.times(&p);
         let pap = dot(&p, &ap);
         if !(pap > 0.0 && pap.is_finite()) {
             return (iterations, false);
@@ -817,7 +887,7 @@ mod tests {
         solver.ensure_blocks(&dof, [pair].into_iter()).unwrap();
         solver.factor = Factor::new(&solver.pattern, &solver.order).unwrap();
         // The same matrix on the grown pattern (the coupling's entries zero).
-        let mut vals = solver.zero_values();
+        let mut vals = solver.slots().zero_values();
         for c in 0..n {
             for k in a.symbolic().col_range(c) {
                 let r = a.symbolic().row_idx()[k];
@@ -868,7 +938,7 @@ mod tests {
             .ensure_blocks(&dof, [near].into_iter())
             .unwrap()
             .is_none());
-        let before = solver.extra_slots(near.0, near.1);
+        let before = solver.slots().extra_slots(near.0, near.1);
         assert!(solver
             .ensure_blocks(&dof, [far, near].into_iter())
             .unwrap()
@@ -877,19 +947,23 @@ mod tests {
         let p = solver.pattern();
         let mut want = Vec::new();
         visit_entries(&tets, &dof, |_, r, c| want.push((r, c)));
-        assert_eq!(solver.tissue_slots().len(), want.len());
-        for (&k, &(r, c)) in solver.tissue_slots().iter().zip(&want) {
+        assert_eq!(solver.slots().tissue_slots().len(), want.len());
+        for (&k, &(r, c)) in solver.slots().tissue_slots().iter().zip(&want) {
             let k = k as usize;
             assert!(p.col_range(c).contains(&k) && p.row_idx()[k] == r);
         }
         for (a, b) in [far, near] {
-            let got = solver.extra_slots(a, b);
+            let got = solver.slots().extra_slots(a, b);
             assert_eq!(got, block_slots(p, &dof, a, b).unwrap());
             for_block_entries(&dof, a, b, |k, r, c| {
                 assert!(p.col_range(c).contains(&got[k]) && p.row_idx()[got[k]] == r);
             });
         }
-        assert_ne!(before, solver.extra_slots(near.0, near.1), "moved along");
+        assert_ne!(
+            before,
+            solver.slots().extra_slots(near.0, near.1),
+            "moved along"
+        );
         // The same pattern as one built with the pair from the start.
         let mut pairs: Vec<_> = want.iter().map(|&(r, c)| Pair::new(r, c)).collect();
         pairs.extend((0..n).map(|d| Pair::new(d, d)));
@@ -899,13 +973,14 @@ mod tests {
         assert_eq!(p.row_idx(), direct.row_idx());
         // A matrix that couples the far pair: the tissue's values moved to the grown
         // pattern plus a small symmetric block between the two nodes.
-        let mut vals = solver.zero_values();
+        let mut vals = solver.slots().zero_values();
         let old = Solver::new(nodes, &tets, &dof, n).unwrap();
-        for (k, s) in old.tissue_slots().iter().enumerate() {
-            vals[solver.tissue_slots()[k] as usize] = a.val()[*s as usize];
+        for (k, s) in old.slots().tissue_slots().iter().enumerate() {
+            vals[solver.slots().tissue_slots()[k] as usize] = a.val()[*s as usize];
         }
         let diag = a.val()[slot(old.pattern(), 0, 0).unwrap()];
         for s in solver
+            .slots()
             .extra_slots(far.0, far.1)
             .into_iter()
             .filter(|s| *s != usize::MAX)

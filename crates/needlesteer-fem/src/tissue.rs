@@ -9,14 +9,17 @@
 //!
 //! The system is solved by conjugate gradients to a relative residual of
 //! [`crate::solver::STEP_PCG_TOLERANCE`], preconditioned by a Cholesky factor of a
-//! recent step's matrix ([`crate::solver`]). The sparsity pattern only grows when an
+//! recent step's matrix ([`crate::solver`]); its products with the matrix are computed
+//! element by element, and the matrix is assembled only when a factorization needs it
+//! ([`crate::system`]). The sparsity pattern only grows when an
 //! external term couples two nodes that no element couples; the symbolic analysis is
 //! redone only at the next factorization after that, and every step reuses it, the
 //! factor's storage and the scratch buffers.
 
 use crate::coupling::External;
-use crate::element::{packed_index, Tet, PACKED};
-use crate::solver::{visit_entries, Solver};
+use crate::element::Tet;
+use crate::solver::Solver;
+use crate::system::{element_values, ElementSlots, RotatedElement, StepSystem};
 use crate::{FemError, Material, Mesh};
 use faer::sparse::SparseColMat;
 use nalgebra::{Matrix3, Point3, Vector3};
@@ -30,10 +33,12 @@ pub struct StepTimings {
     pub steps: usize,
     /// Element rotations, forces and `K v`.
     pub elements_s: f64,
-    /// Filling the system matrix (elements and external blocks).
-    pub matrix_s: f64,
-    /// The linear solve: conjugate gradients, numeric factorizations and symbolic
-    /// analyses.
+    /// The external terms and the right-hand side.
+    pub rhs_s: f64,
+    /// The linear solve: conjugate gradients (their products with the system matrix
+    /// computed element by element, [`crate::system`]), and at a numeric
+    /// factorization the matrix's assembly, the factorization and any symbolic
+    /// analysis.
     pub solve_s: f64,
     /// Growing the pattern when an external term couples two nodes for the first time
     /// (included in `elements_s`; its symbolic analysis waits for the next
@@ -63,12 +68,8 @@ pub struct Tissue {
     dof: Vec<Option<usize>>,
     free: usize,
     solver: Solver,
-    /// Where each element's matrix entries sit: element `e` fills the tissue slots
-    /// `entry_start[e]..entry_start[e + 1]` from the entries `entry_local` of its
-    /// packed 12 × 12 matrices ([`packed_index`]; in the order of
-    /// [`crate::solver::visit_entries`]).
-    entry_local: Vec<u8>,
-    entry_start: Vec<usize>,
+    /// Where each element's matrix entries sit in the pattern.
+    slots: ElementSlots,
     /// Each element's corotation at the last step: the warm start of the next.
     rotations: Vec<Matrix3<f64>>,
     /// Cumulative phase timings of the steps so far.
@@ -93,8 +94,8 @@ struct ElementPass {
     mv: Vec<Vector3<f64>>,
     /// Each element's corotation.
     rotations: Vec<Matrix3<f64>>,
-    /// CSC values of `a_m M + a_k K`.
-    values: Vec<f64>,
+    /// Each element's data for products with `a_m M + a_k K`.
+    rotated: Vec<RotatedElement>,
     /// The smallest element volume ratio `det F`.
     min_volume_ratio: f64,
 }
@@ -110,25 +111,6 @@ fn node_masses(tets: &[Tet], density: f64, nodes: usize) -> Vec<f64> {
     }
     mass
 }
-
-/// The consistent mass of a linear tetrahedron over `ρ V / 20`, packed like its
-/// stiffness ([`packed_index`]): `(1 + δ_ab) δ_ij` for row `3 a + i`, column `3 b + j`,
-/// the exact integral of `ρ N_a N_b` over the element.
-const CONSISTENT_MASS: [f64; PACKED] = {
-    let mut m = [0.0; PACKED];
-    let mut row = 0;
-    while row < 12 {
-        let mut col = 0;
-        while col <= row {
-            if row % 3 == col % 3 {
-                m[packed_index(row, col)] = if row / 3 == col / 3 { 2.0 } else { 1.0 };
-            }
-            col += 1;
-        }
-        row += 1;
-    }
-    m
-};
 
 /// Numbers the free DOFs in global order (`3 node + axis`), `fixed(p)` saying which
 /// axes of the node at rest position `p` are held; returns the numbering and the count.
@@ -176,14 +158,7 @@ impl Tissue {
         let mass = node_masses(&tets, material.density, n);
         let (dof, free) = number_dofs(&mesh.nodes, fixed)?;
         let solver = Solver::new(&mesh.nodes, &tets, &dof, free)?;
-        let mut entry_local = Vec::new();
-        let mut entry_start = vec![0];
-        for t in &tets {
-            visit_entries(std::slice::from_ref(t), &dof, |l, _, _| {
-                entry_local.push(packed_index(l / 12, l % 12) as u8)
-            });
-            entry_start.push(entry_local.len());
-        }
+        let slots = ElementSlots::new(&tets, &dof);
         let x = mesh.nodes.clone();
         let rotations = vec![Matrix3::identity(); tets.len()];
         Ok(Self {
@@ -197,8 +172,7 @@ impl Tissue {
             dof,
             free,
             solver,
-            entry_local,
-            entry_start,
+            slots,
             timings: StepTimings::default(),
             last_min_volume_ratio: 1.0,
         })
@@ -332,29 +306,16 @@ impl Tissue {
         Assembly { rotations, energy }
     }
 
-    /// The CSC values of `a_m M + a_k K` (K corotated by `rotations`) on the pattern,
-    /// summed through the precomputed slots in the order of
-    /// [`crate::solver::visit_entries`].
+    /// The CSC values of `a_m M + a_k K` (K corotated by `rotations`) on the pattern.
     fn matrix_values(&self, rotations: &[Matrix3<f64>], a_m: f64, a_k: f64) -> Vec<f64> {
-        let mut vals = self.solver.zero_values();
-        for (e, (t, r)) in self.tets.iter().zip(rotations).enumerate() {
-            let h = t.grads.map(|g| r * g);
-            self.scatter_element(e, &t.rotated_stiffness(&h), a_k, a_m, &mut vals);
-        }
-        vals
-    }
-
-    /// Adds the lower-triangle entries of element `e`'s `a_k K_e + a_m M_e` through its
-    /// tissue slots, `K_e` the packed stiffness `m` and `M_e` the element's consistent
-    /// mass ([`CONSISTENT_MASS`]).
-    fn scatter_element(&self, e: usize, m: &[f64; PACKED], a_k: f64, a_m: f64, vals: &mut [f64]) {
-        let range = self.entry_start[e]..self.entry_start[e + 1];
-        let slots = &self.solver.tissue_slots()[range.clone()];
-        let a_m = a_m * self.material.density * self.tets[e].volume / 20.0;
-        let entries: [f64; PACKED] = std::array::from_fn(|l| a_k * m[l] + a_m * CONSISTENT_MASS[l]);
-        for (s, l) in slots.iter().zip(&self.entry_local[range]) {
-            vals[*s as usize] += entries[usize::from(*l)];
-        }
+        element_values(
+            &self.tets,
+            &self.slots,
+            self.material.density,
+            rotations,
+            (a_m, a_k),
+            self.solver.slots(),
+        )
     }
 
     /// The system matrix `a_m M + a_k K` over the free DOFs (lower triangle stored),
@@ -400,11 +361,21 @@ impl Tissue {
         ext.add_forces(&mut pass.forces);
         // External stiffness: h² K_e in the matrix, −h K_e v on the right-hand side.
         let ke_v = ext.stiffness_times(&self.v);
-        ext.add_matrix_blocks(h, &self.solver, &mut pass.values);
         let mut rhs = self.step_rhs(h, &pass, &ke_v);
         let t2 = Instant::now();
+        let system = StepSystem {
+            tets: &self.tets,
+            slots: &self.slots,
+            density: self.material.density,
+            rotations: &pass.rotations,
+            elements: &pass.rotated,
+            dof: &self.dof,
+            ext,
+            h,
+            coefficients: (a_m, a_k),
+        };
         self.solver
-            .solve(&pass.values, &mut rhs, crate::solver::STEP_PCG_TOLERANCE)?;
+            .solve_operator(&system, &mut rhs, crate::solver::STEP_PCG_TOLERANCE)?;
         if let Some(bad) = rhs.iter().find(|v| !v.is_finite()) {
             // Nothing has changed yet: the state stays the last finite one.
             return Err(FemError::NonFiniteStep {
@@ -415,7 +386,7 @@ impl Tissue {
         let t3 = Instant::now();
         self.timings.steps += 1;
         self.timings.elements_s += (t1 - t0).as_secs_f64();
-        self.timings.matrix_s += (t2 - t1).as_secs_f64();
+        self.timings.rhs_s += (t2 - t1).as_secs_f64();
         self.timings.solve_s += (t3 - t2).as_secs_f64();
         self.timings.solver = self.solver.stats();
         self.rotations = pass.rotations;
@@ -424,7 +395,8 @@ impl Tissue {
     }
 
     /// One pass over the elements at the current state: rotation (warm-started at the
-    /// last step's), forces, `K v` and the values of `a_m M + a_k K`.
+    /// last step's), forces, `K v`, `M v` and what products with `a_m M + a_k K` need
+    /// ([`RotatedElement`]).
     ///
     /// The elements are split into two fixed halves, each summed into buffers of its own
     /// (on two threads when the rayon pool has them), and the halves are added in order:
@@ -444,10 +416,8 @@ impl Tissue {
         for (a, b) in pass.mv.iter_mut().zip(&upper.mv) {
             *a += b;
         }
-        for (a, b) in pass.values.iter_mut().zip(&upper.values) {
-            *a += b;
-        }
         pass.rotations.extend(upper.rotations);
+        pass.rotated.extend(upper.rotated);
         pass.min_volume_ratio = pass.min_volume_ratio.min(upper.min_volume_ratio);
         pass
     }
@@ -459,7 +429,7 @@ impl Tissue {
         let mut kv = vec![Vector3::zeros(); n_nodes];
         let mut mv = vec![Vector3::zeros(); n_nodes];
         let mut rotations = Vec::with_capacity(range.len());
-        let mut vals = self.solver.zero_values();
+        let mut rotated = Vec::with_capacity(range.len());
         let mut min_ratio = f64::INFINITY;
         for e in range {
             let (t, guess) = (&self.tets[e], &self.rotations[e]);
@@ -477,8 +447,12 @@ impl Tissue {
                 kv[*n] += c.kv[a];
                 mv[*n] += (vs[a] + sum) * m;
             }
-            let k = t.rotated_stiffness(&c.rotated_grads);
-            self.scatter_element(e, &k, a_k, a_m, &mut vals);
+            rotated.push(RotatedElement::new(
+                t,
+                &c.rotated_grads,
+                self.material.density,
+                (a_m, a_k),
+            ));
             rotations.push(r);
         }
         ElementPass {
@@ -486,7 +460,7 @@ impl Tissue {
             kv,
             mv,
             rotations,
-            values: vals,
+            rotated,
             min_volume_ratio: min_ratio,
         }
     }
@@ -578,6 +552,7 @@ impl Tissue {
 #[cfg(test)]
 mod tests {
     use super::*;
+    use crate::solver::visit_entries;
 
     /// Consistent nodal loads of a uniform pressure `p` (Pa, pushing down) on the top
     /// face `y = L` of a structured cube: each boundary triangle gives a third of
@@ -694,6 +669,79 @@ mod tests {
             .is_ok());
     }
 
+    /// The product computed element by element equals the product with the assembled
+    /// matrix (its lower triangle mirrored), in a deformed, moving state with external
+    /// stiffness and damping blocks, diagonal and between nodes no element couples,
+    /// some on fixed DOFs.
+    #[test]
+    fn element_products_match_the_assembled_matrix() {
+        use crate::solver::Operator;
+        let mut t = Tissue::paper_cube(4, Material::default()).unwrap();
+        let mut x = t.positions().to_vec();
+        let mut v = vec![Vector3::zeros(); x.len()];
+        for (i, (x, v)) in x.iter_mut().zip(&mut v).enumerate() {
+            if x.y > 1e-12 {
+                let s = i as f64;
+                *x += Vector3::new(0.004 * (s * 0.37).sin(), 0.003 * (s * 0.7).cos(), 0.002);
+                *v = Vector3::new((s * 0.21).cos(), 0.5, (s * 1.3).sin()) * 0.01;
+            }
+        }
+        t.set_positions(&x).unwrap();
+        t.set_velocities(&v).unwrap();
+        let bottom = t.mesh().nodes.iter().position(|p| p.y < 1e-12).unwrap();
+        let top = t.mesh().nodes.len() - 1;
+        let block = |k: f64| Matrix3::new(3.0, 0.5, -0.2, 0.7, 2.0, 0.1, -0.4, 0.3, 1.5) * k;
+        let ext = External {
+            forces: vec![],
+            // A non-symmetric diagonal block: only its lower triangle counts.
+            stiffness: vec![
+                (top, top, block(400.0)),
+                (top, 0, block(-90.0)),
+                (top, bottom, block(50.0)),
+            ],
+            damping: vec![
+                (top - 7, 3, block(2.0)),
+                (5, 5, block(1.0)),
+                (2, 9, block(7.0)),
+            ],
+        };
+        t.ensure_pattern(&ext).unwrap();
+        let h = 0.02;
+        let coefficients = (1.0 + h, h * h + 0.01 * h);
+        let pass = t.element_pass(coefficients.0, coefficients.1);
+        let system = StepSystem {
+            tets: &t.tets,
+            slots: &t.slots,
+            density: t.material.density,
+            rotations: &pass.rotations,
+            elements: &pass.rotated,
+            dof: &t.dof,
+            ext: &ext,
+            h,
+            coefficients,
+        };
+        let vals = system.values(t.solver.slots());
+        let pattern = t.solver.pattern();
+        let z: Vec<f64> = (0..t.free_dofs())
+            .map(|i| (i as f64 * 0.613).sin())
+            .collect();
+        let mut want = vec![0.0; z.len()];
+        for c in 0..pattern.ncols() {
+            for k in pattern.col_range(c) {
+                let r = pattern.row_idx()[k];
+                want[r] += vals[k] * z[c];
+                if r != c {
+                    want[c] += vals[k] * z[r];
+                }
+            }
+        }
+        let got = system.times(&z);
+        let scale = want.iter().fold(0.0, |m: f64, w| m.max(w.abs()));
+        for (i, (g, w)) in got.iter().zip(&want).enumerate() {
+            assert!((g - w).abs() <= 1e-12 * scale, "DOF {i}: {g} vs {w}");
+        }
+    }
+
     /// With damping and no forcing, the total energy decays monotonically.
     #[test]
     fn energy_decays_under_damping() {
@@ -729,7 +777,7 @@ mod tests {
         let t = Tissue::paper_cube(2, Material::default()).unwrap();
         let mut want = Vec::new();
         visit_entries(&t.tets, &t.dof, |_, r, c| want.push((r, c)));
-        let slots = t.solver.tissue_slots();
+        let slots = t.solver.slots().tissue_slots();
         assert_eq!(slots.len(), want.len());
         let p = t.solver.pattern();
         for (&k, &(r, c)) in slots.iter().zip(&want) {
