@@ -93,8 +93,9 @@ pub(crate) fn element_values(
     vals
 }
 
-/// What a product needs of one element at one step.
-#[derive(Debug, Clone, Copy, PartialEq)]
+/// What a product needs of one element at one step (the default: an element of
+/// nothing, with zero coefficients, before it is filled).
+#[derive(Debug, Clone, Copy, PartialEq, Default)]
 pub(crate) struct RotatedElement {
     nodes: [usize; 4],
     /// `g_a = R ∇N_a` of nodes 1 to 3, 1/m (`g_0 = −(g_1 + g_2 + g_3)`).

@@ -100,6 +100,18 @@ struct ElementPass {
     min_volume_ratio: f64,
 }
 
+/// What one half of an element pass sums over the nodes.
+struct NodeSums {
+    /// Elastic node forces, N.
+    forces: Vec<Vector3<f64>>,
+    /// `K v`, N/s.
+    kv: Vec<Vector3<f64>>,
+    /// `M v`, kg m/s.
+    mv: Vec<Vector3<f64>>,
+    /// The smallest element volume ratio `det F`.
+    min_volume_ratio: f64,
+}
+
 /// Node masses (kg), the row sums of the consistent mass matrix: each element gives a
 /// quarter of its mass `ρ V` to each of its nodes.
 fn node_masses(tets: &[Tet], density: f64, nodes: usize) -> Vec<f64> {
@@ -402,10 +414,14 @@ impl Tissue {
     /// (on two threads when the rayon pool has them), and the halves are added in order:
     /// the same sums, bit for bit, whatever the number of threads.
     fn element_pass(&self, a_m: f64, a_k: f64) -> ElementPass {
-        let half = self.tets.len() / 2;
+        let (n, half) = (self.tets.len(), self.tets.len() / 2);
+        let mut rotations = vec![Matrix3::zeros(); n];
+        let mut rotated = vec![RotatedElement::default(); n];
+        let (r_low, r_high) = rotations.split_at_mut(half);
+        let (e_low, e_high) = rotated.split_at_mut(half);
         let (mut pass, upper) = rayon::join(
-            || self.element_range(0..half, a_m, a_k),
-            || self.element_range(half..self.tets.len(), a_m, a_k),
+            || self.element_range(0..half, (r_low, e_low), a_m, a_k),
+            || self.element_range(half..n, (r_high, e_high), a_m, a_k),
         );
         for (a, b) in pass.forces.iter_mut().zip(&upper.forces) {
             *a += b;
@@ -416,22 +432,33 @@ impl Tissue {
         for (a, b) in pass.mv.iter_mut().zip(&upper.mv) {
             *a += b;
         }
-        pass.rotations.extend(upper.rotations);
-        pass.rotated.extend(upper.rotated);
-        pass.min_volume_ratio = pass.min_volume_ratio.min(upper.min_volume_ratio);
-        pass
+        ElementPass {
+            forces: pass.forces,
+            kv: pass.kv,
+            mv: pass.mv,
+            rotations,
+            rotated,
+            min_volume_ratio: pass.min_volume_ratio.min(upper.min_volume_ratio),
+        }
     }
 
-    /// The elements `range`'s part of [`Tissue::element_pass`].
-    fn element_range(&self, range: std::ops::Range<usize>, a_m: f64, a_k: f64) -> ElementPass {
+    /// The elements `range`'s part of [`Tissue::element_pass`]: their rotations and
+    /// product data into `out` (one entry per element of `range`), their node sums
+    /// returned.
+    fn element_range(
+        &self,
+        range: std::ops::Range<usize>,
+        out: (&mut [Matrix3<f64>], &mut [RotatedElement]),
+        a_m: f64,
+        a_k: f64,
+    ) -> NodeSums {
         let n_nodes = self.x.len();
         let mut f = vec![Vector3::zeros(); n_nodes];
         let mut kv = vec![Vector3::zeros(); n_nodes];
         let mut mv = vec![Vector3::zeros(); n_nodes];
-        let mut rotations = Vec::with_capacity(range.len());
-        let mut rotated = Vec::with_capacity(range.len());
         let mut min_ratio = f64::INFINITY;
-        for e in range {
+        let (rotations, rotated) = out;
+        for ((e, r_out), p_out) in range.zip(rotations).zip(rotated) {
             let (t, guess) = (&self.tets[e], &self.rotations[e]);
             let xs = t.nodes.map(|n| self.x[n]);
             let vs = t.nodes.map(|n| self.v[n]);
@@ -447,20 +474,13 @@ impl Tissue {
                 kv[*n] += c.kv[a];
                 mv[*n] += (vs[a] + sum) * m;
             }
-            rotated.push(RotatedElement::new(
-                t,
-                &c.rotated_grads,
-                self.material.density,
-                (a_m, a_k),
-            ));
-            rotations.push(r);
+            *p_out = RotatedElement::new(t, &c.rotated_grads, self.material.density, (a_m, a_k));
+            *r_out = r;
         }
-        ElementPass {
+        NodeSums {
             forces: f,
             kv,
             mv,
-            rotations,
-            rotated,
             min_volume_ratio: min_ratio,
         }
     }
