@@ -216,14 +216,21 @@ impl Tet {
         };
         let sigma = stress(rt * f - Matrix3::identity());
         let sigma_dot = stress(rt * fdot);
+        // R σ and R σ̇ once; node 0's terms are minus the sum of the others' (its
+        // gradient is minus theirs).
+        let (p, pd) = (r * sigma * self.volume, r * sigma_dot * self.volume);
         let mut forces = [Vector3::zeros(); 4];
         let mut kv = [Vector3::zeros(); 4];
         let mut rotated_grads = [Vector3::zeros(); 4];
-        for a in 0..4 {
-            forces[a] = -(r * (sigma * self.grads[a])) * self.volume;
-            kv[a] = (r * (sigma_dot * self.grads[a])) * self.volume;
-            rotated_grads[a] = r * self.grads[a];
+        for a in 1..4 {
+            let g = &self.grads[a];
+            forces[a] = -(p * g);
+            kv[a] = pd * g;
+            rotated_grads[a] = r * g;
         }
+        forces[0] = -(forces[1] + forces[2] + forces[3]);
+        kv[0] = -(kv[1] + kv[2] + kv[3]);
+        rotated_grads[0] = -(rotated_grads[1] + rotated_grads[2] + rotated_grads[3]);
         Corotated {
             forces,
             kv,
