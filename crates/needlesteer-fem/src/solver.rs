@@ -23,9 +23,9 @@
 //! ([`crate::subtree_solve`]). Both run on two threads when the rayon pool has them,
 //! with the same arithmetic whatever the number of threads. When an external term
 //! couples a node pair for the first time, the pattern grows in place: the new entries
-//! are merged into their columns and every slot moves along. The factor of the smaller pattern stays the
-//! preconditioner (it is a factor of the same order and size); the grown pattern is
-//! analysed when the factor is next computed.
+//! are merged into their columns and every slot moves along. The factor of the smaller
+//! pattern stays the preconditioner (it is a factor of the same order and size); the
+//! grown pattern is analysed when the factor is next computed.
 
 use crate::element::Tet;
 use crate::subtree_solve::SubtreeSolve;
@@ -81,8 +81,8 @@ pub struct SolveStats {
 pub(crate) struct Pattern {
     csc: SymbolicSparseColMat<usize>,
     /// For each element entry in assembly order (the order of [`visit_entries`]), its
-    /// position in the CSC values. Four bytes: the element pass reads them all at every
-    /// step (at 12 cells 0.8 million of them), and the finest mesh's pattern
+    /// position in the CSC values. Four bytes: every assembly reads them all (at 12
+    /// cells 0.8 million of them), and the finest mesh's pattern
     /// ([`crate::mesh::MAX_CELLS`]: about 4.3 million entries) is far below `u32::MAX`.
     slots: Vec<u32>,
     /// CSC slots of the lower-triangle entries of each externally coupled node block
