@@ -76,18 +76,10 @@ impl External {
     }
 
     /// `K_e v` for node velocities `v` (m/s), the symmetric `K_e` given by its lower
-    /// blocks, N/s.
+    /// blocks (a diagonal block by its lower triangle mirrored, as in the matrix), N/s.
     pub(crate) fn stiffness_times(&self, v: &[Vector3<f64>]) -> Vec<Vector3<f64>> {
         let mut ke_v = vec![Vector3::zeros(); v.len()];
-        for &(a, b, ref k) in &self.stiffness {
-            if a < b {
-                continue;
-            }
-            ke_v[a] += k * v[b];
-            if a != b {
-                ke_v[b] += k.transpose() * v[a];
-            }
-        }
+        add_blocks_times(&self.stiffness, 1.0, v, &mut ke_v);
         ke_v
     }
 
@@ -111,24 +103,35 @@ impl External {
     }
 
     /// Adds `(h² K_e + h C_e) p` to `y` (node vectors: `p` in m/s, `y` in N·s), the
-    /// matrix of [`External::add_matrix_blocks`]: a block `(a, b)`, `a > b`, acts as
-    /// itself on `p_b` and transposed on `p_a`, a diagonal block by its lower triangle
-    /// mirrored. Entries on fixed DOFs must see zeros in `p` and be ignored in `y`.
+    /// matrix of [`External::add_matrix_blocks`]. Entries on fixed DOFs must see zeros
+    /// in `p` and be ignored in `y`.
     pub(crate) fn add_matrix_times(&self, h: f64, p: &[Vector3<f64>], y: &mut [Vector3<f64>]) {
-        for (blocks, scale) in [(&self.stiffness, h * h), (&self.damping, h)] {
-            for &(a, b, ref k) in blocks {
-                if a < b {
-                    continue;
-                }
-                if a == b {
-                    let lower = k.lower_triangle();
-                    let m = lower + lower.transpose() - Matrix3::from_diagonal(&k.diagonal());
-                    y[a] += m * p[a] * scale;
-                } else {
-                    y[a] += k * p[b] * scale;
-                    y[b] += k.transpose() * p[a] * scale;
-                }
-            }
+        add_blocks_times(&self.stiffness, h * h, p, y);
+        add_blocks_times(&self.damping, h, p, y);
+    }
+}
+
+/// Adds `scale B p` to `y` for the symmetric matrix `B` given by its lower blocks
+/// `blocks`: a block `(a, b)`, `a > b`, acts as itself on `p_b` and transposed on `p_a`,
+/// a diagonal block by its lower triangle mirrored (as the assembled matrix stores it);
+/// blocks with `a < b` are not read.
+fn add_blocks_times(
+    blocks: &[(usize, usize, Matrix3<f64>)],
+    scale: f64,
+    p: &[Vector3<f64>],
+    y: &mut [Vector3<f64>],
+) {
+    for &(a, b, ref k) in blocks {
+        if a < b {
+            continue;
+        }
+        if a == b {
+            let lower = k.lower_triangle();
+            let m = lower + lower.transpose() - Matrix3::from_diagonal(&k.diagonal());
+            y[a] += m * p[a] * scale;
+        } else {
+            y[a] += k * p[b] * scale;
+            y[b] += k.transpose() * p[a] * scale;
         }
     }
 }
