@@ -5,7 +5,7 @@
 //! backward-Euler time integration ([`tissue`]), solved by conjugate gradients
 //! preconditioned with faer's sparse Cholesky factor of a recent step (symbolic analysis
 //! once, redone only after the needle coupled new nodes; a single-precision numeric
-//! factorization every 20 steps).
+//! factorization every 20 steps, stored in half precision for the solves).
 //!
 //! **Units: SI** (metres, kilograms, seconds, pascals, newtons), unlike the rest of
 //! needlesteer. The default scene is the paper's: a 10 cm cube `[0, 0.1]³ m`, `y` up,
@@ -32,6 +32,7 @@ pub mod coupling;
 pub mod element;
 pub mod embedding;
 pub mod error;
+mod half;
 pub mod insertion;
 pub mod line;
 pub mod material;

@@ -28,11 +28,12 @@
 //! grown pattern is analysed when the factor is next computed.
 
 use crate::element::Tet;
+use crate::half::HalfValues;
 use crate::subtree_solve::SubtreeSolve;
 use crate::FemError;
 use faer::dyn_stack::{MemBuffer, MemStack};
 use faer::perm::PermRef;
-use faer::sparse::linalg::cholesky::supernodal::{SupernodalLltRef, SymbolicSupernodalCholesky};
+use faer::sparse::linalg::cholesky::supernodal::SymbolicSupernodalCholesky;
 use faer::sparse::linalg::cholesky::{
     factorize_symbolic_cholesky, CholeskySymbolicParams, SymbolicCholesky, SymbolicCholeskyRaw,
     SymmetricOrdering,
@@ -96,15 +97,17 @@ pub(crate) struct Pattern {
 
 /// A symbolic analysis, the numeric factor computed on it, and reusable storage.
 ///
-/// The factor is single precision: it only preconditions conjugate gradients, which
-/// work in double precision and reach their tolerance whatever the factor's rounding
-/// (about `κ(A) · 6·10⁻⁸` relative, far below the change of the matrix over a few
-/// steps); a triangular solve with it reads half the bytes.
+/// The factor is computed in single precision and stored for the solves in half
+/// precision ([`crate::half`]): it only preconditions conjugate gradients, which work
+/// in double precision and reach their tolerance whatever the factor's rounding; a
+/// triangular solve with it reads a quarter of the bytes of a double-precision one.
 struct Factor {
     symbolic: SymbolicCholesky<usize>,
     /// The [`Pattern::version`] analysed.
     version: usize,
     values: Vec<f32>,
+    /// The factor's values in half precision, what the solves read ([`crate::half`]).
+    half: HalfValues,
     /// The matrix values, and a right-hand side, rounded to single precision.
     matrix: Vec<f32>,
     work: Vec<f32>,
@@ -552,6 +555,7 @@ impl Factor {
         }
         Ok(Self {
             values: vec![0.0; symbolic.len_val()],
+            half: HalfValues::new(symbolic.len_val()),
             matrix: vec![0.0; pattern.csc.row_idx().len()],
             work: vec![0.0; n],
             factor_scratch: MemBuffer::new(
@@ -565,7 +569,7 @@ impl Factor {
     }
 
     /// The numeric factorization of the matrix with CSC values `vals` on `pattern`
-    /// (the one analysed), in single precision.
+    /// (the one analysed), in single precision, stored in half precision.
     fn factorize(&mut self, pattern: &Pattern, vals: &[f64]) -> Result<(), FemError> {
         debug_assert_eq!(self.version, pattern.version);
         for (m, v) in self.matrix.iter_mut().zip(vals) {
@@ -583,13 +587,15 @@ impl Factor {
                 Default::default(),
             )
             .map_err(factorization_error)?;
+        self.half.store(&self.values);
         self.age = Some(0);
         Ok(())
     }
 
-    /// `v ← (L Lᵀ)⁻¹ v` with the stored factor: permuted into the analysis's order (the
-    /// fill-reducing order with faer's postorder of the elimination tree), solved on two
-    /// subtrees at once ([`SubtreeSolve`]), permuted back.
+    /// `v ← (L Lᵀ)⁻¹ v` with the stored factor (in half precision): permuted into the
+    /// analysis's order (the fill-reducing order with faer's postorder of the
+    /// elimination tree), solved on two subtrees at once ([`SubtreeSolve`]), permuted
+    /// back and scaled.
     fn precondition(&mut self, v: &mut [f64]) {
         // Factor::new accepts only supernodal analyses with an order.
         let (Ok(symbolic), Some(perm)) = (supernodal(&self.symbolic), self.symbolic.perm()) else {
@@ -599,10 +605,10 @@ impl Factor {
         for (w, f) in self.work.iter_mut().zip(fwd) {
             *w = v[*f] as f32;
         }
-        let l = SupernodalLltRef::new(symbolic, &self.values);
-        self.subtree.solve(l, &mut self.work);
+        self.subtree.solve(symbolic, &self.half, &mut self.work);
+        let scale = f64::from(self.half.solve_scale());
         for (x, i) in v.iter_mut().zip(inv) {
-            *x = f64::from(self.work[*i]);
+            *x = f64::from(self.work[*i]) * scale;
         }
     }
 }
@@ -833,9 +839,10 @@ mod tests {
     }
 
     /// The preconditioner's solve on two subtrees at once agrees with faer's serial
-    /// supernodal solve (the same factor, single precision) to its rounding, on a
-    /// pattern that splits evenly and on one grown by a coupling of two far nodes, and
-    /// `L Lᵀ y = b` holds to the factor's precision.
+    /// supernodal solve (the same factor, as stored in half precision) to
+    /// single-precision rounding, on a pattern that splits evenly and on one grown by a
+    /// coupling of two far nodes, and `A y = b` holds to the half-precision factor's
+    /// accuracy (a relative residual of 7.4·10⁻⁴ on the first).
     #[test]
     fn subtree_solve_matches_the_serial_supernodal_solve() {
         use crate::{Material, Tissue};
@@ -852,9 +859,17 @@ mod tests {
             let mut split = b.clone();
             solver.factor.precondition(&mut split);
             let f = &mut solver.factor;
+            // faer's serial solve with the factor as stored: rounded to half precision.
+            let unscale = 1.0 / f.half.solve_scale().sqrt();
+            let stored: Vec<f32> = f
+                .half
+                .values()
+                .iter()
+                .map(|h| crate::half::from_half(*h) * unscale)
+                .collect();
             let mut serial: Vec<f32> = b.iter().map(|v| *v as f32).collect();
             let mut scratch = MemBuffer::new(f.symbolic.solve_in_place_scratch::<f32>(1, Par::Seq));
-            LltRef::new(&f.symbolic, &f.values).solve_in_place_with_conj(
+            LltRef::new(&f.symbolic, &stored).solve_in_place_with_conj(
                 faer::Conj::No,
                 faer::MatMut::from_column_major_slice_mut(&mut serial, n, 1),
                 Par::Seq,
@@ -866,7 +881,7 @@ mod tests {
             let res = ay.iter().zip(&b).map(|(x, y)| (x - y).powi(2)).sum::<f64>();
             let norm = b.iter().map(|y| y * y).sum::<f64>();
             assert!(
-                (res / norm).sqrt() < 1e-4,
+                (res / norm).sqrt() < 2e-3,
                 "residual {}",
                 (res / norm).sqrt()
             );

@@ -23,8 +23,8 @@
 //! rows into a buffer of its own; the two buffers are added to the top's right-hand
 //! side in a fixed order, then `T` runs. Backward, `T` runs first, then `A` and `B` at
 //! once, each reading the top's solution. The arithmetic is the same whatever the
-//! number of threads. The dense kernels are faer's (the same calls as its own serial
-//! solve).
+//! number of threads. The factor is stored in half precision and solved with the dense
+//! kernels of [`crate::half`].
 //!
 //! The split is found from the elimination tree of the supernodes (descend from the
 //! root while it has one child; split the children of the first branching supernode
@@ -33,12 +33,8 @@
 //! of the other, and it joins the top; a factor whose tree does not branch is solved
 //! with everything in `T`, serially.
 
-use faer::linalg::matmul::matmul;
-use faer::linalg::triangular_solve::{
-    solve_lower_triangular_in_place, solve_upper_triangular_in_place,
-};
-use faer::sparse::linalg::cholesky::supernodal::{SupernodalLltRef, SymbolicSupernodalCholesky};
-use faer::{Accum, MatMut, MatRef, Par};
+use crate::half::{HalfValues, Kernels};
+use faer::sparse::linalg::cholesky::supernodal::SymbolicSupernodalCholesky;
 use std::ops::Range;
 
 /// The split of a supernodal factor's supernodes into two independent groups and the
@@ -89,9 +85,20 @@ impl SubtreeSolve {
         (self.col_b, self.col_top)
     }
 
-    /// `x ← (L Lᵀ)⁻¹ x` for the factor `l` that `self` was made for, `x` in the factor's
-    /// (permuted) order.
-    pub(crate) fn solve(&mut self, l: SupernodalLltRef<'_, usize, f32>, x: &mut [f32]) {
+    /// `x ← (L̃ L̃ᵀ)⁻¹ x` for the stored factor `half` of the analysis `symbolic` that
+    /// `self` was made for (`L̃ = 2⁻ᵏ L`: the caller scales by
+    /// [`HalfValues::solve_scale`]), `x` in the factor's (permuted) order.
+    pub(crate) fn solve(
+        &mut self,
+        symbolic: &SymbolicSupernodalCholesky<usize>,
+        half: &HalfValues,
+        x: &mut [f32],
+    ) {
+        let l = Stored {
+            symbolic,
+            values: half.values(),
+            kernels: half.kernels(),
+        };
         let (col_b, col_top) = (self.col_b, self.col_top);
         let [ga, gb, gt] = self.groups.clone();
         let [tmp_a, tmp_b, tmp_t] = &mut self.tmp;
@@ -118,6 +125,33 @@ impl SubtreeSolve {
     }
 }
 
+/// A supernodal factor's structure and stored values, and the kernels to use.
+#[derive(Clone, Copy)]
+struct Stored<'a> {
+    symbolic: &'a SymbolicSupernodalCholesky<usize>,
+    values: &'a [u16],
+    kernels: Kernels,
+}
+
+impl<'a> Stored<'a> {
+    /// Supernode `s`: its first column, its column count, its rows below the diagonal
+    /// block and its values (column-major, the diagonal block's rows first).
+    fn node(&self, s: usize) -> (usize, usize, &'a [usize], &'a [u16]) {
+        let (begin, end) = (
+            self.symbolic.supernode_begin()[s],
+            self.symbolic.supernode_end()[s],
+        );
+        let vals = self.symbolic.col_ptr_for_val();
+        let node = self.symbolic.supernode(s);
+        (
+            begin,
+            end - begin,
+            node.pattern(),
+            &self.values[vals[s]..vals[s + 1]],
+        )
+    }
+}
+
 /// The columns a group owns: `x[start..start + x.len()]` of the whole right-hand side;
 /// rows from `top` on belong to the top.
 struct Part<'a> {
@@ -135,23 +169,21 @@ impl<'a> Part<'a> {
 /// The forward solve of the supernodes `group`, its updates of rows from `part.top` on
 /// subtracted into `top_updates` (indexed from `part.top`).
 fn forward(
-    l: SupernodalLltRef<'_, usize, f32>,
+    l: Stored<'_>,
     group: Range<usize>,
     part: Part<'_>,
     top_updates: &mut [f32],
     tmp: &mut [f32],
 ) {
     for s in group {
-        let node = l.supernode(s);
-        let m = node.val();
-        let size = m.ncols();
-        let (diag, below) = m.split_at_row(size);
-        let pattern = node.pattern();
-        let c = node.start() - part.start;
-        let mut xs = MatMut::from_column_major_slice_mut(&mut part.x[c..c + size], size, 1);
-        solve_lower_triangular_in_place(diag, xs.as_mut(), Par::Seq);
-        let t = MatMut::from_column_major_slice_mut(&mut tmp[..pattern.len()], pattern.len(), 1);
-        matmul(t, Accum::Replace, below, xs.as_ref(), 1.0, Par::Seq);
+        let (start, size, pattern, values) = l.node(s);
+        let c = start - part.start;
+        l.kernels.forward(
+            values,
+            size,
+            &mut part.x[c..c + size],
+            &mut tmp[..pattern.len()],
+        );
         for (&i, &u) in pattern.iter().zip(tmp.iter()) {
             if i < part.top {
                 part.x[i - part.start] -= u;
@@ -164,19 +196,9 @@ fn forward(
 
 /// The backward solve of the supernodes `group` (in reverse order), reading the rows
 /// from `part.top` on from `top` (the top's solution, indexed from `part.top`).
-fn backward(
-    l: SupernodalLltRef<'_, usize, f32>,
-    group: Range<usize>,
-    part: Part<'_>,
-    top: &[f32],
-    tmp: &mut [f32],
-) {
+fn backward(l: Stored<'_>, group: Range<usize>, part: Part<'_>, top: &[f32], tmp: &mut [f32]) {
     for s in group.rev() {
-        let node = l.supernode(s);
-        let m = node.val();
-        let size = m.ncols();
-        let (diag, below) = m.split_at_row(size);
-        let pattern = node.pattern();
+        let (start, size, pattern, values) = l.node(s);
         for (t, &i) in tmp.iter_mut().zip(pattern) {
             *t = if i < part.top {
                 part.x[i - part.start]
@@ -184,18 +206,13 @@ fn backward(
                 top[i - part.top]
             };
         }
-        let c = node.start() - part.start;
-        let mut xs = MatMut::from_column_major_slice_mut(&mut part.x[c..c + size], size, 1);
-        let t = MatRef::from_column_major_slice(&tmp[..pattern.len()], pattern.len(), 1);
-        matmul(
-            xs.as_mut(),
-            Accum::Add,
-            below.transpose(),
-            t,
-            -1.0,
-            Par::Seq,
+        let c = start - part.start;
+        l.kernels.backward(
+            values,
+            size,
+            &mut part.x[c..c + size],
+            &tmp[..pattern.len()],
         );
-        solve_upper_triangular_in_place(diag.transpose(), xs, Par::Seq);
     }
 }
 
@@ -277,7 +294,7 @@ mod tests {
     };
     use faer::sparse::linalg::SupernodalThreshold;
     use faer::sparse::{SparseColMat, Triplet};
-    use faer::Side;
+    use faer::{Par, Side};
 
     /// A chain (a tridiagonal matrix in its own order) has an elimination tree that
     /// never branches: everything is in the top, and the solve is the serial one,
@@ -324,18 +341,60 @@ mod tests {
             .unwrap();
         let mut split = SubtreeSolve::new(sn);
         assert_eq!(split.group_sizes(), [0, 0, sn.n_supernodes()]);
+        let mut half = HalfValues::new(values.len());
+        half.store(&values);
         // x = (1, 2, …, n): b = A x.
         let x: Vec<f32> = (1..=n).map(|i| i as f32).collect();
-        let mut b: Vec<f32> = (0..n)
+        let b: Vec<f32> = (0..n)
             .map(|i| {
                 let left = if i > 0 { x[i - 1] } else { 0.0 };
                 let right = if i + 1 < n { x[i + 1] } else { 0.0 };
                 4.0 * x[i] - left - right
             })
             .collect();
-        split.solve(SupernodalLltRef::new(sn, &values), &mut b);
-        for (got, want) in b.iter().zip(&x) {
-            assert!((got - want).abs() < 1e-5 * n as f32, "{got} vs {want}");
+        let mut got = b.clone();
+        split.solve(sn, &half, &mut got);
+        let scale = f64::from(half.solve_scale());
+        // The stored factor as a dense matrix in f64, and (L̃ L̃ᵀ)⁻¹ b by substitution.
+        let mut l = vec![vec![0.0f64; n]; n];
+        let (begin, end, vals) = (
+            sn.supernode_begin(),
+            sn.supernode_end(),
+            sn.col_ptr_for_val(),
+        );
+        for s in 0..sn.n_supernodes() {
+            let cols = begin[s]..end[s];
+            let rows: Vec<usize> = cols
+                .clone()
+                .chain(sn.supernode(s).pattern().iter().copied())
+                .collect();
+            for (jj, j) in cols.enumerate() {
+                for (ii, &i) in rows.iter().enumerate() {
+                    let h = half.values()[vals[s] + jj * rows.len() + ii];
+                    l[i][j] = f64::from(crate::half::from_half(h));
+                }
+            }
+        }
+        let mut y: Vec<f64> = b.iter().map(|v| f64::from(*v)).collect();
+        for i in 0..n {
+            y[i] = (y[i] - (0..i).map(|j| l[i][j] * y[j]).sum::<f64>()) / l[i][i];
+        }
+        for i in (0..n).rev() {
+            y[i] = (y[i] - (i + 1..n).map(|j| l[j][i] * y[j]).sum::<f64>()) / l[i][i];
+        }
+        for ((g, r), want) in got.iter().zip(&y).zip(&x) {
+            let g = f64::from(*g) * scale;
+            // The solve with the stored factor, to single precision; and that factor
+            // is A's to half precision.
+            assert!(
+                (g - r * scale).abs() < 1e-5 * f64::from(*want),
+                "{g} vs {}",
+                r * scale
+            );
+            assert!(
+                (g - f64::from(*want)).abs() < 3e-3 * f64::from(*want),
+                "{g} vs {want}"
+            );
         }
     }
 }

@@ -1,0 +1,564 @@
+//! Half-precision storage of the preconditioner's Cholesky factor, and the dense
+//! kernels of its triangular solves.
+//!
+//! Applying the factor streams all of it twice (a forward and a backward solve), a
+//! few times per step; on the 16-cell mesh the factor is 6.2 million entries, far
+//! beyond the caches, so the solves are bound by memory bandwidth. Stored in IEEE
+//! binary16 (`u16` bits: 1 sign, 5 exponent, 10 mantissa bits, relative rounding
+//! `2⁻¹¹ ≈ 4.9·10⁻⁴`) it reads half the bytes of single precision. The arithmetic
+//! stays single precision: each entry is widened as it is read, and the conjugate
+//! gradients around the solves work in double precision, so the rounding only makes
+//! the preconditioner a slightly worse approximation of `A⁻¹` (on the Figure 8 trial
+//! a factor rounded to binary16 took 3.36 instead of 3.30 iterations per step at 8
+//! cells, 3.89 instead of 3.81 at 12).
+//!
+//! The factor is scaled by a power of two `2⁻ᵏ` before rounding so that its largest
+//! entry lies in `[2¹³, 2¹⁴]`, well inside binary16's range (largest finite 65504) and
+//! with normal numbers down to `3.7·10⁻⁹` of it; `(L Lᵀ)⁻¹ = 2⁻²ᵏ (L̃ L̃ᵀ)⁻¹` exactly.
+//!
+//! The kernels come in two forms with the same arithmetic, bit for bit: AVX2 with FMA
+//! and F16C, chosen at run time where the processor has them, and a portable scalar
+//! form. Every sum has a fixed order: an *axpy* `y_i ← fma(a_i, s, y_i)` element by
+//! element, a *dot* product over eight lanes (`i mod 8`) for the first `8 ⌊n/8⌋`
+//! terms, reduced as `((l₀+l₄)+(l₂+l₆))+((l₁+l₅)+(l₃+l₇))`, plus the rest summed in
+//! order.
+
+/// Whether this processor runs the vector kernels (AVX2, FMA and F16C).
+pub(crate) fn simd_available() -> bool {
+    #[cfg(target_arch = "x86_64")]
+    {
+        std::arch::is_x86_feature_detected!("avx2")
+            && std::arch::is_x86_feature_detected!("fma")
+            && std::arch::is_x86_feature_detected!("f16c")
+    }
+    #[cfg(not(target_arch = "x86_64"))]
+    {
+        false
+    }
+}
+
+/// `x` rounded to the nearest binary16 (ties to even; overflow to infinity, NaN
+/// kept), as its bits.
+pub(crate) fn to_half(x: f32) -> u16 {
+    let bits = x.to_bits();
+    let sign = ((bits >> 16) & 0x8000) as u16;
+    let abs = bits & 0x7fff_ffff;
+    if abs >= 0x7f80_0000 {
+        // Infinity, or NaN (kept quiet).
+        return sign | 0x7c00 | if abs > 0x7f80_0000 { 0x0200 } else { 0 };
+    }
+    if abs >= 0x477f_f000 {
+        // 65520 and above round to infinity.
+        return sign | 0x7c00;
+    }
+    if abs < 0x3880_0000 {
+        // Below 2⁻¹⁴: a subnormal (or zero) in units of 2⁻²⁴; the scaling is exact,
+        // and a round up to 2¹⁰ units is the smallest normal's encoding.
+        let units = (f32::from_bits(abs) * 16_777_216.0).round_ties_even();
+        return sign | units as u16;
+    }
+    let exponent = (abs >> 23) - 112;
+    let mantissa = abs & 0x007f_ffff;
+    let mut h = (exponent << 10) | (mantissa >> 13);
+    let rest = mantissa & 0x1fff;
+    if rest > 0x1000 || (rest == 0x1000 && h & 1 == 1) {
+        // A carry into the exponent is the right rounding too.
+        h += 1;
+    }
+    sign | h as u16
+}
+
+/// The binary16 with bits `h`, widened (exactly).
+pub(crate) fn from_half(h: u16) -> f32 {
+    let sign = u32::from(h & 0x8000) << 16;
+    let exponent = u32::from((h >> 10) & 0x1f);
+    let mantissa = u32::from(h & 0x03ff);
+    let magnitude = match exponent {
+        0 => mantissa as f32 * f32::from_bits(0x3380_0000), // units of 2⁻²⁴
+        31 => f32::from_bits(0x7f80_0000 | (mantissa << 13)),
+        _ => f32::from_bits(((exponent + 112) << 23) | (mantissa << 13)),
+    };
+    f32::from_bits(sign | magnitude.to_bits())
+}
+
+/// A supernodal factor's values in binary16, scaled by `2⁻ᵏ`, with the kernels to
+/// solve with it.
+pub(crate) struct HalfValues {
+    values: Vec<u16>,
+    /// `k`: the stored values are `2⁻ᵏ L`.
+    scale_exponent: i32,
+    simd: bool,
+}
+
+impl HalfValues {
+    /// Storage for `len` values, the kernels chosen for this processor.
+    pub(crate) fn new(len: usize) -> Self {
+        Self::with_kernels(len, simd_available())
+    }
+
+    /// Storage for `len` values with the vector kernels if `simd` (and available) or
+    /// the scalar ones.
+    pub(crate) fn with_kernels(len: usize, simd: bool) -> Self {
+        Self {
+            values: vec![0; len],
+            scale_exponent: 0,
+            simd: simd && simd_available(),
+        }
+    }
+
+    /// Stores `values` (the same length), scaled and rounded (see the module
+    /// documentation).
+    pub(crate) fn store(&mut self, values: &[f32]) {
+        debug_assert_eq!(values.len(), self.values.len());
+        let largest = values.iter().fold(0.0f32, |m, v| m.max(v.abs()));
+        self.scale_exponent = if largest.is_finite() && largest > 0.0 {
+            // Exponent e with 2^(e−1) ≤ largest < 2^e, from the bits (exact).
+            // Kept within ±63 so that 2⁻ᵏ and 2⁻²ᵏ are both normal f32s.
+            let e = ((largest.to_bits() >> 23) as i32) - 126;
+            (e - 14).clamp(-63, 63)
+        } else {
+            0
+        };
+        let scale = power_of_two(-self.scale_exponent);
+        if self.simd {
+            #[cfg(target_arch = "x86_64")]
+            // SAFETY: `simd` is set only where the processor has AVX2, FMA and F16C.
+            unsafe {
+                avx::store(&mut self.values, values, scale)
+            };
+            return;
+        }
+        for (h, v) in self.values.iter_mut().zip(values) {
+            *h = to_half(v * scale);
+        }
+    }
+
+    /// The factor `2²ᵏ` by which a solve with the stored values is multiplied to be
+    /// one with the factor itself.
+    pub(crate) fn solve_scale(&self) -> f32 {
+        power_of_two(-2 * self.scale_exponent)
+    }
+
+    /// The stored values (binary16 bits).
+    pub(crate) fn values(&self) -> &[u16] {
+        &self.values
+    }
+
+    /// The kernels' form.
+    pub(crate) fn kernels(&self) -> Kernels {
+        Kernels { simd: self.simd }
+    }
+}
+
+/// `2ᵉ`, exactly, for `|e| ≤ 126`.
+fn power_of_two(e: i32) -> f32 {
+    debug_assert!(e.abs() <= 126);
+    f32::from_bits(((e + 127) as u32) << 23)
+}
+
+/// The dense kernels of a supernode, vector or scalar (the same results).
+#[derive(Clone, Copy, Debug)]
+pub(crate) struct Kernels {
+    simd: bool,
+}
+
+impl Kernels {
+    /// The forward part of supernode with `size` columns stored column-major in `node`
+    /// (`rows = node.len() / size` rows: the diagonal block, then the rows below):
+    /// `x ← L_d⁻¹ x` (`x` the supernode's `size` entries) and `below ← L_b x` (`below`
+    /// of the `rows − size` rows below).
+    pub(crate) fn forward(&self, node: &[u16], size: usize, x: &mut [f32], below: &mut [f32]) {
+        #[cfg(target_arch = "x86_64")]
+        if self.simd {
+            // SAFETY: `simd` is set only where the processor has AVX2, FMA and F16C.
+            return unsafe { avx::forward(node, size, x, below) };
+        }
+        scalar::forward(node, size, x, below);
+    }
+
+    /// The backward part of the same supernode: `x ← L_d⁻ᵀ (x − L_bᵀ below)`.
+    pub(crate) fn backward(&self, node: &[u16], size: usize, x: &mut [f32], below: &[f32]) {
+        #[cfg(target_arch = "x86_64")]
+        if self.simd {
+            // SAFETY: as in `forward`.
+            return unsafe { avx::backward(node, size, x, below) };
+        }
+        scalar::backward(node, size, x, below);
+    }
+}
+
+/// The supernode's forward and backward parts over a module's `axpy`, `axpy4`, `dot`
+/// and `dot4` (the same loops for the vector and the scalar kernels).
+macro_rules! node_kernels {
+    ($(#[$feature:meta] $unsafety:ident)?) => {
+        $(#[$feature])?
+        #[allow(unused_unsafe)]
+        pub(super) $($unsafety)? fn forward(node: &[u16], size: usize, x: &mut [f32], below: &mut [f32]) {
+            let rows = node.len() / size;
+            for j in 0..size {
+                let col = &node[j * rows..(j + 1) * rows];
+                let xj = x[j] / from_half(col[j]);
+                x[j] = xj;
+                unsafe { axpy(&col[j + 1..size], -xj, &mut x[j + 1..size]) };
+            }
+            let m = rows - size;
+            let below = &mut below[..m];
+            below.fill(0.0);
+            let mut j = 0;
+            while j + 4 <= size {
+                let cols = [0, 1, 2, 3].map(|k| &node[(j + k) * rows + size..(j + k + 1) * rows]);
+                unsafe { axpy4(cols, [x[j], x[j + 1], x[j + 2], x[j + 3]], below) };
+                j += 4;
+            }
+            for j in j..size {
+                unsafe { axpy(&node[j * rows + size..(j + 1) * rows], x[j], below) };
+            }
+        }
+
+        $(#[$feature])?
+        #[allow(unused_unsafe)]
+        pub(super) $($unsafety)? fn backward(node: &[u16], size: usize, x: &mut [f32], below: &[f32]) {
+            let rows = node.len() / size;
+            let below = &below[..rows - size];
+            let mut j = 0;
+            while j + 4 <= size {
+                let cols = [0, 1, 2, 3].map(|k| &node[(j + k) * rows + size..(j + k + 1) * rows]);
+                let d = unsafe { dot4(cols, below) };
+                for k in 0..4 {
+                    x[j + k] -= d[k];
+                }
+                j += 4;
+            }
+            for j in j..size {
+                x[j] -= unsafe { dot(&node[j * rows + size..(j + 1) * rows], below) };
+            }
+            for j in (0..size).rev() {
+                let col = &node[j * rows..(j + 1) * rows];
+                let (head, tail) = x.split_at_mut(j + 1);
+                let d = unsafe { dot(&col[j + 1..size], &tail[..size - j - 1]) };
+                head[j] = (head[j] - d) / from_half(col[j]);
+            }
+        }
+    };
+}
+
+/// The portable kernels.
+mod scalar {
+    use super::from_half;
+
+    node_kernels!();
+
+    fn axpy(a: &[u16], s: f32, y: &mut [f32]) {
+        for (y, a) in y.iter_mut().zip(a) {
+            *y = from_half(*a).mul_add(s, *y);
+        }
+    }
+
+    fn axpy4(a: [&[u16]; 4], s: [f32; 4], y: &mut [f32]) {
+        for (a, s) in a.iter().zip(s) {
+            axpy(a, s, y);
+        }
+    }
+
+    fn dot(a: &[u16], b: &[f32]) -> f32 {
+        let n = a.len().min(b.len());
+        let body = n - n % 8;
+        let mut lanes = [0.0f32; 8];
+        for (ca, cb) in a[..body].chunks_exact(8).zip(b[..body].chunks_exact(8)) {
+            for k in 0..8 {
+                lanes[k] = from_half(ca[k]).mul_add(cb[k], lanes[k]);
+            }
+        }
+        let mut rest = 0.0f32;
+        for i in body..n {
+            rest = from_half(a[i]).mul_add(b[i], rest);
+        }
+        let l = lanes;
+        (((l[0] + l[4]) + (l[2] + l[6])) + ((l[1] + l[5]) + (l[3] + l[7]))) + rest
+    }
+
+    fn dot4(a: [&[u16]; 4], b: &[f32]) -> [f32; 4] {
+        a.map(|a| dot(a, b))
+    }
+}
+
+/// The AVX2 + FMA + F16C kernels (the same arithmetic as [`scalar`]).
+#[cfg(target_arch = "x86_64")]
+mod avx {
+    use super::{from_half, to_half};
+    use std::arch::x86_64::*;
+
+    node_kernels!(#[target_feature(enable = "avx2,fma,f16c")] unsafe);
+
+    /// Eight binary16 at `p`, widened.
+    #[inline]
+    #[target_feature(enable = "avx2,fma,f16c")]
+    unsafe fn load8(p: *const u16) -> __m256 {
+        _mm256_cvtph_ps(_mm_loadu_si128(p.cast()))
+    }
+
+    /// The lanes' sum in the module's order.
+    #[inline]
+    #[target_feature(enable = "avx2,fma,f16c")]
+    unsafe fn reduce(v: __m256) -> f32 {
+        // (l0+l4, l1+l5, l2+l6, l3+l7), then (.. + l2+l6, .. + l3+l7), then the two.
+        let s4 = _mm_add_ps(_mm256_castps256_ps128(v), _mm256_extractf128_ps::<1>(v));
+        let s2 = _mm_add_ps(s4, _mm_movehl_ps(s4, s4));
+        let s1 = _mm_add_ss(s2, _mm_shuffle_ps::<0b01>(s2, s2));
+        _mm_cvtss_f32(s1)
+    }
+
+    #[target_feature(enable = "avx2,fma,f16c")]
+    pub(super) unsafe fn store(out: &mut [u16], values: &[f32], scale: f32) {
+        let n = out.len().min(values.len());
+        let body = n - n % 8;
+        let s = _mm256_set1_ps(scale);
+        for i in (0..body).step_by(8) {
+            let v = _mm256_mul_ps(_mm256_loadu_ps(values.as_ptr().add(i)), s);
+            let h = _mm256_cvtps_ph::<_MM_FROUND_TO_NEAREST_INT>(v);
+            _mm_storeu_si128(out.as_mut_ptr().add(i).cast(), h);
+        }
+        for i in body..n {
+            out[i] = to_half(values[i] * scale);
+        }
+    }
+
+    #[inline]
+    #[target_feature(enable = "avx2,fma,f16c")]
+    unsafe fn axpy(a: &[u16], s: f32, y: &mut [f32]) {
+        let n = a.len().min(y.len());
+        let body = n - n % 8;
+        let sv = _mm256_set1_ps(s);
+        let (pa, py) = (a.as_ptr(), y.as_mut_ptr());
+        for i in (0..body).step_by(8) {
+            let r = _mm256_fmadd_ps(load8(pa.add(i)), sv, _mm256_loadu_ps(py.add(i)));
+            _mm256_storeu_ps(py.add(i), r);
+        }
+        for i in body..n {
+            y[i] = from_half(a[i]).mul_add(s, y[i]);
+        }
+    }
+
+    #[inline]
+    #[target_feature(enable = "avx2,fma,f16c")]
+    unsafe fn axpy4(a: [&[u16]; 4], s: [f32; 4], y: &mut [f32]) {
+        let n = a.iter().map(|a| a.len()).min().unwrap_or(0).min(y.len());
+        let body = n - n % 8;
+        let sv = s.map(|s| _mm256_set1_ps(s));
+        let pa = a.map(|a| a.as_ptr());
+        let py = y.as_mut_ptr();
+        for i in (0..body).step_by(8) {
+            let mut r = _mm256_loadu_ps(py.add(i));
+            for k in 0..4 {
+                r = _mm256_fmadd_ps(load8(pa[k].add(i)), sv[k], r);
+            }
+            _mm256_storeu_ps(py.add(i), r);
+        }
+        for i in body..n {
+            for k in 0..4 {
+                y[i] = from_half(a[k][i]).mul_add(s[k], y[i]);
+            }
+        }
+    }
+
+    #[inline]
+    #[target_feature(enable = "avx2,fma,f16c")]
+    unsafe fn dot(a: &[u16], b: &[f32]) -> f32 {
+        let n = a.len().min(b.len());
+        let body = n - n % 8;
+        let mut acc = _mm256_setzero_ps();
+        for i in (0..body).step_by(8) {
+            acc = _mm256_fmadd_ps(
+                load8(a.as_ptr().add(i)),
+                _mm256_loadu_ps(b.as_ptr().add(i)),
+                acc,
+            );
+        }
+        let mut rest = 0.0f32;
+        for i in body..n {
+            rest = from_half(a[i]).mul_add(b[i], rest);
+        }
+        reduce(acc) + rest
+    }
+
+    #[inline]
+    #[target_feature(enable = "avx2,fma,f16c")]
+    unsafe fn dot4(a: [&[u16]; 4], b: &[f32]) -> [f32; 4] {
+        let n = a.iter().map(|a| a.len()).min().unwrap_or(0).min(b.len());
+        let body = n - n % 8;
+        let mut acc = [_mm256_setzero_ps(); 4];
+        let pa = a.map(|a| a.as_ptr());
+        for i in (0..body).step_by(8) {
+            let bv = _mm256_loadu_ps(b.as_ptr().add(i));
+            for k in 0..4 {
+                acc[k] = _mm256_fmadd_ps(load8(pa[k].add(i)), bv, acc[k]);
+            }
+        }
+        let mut out = [0.0f32; 4];
+        for k in 0..4 {
+            let mut rest = 0.0f32;
+            for i in body..n {
+                rest = from_half(a[k][i]).mul_add(b[i], rest);
+            }
+            out[k] = reduce(acc[k]) + rest;
+        }
+        out
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use rand::{Rng, SeedableRng};
+    use rand_pcg::Pcg64;
+
+    /// Every binary16 widens and rounds back to itself (NaNs to a NaN), and the
+    /// rounding of any f32 is the nearest binary16, checked in f64 against the two
+    /// neighbours of the result.
+    #[test]
+    fn conversions_round_to_nearest_even() {
+        for h in 0..=u16::MAX {
+            let f = from_half(h);
+            if f.is_nan() {
+                assert!(from_half(to_half(f)).is_nan());
+            } else {
+                assert_eq!(to_half(f), h, "{h:#06x} -> {f:e}");
+            }
+        }
+        let mut rng = Pcg64::seed_from_u64(7);
+        for _ in 0..200_000 {
+            let x = f32::from_bits(rng.random_range(0..0x4780_0000u32))
+                * if rng.random::<bool>() { 1.0 } else { -1.0 };
+            let h = to_half(x);
+            let got = f64::from(from_half(h));
+            let err = (got - f64::from(x)).abs();
+            for nb in [h.wrapping_sub(1), h.wrapping_add(1)] {
+                let other = f64::from(from_half(nb));
+                if other.is_finite() && (other.signum() == got.signum() || other == 0.0) {
+                    let e2 = (other - f64::from(x)).abs();
+                    assert!(
+                        err < e2 || (err == e2 && h & 1 == 0),
+                        "{x:e}: {got:e} vs {other:e}"
+                    );
+                }
+            }
+        }
+        assert_eq!(to_half(65519.0), 0x7bff);
+        assert_eq!(to_half(65520.0), 0x7c00);
+        assert_eq!(to_half(f32::from_bits(0x3380_0000)), 1); // 2⁻²⁴
+        assert_eq!(to_half(f32::from_bits(0x3300_0000)), 0); // 2⁻²⁵ ties to even (0)
+    }
+
+    /// The stored values are the factor times an exact power of two that puts its
+    /// largest entry in `[2¹³, 2¹⁴]`, and the solve scale is that power squared.
+    #[test]
+    fn storage_scales_the_largest_entry_into_range() {
+        for largest in [3.378_f32, 1e-9, 4096.0, 16384.0, 7e12] {
+            let values = [0.5 * largest, -largest, 0.0, 1e-3 * largest];
+            let mut h = HalfValues::with_kernels(values.len(), false);
+            h.store(&values);
+            let stored: Vec<f32> = h.values().iter().map(|v| from_half(*v)).collect();
+            let top = stored.iter().fold(0.0f32, |m, v| m.max(v.abs()));
+            assert!((8192.0..=16384.0).contains(&top), "{largest}: {top}");
+            let factor = h.solve_scale().sqrt();
+            assert_eq!(factor.to_bits() & 0x007f_ffff, 0, "a power of two");
+            for (s, v) in stored.iter().zip(values) {
+                assert_eq!(*s, from_half(to_half(v * factor)));
+            }
+        }
+    }
+
+    /// The processor's conversion (F16C) and the portable one agree on every value.
+    #[test]
+    fn vector_storage_matches_the_portable_rounding() {
+        if !simd_available() {
+            return;
+        }
+        let mut rng = Pcg64::seed_from_u64(8);
+        let values: Vec<f32> = (0..100_003)
+            .map(|_| {
+                f32::from_bits(rng.random_range(0..0x4780_0000u32))
+                    * if rng.random::<bool>() { 1.0 } else { -1.0 }
+            })
+            .collect();
+        let (mut v, mut s) = (
+            HalfValues::with_kernels(values.len(), true),
+            HalfValues::with_kernels(values.len(), false),
+        );
+        v.store(&values);
+        s.store(&values);
+        assert!(v.simd && !s.simd);
+        assert_eq!(v.values(), s.values());
+        assert_eq!(v.solve_scale(), s.solve_scale());
+    }
+
+    /// A random dense lower-triangular supernode: the forward then backward kernels
+    /// solve `L Lᵀ x = b` to binary16 accuracy of `L` (checked in f64 against the
+    /// stored, rounded values), and the vector and scalar kernels agree bit for bit.
+    #[test]
+    fn kernels_solve_a_supernode_and_agree_bit_for_bit() {
+        let mut rng = Pcg64::seed_from_u64(9);
+        for (size, below) in [(1, 0), (3, 5), (7, 17), (12, 40), (33, 9)] {
+            let rows = size + below;
+            let mut l = vec![0.0f32; rows * size];
+            for j in 0..size {
+                l[j * rows + j] = rng.random_range(1.0..2.0);
+                for i in j + 1..rows {
+                    l[j * rows + i] = rng.random_range(-0.3..0.3) / size as f32;
+                }
+            }
+            let mut results = Vec::new();
+            for simd in [false, true] {
+                let mut hv = HalfValues::with_kernels(l.len(), simd);
+                hv.store(&l);
+                let k = hv.kernels();
+                let b: Vec<f32> = (0..size).map(|i| (i as f32 * 0.37).sin()).collect();
+                let mut x = b.clone();
+                let mut tmp = vec![0.0f32; below];
+                k.forward(hv.values(), size, &mut x, &mut tmp);
+                // The stored (scaled, rounded) factor, in f64.
+                let lh: Vec<f64> = hv
+                    .values()
+                    .iter()
+                    .map(|h| f64::from(from_half(*h)))
+                    .collect();
+                // Each row to single-precision rounding of its terms' magnitudes.
+                let close = |terms: &[f64], want: f64, what: &str| {
+                    let got: f64 = terms.iter().sum();
+                    let size: f64 = terms.iter().map(|t| t.abs()).sum::<f64>() + want.abs();
+                    assert!((got - want).abs() <= 1e-6 * size, "{what}: {got} vs {want}");
+                };
+                // Forward: L_d x = b and tmp = L_b x.
+                for i in 0..size {
+                    let terms: Vec<f64> = (0..=i)
+                        .map(|j| lh[j * rows + i] * f64::from(x[j]))
+                        .collect();
+                    close(&terms, f64::from(b[i]), "forward");
+                }
+                for i in 0..below {
+                    let terms: Vec<f64> = (0..size)
+                        .map(|j| lh[j * rows + size + i] * f64::from(x[j]))
+                        .collect();
+                    close(&terms, f64::from(tmp[i]), "below");
+                }
+                let y = x.clone();
+                let g: Vec<f32> = (0..below).map(|i| (i as f32 * 0.11).cos()).collect();
+                k.backward(hv.values(), size, &mut x, &g);
+                // Backward: L_dᵀ x + L_bᵀ g = y.
+                for j in 0..size {
+                    let mut terms: Vec<f64> = (j..size)
+                        .map(|i| lh[j * rows + i] * f64::from(x[i]))
+                        .collect();
+                    terms.extend((0..below).map(|i| lh[j * rows + size + i] * f64::from(g[i])));
+                    close(&terms, f64::from(y[j]), "backward");
+                }
+                results.push((x, tmp));
+            }
+            if simd_available() {
+                let bits = |v: &[f32]| v.iter().map(|x| x.to_bits()).collect::<Vec<_>>();
+                assert_eq!(bits(&results[0].0), bits(&results[1].0), "size {size}");
+                assert_eq!(bits(&results[0].1), bits(&results[1].1), "size {size}");
+            }
+        }
+    }
+}
