@@ -8,9 +8,9 @@
 //! `2⁻¹¹ ≈ 4.9·10⁻⁴`) it reads half the bytes of single precision. The arithmetic
 //! stays single precision: each entry is widened as it is read, and the conjugate
 //! gradients around the solves work in double precision, so the rounding only makes
-//! the preconditioner a slightly worse approximation of `A⁻¹` (on the Figure 8 trial
-//! a factor rounded to binary16 took 3.36 instead of 3.30 iterations per step at 8
-//! cells, 3.89 instead of 3.81 at 12).
+//! the preconditioner a slightly worse approximation of `A⁻¹` (in the Figure 8 trial
+//! 3.36 instead of 3.30 iterations per step at 8 cells, 3.89 instead of 3.81 at 12,
+//! 5.07 instead of 4.97 at 16).
 //!
 //! The factor is scaled by a power of two `2⁻ᵏ` before rounding so that its largest
 //! entry lies in `[2¹³, 2¹⁴]`, well inside binary16's range (largest finite 65504) and
@@ -19,9 +19,8 @@
 //! The kernels come in two forms with the same arithmetic, bit for bit: AVX2 with FMA
 //! and F16C, chosen at run time where the processor has them, and a portable scalar
 //! form. Every sum has a fixed order: an *axpy* `y_i ← fma(a_i, s, y_i)` element by
-//! element, a *dot* product over eight lanes (`i mod 8`) for the first `8 ⌊n/8⌋`
-//! terms, reduced as `((l₀+l₄)+(l₂+l₆))+((l₁+l₅)+(l₃+l₇))`, plus the rest summed in
-//! order.
+//! element, a *dot* product over eight lanes (`i mod 8`, the last eight zero-padded)
+//! reduced as `((l₀+l₄)+(l₂+l₆))+((l₁+l₅)+(l₃+l₇))`.
 
 /// Whether this processor runs the vector kernels (AVX2, FMA and F16C).
 pub(crate) fn simd_available() -> bool {
@@ -197,7 +196,7 @@ macro_rules! node_kernels {
             let rows = node.len() / size;
             for j in 0..size {
                 let col = &node[j * rows..(j + 1) * rows];
-                let xj = x[j] / from_half(col[j]);
+                let xj = x[j] / unsafe { from_half(col[j]) };
                 x[j] = xj;
                 unsafe { axpy(&col[j + 1..size], -xj, &mut x[j + 1..size]) };
             }
@@ -206,8 +205,8 @@ macro_rules! node_kernels {
             below.fill(0.0);
             let mut j = 0;
             while j + 4 <= size {
-                let cols = [0, 1, 2, 3].map(|k| &node[(j + k) * rows + size..(j + k + 1) * rows]);
-                unsafe { axpy4(cols, [x[j], x[j + 1], x[j + 2], x[j + 3]], below) };
+                let block = &node[j * rows..(j + 4) * rows];
+                unsafe { axpy4(block, rows, size, [x[j], x[j + 1], x[j + 2], x[j + 3]], below) };
                 j += 4;
             }
             for j in j..size {
@@ -222,8 +221,8 @@ macro_rules! node_kernels {
             let below = &below[..rows - size];
             let mut j = 0;
             while j + 4 <= size {
-                let cols = [0, 1, 2, 3].map(|k| &node[(j + k) * rows + size..(j + k + 1) * rows]);
-                let d = unsafe { dot4(cols, below) };
+                let block = &node[j * rows..(j + 4) * rows];
+                let d = unsafe { dot4(block, rows, size, below) };
                 for k in 0..4 {
                     x[j + k] -= d[k];
                 }
@@ -236,7 +235,7 @@ macro_rules! node_kernels {
                 let col = &node[j * rows..(j + 1) * rows];
                 let (head, tail) = x.split_at_mut(j + 1);
                 let d = unsafe { dot(&col[j + 1..size], &tail[..size - j - 1]) };
-                head[j] = (head[j] - d) / from_half(col[j]);
+                head[j] = (head[j] - d) / unsafe { from_half(col[j]) };
             }
         }
     };
@@ -254,38 +253,38 @@ mod scalar {
         }
     }
 
-    fn axpy4(a: [&[u16]; 4], s: [f32; 4], y: &mut [f32]) {
-        for (a, s) in a.iter().zip(s) {
-            axpy(a, s, y);
+    fn axpy4(block: &[u16], rows: usize, skip: usize, s: [f32; 4], y: &mut [f32]) {
+        for (k, s) in s.into_iter().enumerate() {
+            axpy(&block[k * rows + skip..(k + 1) * rows], s, y);
         }
     }
 
     fn dot(a: &[u16], b: &[f32]) -> f32 {
         let n = a.len().min(b.len());
-        let body = n - n % 8;
         let mut lanes = [0.0f32; 8];
-        for (ca, cb) in a[..body].chunks_exact(8).zip(b[..body].chunks_exact(8)) {
+        for start in (0..n).step_by(8) {
             for k in 0..8 {
-                lanes[k] = from_half(ca[k]).mul_add(cb[k], lanes[k]);
+                // Past the end, the zero padding of the vector kernel.
+                let (x, y) = match start + k < n {
+                    true => (from_half(a[start + k]), b[start + k]),
+                    false => (0.0, 0.0),
+                };
+                lanes[k] = x.mul_add(y, lanes[k]);
             }
         }
-        let mut rest = 0.0f32;
-        for i in body..n {
-            rest = from_half(a[i]).mul_add(b[i], rest);
-        }
         let l = lanes;
-        (((l[0] + l[4]) + (l[2] + l[6])) + ((l[1] + l[5]) + (l[3] + l[7]))) + rest
+        ((l[0] + l[4]) + (l[2] + l[6])) + ((l[1] + l[5]) + (l[3] + l[7]))
     }
 
-    fn dot4(a: [&[u16]; 4], b: &[f32]) -> [f32; 4] {
-        a.map(|a| dot(a, b))
+    fn dot4(block: &[u16], rows: usize, skip: usize, b: &[f32]) -> [f32; 4] {
+        [0, 1, 2, 3].map(|k| dot(&block[k * rows + skip..(k + 1) * rows], b))
     }
 }
 
 /// The AVX2 + FMA + F16C kernels (the same arithmetic as [`scalar`]).
 #[cfg(target_arch = "x86_64")]
 mod avx {
-    use super::{from_half, to_half};
+    use super::to_half;
     use std::arch::x86_64::*;
 
     node_kernels!(#[target_feature(enable = "avx2,fma,f16c")] unsafe);
@@ -323,6 +322,48 @@ mod avx {
         }
     }
 
+    /// The binary16 `h`, widened by the processor (exactly, as [`super::from_half`]).
+    #[inline]
+    #[target_feature(enable = "avx2,fma,f16c")]
+    unsafe fn from_half(h: u16) -> f32 {
+        _mm_cvtss_f32(_mm_cvtph_ps(_mm_cvtsi32_si128(i32::from(h))))
+    }
+
+    /// The first `n < 8` binary16 at `p`, widened, zeros after.
+    #[inline]
+    #[target_feature(enable = "avx2,fma,f16c")]
+    unsafe fn load_partial(p: *const u16, n: usize) -> __m256 {
+        let mut buf = [0f32; 8];
+        for (i, b) in buf.iter_mut().enumerate().take(n) {
+            *b = from_half(*p.add(i));
+        }
+        _mm256_loadu_ps(buf.as_ptr())
+    }
+
+    /// The mask of the first `n < 8` lanes.
+    #[inline]
+    #[target_feature(enable = "avx2,fma,f16c")]
+    unsafe fn first_lanes(n: usize) -> __m256i {
+        _mm256_cmpgt_epi32(
+            _mm256_set1_epi32(n as i32),
+            _mm256_setr_epi32(0, 1, 2, 3, 4, 5, 6, 7),
+        )
+    }
+
+    /// The first `n < 8` f32 at `p`, zeros after.
+    #[inline]
+    #[target_feature(enable = "avx2,fma,f16c")]
+    unsafe fn load_partial_f32(p: *const f32, n: usize) -> __m256 {
+        _mm256_maskload_ps(p, first_lanes(n))
+    }
+
+    /// Stores the first `n < 8` lanes of `v` at `p`.
+    #[inline]
+    #[target_feature(enable = "avx2,fma,f16c")]
+    unsafe fn store_partial(p: *mut f32, n: usize, v: __m256) {
+        _mm256_maskstore_ps(p, first_lanes(n), v);
+    }
+
     #[inline]
     #[target_feature(enable = "avx2,fma,f16c")]
     unsafe fn axpy(a: &[u16], s: f32, y: &mut [f32]) {
@@ -334,18 +375,27 @@ mod avx {
             let r = _mm256_fmadd_ps(load8(pa.add(i)), sv, _mm256_loadu_ps(py.add(i)));
             _mm256_storeu_ps(py.add(i), r);
         }
-        for i in body..n {
-            y[i] = from_half(a[i]).mul_add(s, y[i]);
+        if body < n {
+            let k = n - body;
+            let r = _mm256_fmadd_ps(
+                load_partial(pa.add(body), k),
+                sv,
+                load_partial_f32(py.add(body), k),
+            );
+            store_partial(py.add(body), k, r);
         }
     }
 
+    /// Four axpys, column by column: the columns of `block` (`rows` each) from row
+    /// `skip` on.
     #[inline]
     #[target_feature(enable = "avx2,fma,f16c")]
-    unsafe fn axpy4(a: [&[u16]; 4], s: [f32; 4], y: &mut [f32]) {
-        let n = a.iter().map(|a| a.len()).min().unwrap_or(0).min(y.len());
+    unsafe fn axpy4(block: &[u16], rows: usize, skip: usize, s: [f32; 4], y: &mut [f32]) {
+        assert!(block.len() >= 4 * rows && skip <= rows);
+        let n = (rows - skip).min(y.len());
         let body = n - n % 8;
         let sv = s.map(|s| _mm256_set1_ps(s));
-        let pa = a.map(|a| a.as_ptr());
+        let pa = [0, 1, 2, 3].map(|k| block.as_ptr().add(k * rows + skip));
         let py = y.as_mut_ptr();
         for i in (0..body).step_by(8) {
             let mut r = _mm256_loadu_ps(py.add(i));
@@ -354,10 +404,13 @@ mod avx {
             }
             _mm256_storeu_ps(py.add(i), r);
         }
-        for i in body..n {
+        if body < n {
+            let m = n - body;
+            let mut r = load_partial_f32(py.add(body), m);
             for k in 0..4 {
-                y[i] = from_half(a[k][i]).mul_add(s[k], y[i]);
+                r = _mm256_fmadd_ps(load_partial(pa[k].add(body), m), sv[k], r);
             }
+            store_partial(py.add(body), m, r);
         }
     }
 
@@ -374,35 +427,41 @@ mod avx {
                 acc,
             );
         }
-        let mut rest = 0.0f32;
-        for i in body..n {
-            rest = from_half(a[i]).mul_add(b[i], rest);
+        if body < n {
+            let k = n - body;
+            acc = _mm256_fmadd_ps(
+                load_partial(a.as_ptr().add(body), k),
+                load_partial_f32(b.as_ptr().add(body), k),
+                acc,
+            );
         }
-        reduce(acc) + rest
+        reduce(acc)
     }
 
+    /// Four dot products of the columns of `block` (`rows` each) from row `skip` on
+    /// with `b`.
     #[inline]
     #[target_feature(enable = "avx2,fma,f16c")]
-    unsafe fn dot4(a: [&[u16]; 4], b: &[f32]) -> [f32; 4] {
-        let n = a.iter().map(|a| a.len()).min().unwrap_or(0).min(b.len());
+    unsafe fn dot4(block: &[u16], rows: usize, skip: usize, b: &[f32]) -> [f32; 4] {
+        assert!(block.len() >= 4 * rows && skip <= rows);
+        let n = (rows - skip).min(b.len());
         let body = n - n % 8;
         let mut acc = [_mm256_setzero_ps(); 4];
-        let pa = a.map(|a| a.as_ptr());
+        let pa = [0, 1, 2, 3].map(|k| block.as_ptr().add(k * rows + skip));
         for i in (0..body).step_by(8) {
             let bv = _mm256_loadu_ps(b.as_ptr().add(i));
             for k in 0..4 {
                 acc[k] = _mm256_fmadd_ps(load8(pa[k].add(i)), bv, acc[k]);
             }
         }
-        let mut out = [0.0f32; 4];
-        for k in 0..4 {
-            let mut rest = 0.0f32;
-            for i in body..n {
-                rest = from_half(a[k][i]).mul_add(b[i], rest);
+        if body < n {
+            let m = n - body;
+            let bv = load_partial_f32(b.as_ptr().add(body), m);
+            for k in 0..4 {
+                acc[k] = _mm256_fmadd_ps(load_partial(pa[k].add(body), m), bv, acc[k]);
             }
-            out[k] = reduce(acc[k]) + rest;
         }
-        out
+        acc.map(|a| reduce(a))
     }
 }
 
