@@ -184,12 +184,15 @@ fn forward(
             &mut part.x[c..c + size],
             &mut tmp[..pattern.len()],
         );
-        for (&i, &u) in pattern.iter().zip(tmp.iter()) {
-            if i < part.top {
-                part.x[i - part.start] -= u;
-            } else {
-                top_updates[i - part.top] -= u;
-            }
+        // The pattern is sorted (faer's numeric factorization relies on it too): the
+        // group's own rows, then the top's.
+        debug_assert!(pattern.is_sorted());
+        let own = pattern.partition_point(|&i| i < part.top);
+        for (&i, &u) in pattern[..own].iter().zip(&tmp[..own]) {
+            part.x[i - part.start] -= u;
+        }
+        for (&i, &u) in pattern[own..].iter().zip(&tmp[own..]) {
+            top_updates[i - part.top] -= u;
         }
     }
 }
@@ -199,12 +202,12 @@ fn forward(
 fn backward(l: Stored<'_>, group: Range<usize>, part: Part<'_>, top: &[f32], tmp: &mut [f32]) {
     for s in group.rev() {
         let (start, size, pattern, values) = l.node(s);
-        for (t, &i) in tmp.iter_mut().zip(pattern) {
-            *t = if i < part.top {
-                part.x[i - part.start]
-            } else {
-                top[i - part.top]
-            };
+        let own = pattern.partition_point(|&i| i < part.top);
+        for (t, &i) in tmp[..own].iter_mut().zip(&pattern[..own]) {
+            *t = part.x[i - part.start];
+        }
+        for (t, &i) in tmp[own..].iter_mut().zip(&pattern[own..]) {
+            *t = top[i - part.top];
         }
         let c = start - part.start;
         l.kernels.backward(
