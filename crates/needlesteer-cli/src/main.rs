@@ -1,4 +1,7 @@
 //! `needlesteer`: the command-line interface. See `needlesteer --help` and README.md.
+// The arguments' doc comments are the `--help` text, where brackets are literal
+// (`[default: …]`, scene-file tables such as `[controller]`) and `<…>` a placeholder.
+#![allow(rustdoc::broken_intra_doc_links, rustdoc::invalid_html_tags)]
 
 mod args;
 mod bench;

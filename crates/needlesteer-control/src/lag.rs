@@ -1,5 +1,5 @@
 //! Twist-lag compensation (an extension of the paper, after Reed et al., its
-//! reference [21]): the controller tracks the slack between the base angle it commanded
+//! reference \[21\]): the controller tracks the slack between the base angle it commanded
 //! and the tip roll it sees, and predicts each proposal as the motion that actually
 //! follows (see [`needlesteer_math::twist_lag`]): a planar arc while the slack is taken
 //! up, then a helix at the base rate less the band rate `η`.

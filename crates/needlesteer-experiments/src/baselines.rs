@@ -666,7 +666,7 @@ pub fn csv(table: &BaselineTable) -> Result<String, ExperimentError> {
     Ok(String::from_utf8(bytes).expect("the CSV writer writes the UTF-8 it is given"))
 }
 
-/// The files [`write`] makes, relative to its folder.
+/// The files [`write()`] makes, relative to its folder.
 pub const FILES: [&str; 4] = [
     "baselines.csv",
     "baselines.json",

@@ -111,8 +111,8 @@ impl HalfValues {
         debug_assert_eq!(values.len(), self.values.len());
         let largest = values.iter().fold(0.0f32, |m, v| m.max(v.abs()));
         self.scale_exponent = if largest.is_finite() && largest > 0.0 {
-            // Exponent e with 2^(e−1) ≤ largest < 2^e, from the bits (exact).
-            // Kept within ±63 so that 2⁻ᵏ and 2⁻²ᵏ are both normal f32s.
+            // The exponent e with 2^(e−1) ≤ largest < 2^e (for a normal largest), from
+            // the bits; k = e − 14, kept within ±63 so that 2⁻ᵏ and 2⁻²ᵏ are normal.
             let e = ((largest.to_bits() >> 23) as i32) - 126;
             (e - 14).clamp(-63, 63)
         } else {
@@ -132,7 +132,7 @@ impl HalfValues {
         }
     }
 
-    /// The factor `2²ᵏ` by which a solve with the stored values is multiplied to be
+    /// The factor `2⁻²ᵏ` by which a solve with the stored values is multiplied to be
     /// one with the factor itself.
     pub(crate) fn solve_scale(&self) -> f32 {
         power_of_two(-2 * self.scale_exponent)

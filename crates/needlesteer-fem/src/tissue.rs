@@ -7,11 +7,12 @@
 //! `f_e`, `K_e = −∂f_e/∂x`, `C_e = −∂f_e/∂v` the [`External`] terms of whatever is
 //! coupled to the body (the needle), then sets `v += Δv`, `x += h v`.
 //!
-//! The system is solved by conjugate gradients to a relative residual of
-//! [`crate::solver::STEP_PCG_TOLERANCE`], preconditioned by a Cholesky factor of a
-//! recent step's matrix ([`crate::solver`]); its products with the matrix are computed
+//! The system is solved by conjugate gradients to a relative residual of `10⁻⁵`,
+//! preconditioned by a Cholesky factor of a recent step's matrix (computed in single
+//! precision every 20 steps, stored in half precision; the crate's private `solver`,
+//! `subtree_solve` and `half` modules); its products with the matrix are computed
 //! element by element, and the matrix is assembled only when a factorization needs it
-//! ([`crate::system`]). The sparsity pattern only grows when an
+//! (the private `system` module). The sparsity pattern only grows when an
 //! external term couples two nodes that no element couples; the symbolic analysis is
 //! redone only at the next factorization after that, and every step reuses it, the
 //! factor's storage and the scratch buffers.
@@ -36,7 +37,7 @@ pub struct StepTimings {
     /// The external terms and the right-hand side.
     pub rhs_s: f64,
     /// The linear solve: conjugate gradients (their products with the system matrix
-    /// computed element by element, [`crate::system`]), and at a numeric
+    /// computed element by element), and at a numeric
     /// factorization the matrix's assembly, the factorization and any symbolic
     /// analysis.
     pub solve_s: f64,
