@@ -158,6 +158,7 @@ fn power_of_two(e: i32) -> f32 {
 /// The dense kernels of a supernode, vector or scalar (the same results).
 #[derive(Clone, Copy, Debug)]
 pub(crate) struct Kernels {
+    #[cfg_attr(not(target_arch = "x86_64"), allow(dead_code))]
     simd: bool,
 }
 
