@@ -112,9 +112,9 @@ impl HalfValues {
         let largest = values.iter().fold(0.0f32, |m, v| m.max(v.abs()));
         self.scale_exponent = if largest.is_finite() && largest > 0.0 {
             // The exponent e with 2^(e−1) ≤ largest < 2^e (for a normal largest), from
-            // the bits; k = e − 14, kept within ±63 so that 2⁻ᵏ and 2⁻²ᵏ are normal.
+            // the bits; k = e − 14, kept within ±126 so that 2⁻ᵏ is a normal f32.
             let e = ((largest.to_bits() >> 23) as i32) - 126;
-            (e - 14).clamp(-63, 63)
+            (e - 14).clamp(-126, 126)
         } else {
             0
         };
@@ -134,8 +134,9 @@ impl HalfValues {
 
     /// The factor `2⁻²ᵏ` by which a solve with the stored values is multiplied to be
     /// one with the factor itself.
-    pub(crate) fn solve_scale(&self) -> f32 {
-        power_of_two(-2 * self.scale_exponent)
+    pub(crate) fn solve_scale(&self) -> f64 {
+        // Exact: a power of two within f64's normal range.
+        2f64.powi(-2 * self.scale_exponent)
     }
 
     /// The stored values (binary16 bits).
@@ -513,14 +514,14 @@ mod tests {
     /// largest entry in `[2¹³, 2¹⁴]`, and the solve scale is that power squared.
     #[test]
     fn storage_scales_the_largest_entry_into_range() {
-        for largest in [3.378_f32, 1e-9, 4096.0, 16384.0, 7e12] {
+        for largest in [3.378_f32, 1e-9, 4096.0, 16384.0, 7e12, 1e-30, 3e38] {
             let values = [0.5 * largest, -largest, 0.0, 1e-3 * largest];
             let mut h = HalfValues::with_kernels(values.len(), false);
             h.store(&values);
             let stored: Vec<f32> = h.values().iter().map(|v| from_half(*v)).collect();
             let top = stored.iter().fold(0.0f32, |m, v| m.max(v.abs()));
             assert!((8192.0..=16384.0).contains(&top), "{largest}: {top}");
-            let factor = h.solve_scale().sqrt();
+            let factor = h.solve_scale().sqrt() as f32;
             assert_eq!(factor.to_bits() & 0x007f_ffff, 0, "a power of two");
             for (s, v) in stored.iter().zip(values) {
                 assert_eq!(*s, from_half(to_half(v * factor)));

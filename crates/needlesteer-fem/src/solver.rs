@@ -606,7 +606,7 @@ impl Factor {
             *w = v[*f] as f32;
         }
         self.subtree.solve(symbolic, &self.half, &mut self.work);
-        let scale = f64::from(self.half.solve_scale());
+        let scale = self.half.solve_scale();
         for (x, i) in v.iter_mut().zip(inv) {
             *x = f64::from(self.work[*i]) * scale;
         }
@@ -860,7 +860,7 @@ mod tests {
             solver.factor.precondition(&mut split);
             let f = &mut solver.factor;
             // faer's serial solve with the factor as stored: rounded to half precision.
-            let unscale = 1.0 / f.half.solve_scale().sqrt();
+            let unscale = (1.0 / f.half.solve_scale().sqrt()) as f32;
             let stored: Vec<f32> = f
                 .half
                 .values()

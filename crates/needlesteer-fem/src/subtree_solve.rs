@@ -357,7 +357,7 @@ mod tests {
             .collect();
         let mut got = b.clone();
         split.solve(sn, &half, &mut got);
-        let scale = f64::from(half.solve_scale());
+        let scale = half.solve_scale();
         // The stored factor as a dense matrix in f64, and (L̃ L̃ᵀ)⁻¹ b by substitution.
         let mut l = vec![vec![0.0f64; n]; n];
         let (begin, end, vals) = (
