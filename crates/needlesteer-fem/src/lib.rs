@@ -38,6 +38,7 @@ pub mod line;
 pub mod material;
 pub mod mesh;
 pub mod needle;
+pub mod parallel;
 pub mod plant;
 pub mod sensing;
 mod solver;

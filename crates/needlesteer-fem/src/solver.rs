@@ -116,6 +116,8 @@ struct Factor {
     subtree: SubtreeSolve,
     /// Solves since `values` was computed, `None` before the first factorization.
     age: Option<usize>,
+    /// Whether the two subtrees' solves run on two threads ([`crate::parallel`]).
+    parallel: bool,
 }
 
 /// Most solves one numeric factorization serves as the preconditioner of conjugate
@@ -175,10 +177,11 @@ impl Solver {
         tets: &[Tet],
         dof: &[Option<usize>],
         free: usize,
+        parallel: bool,
     ) -> Result<Self, FemError> {
         let order = fill_reducing_order(nodes, dof, free);
         let pattern = Pattern::new(tets, dof, free)?;
-        let factor = Factor::new(&pattern, &order)?;
+        let factor = Factor::new(&pattern, &order, parallel)?;
         Ok(Self {
             order,
             pattern,
@@ -326,7 +329,7 @@ fn solve_parts(
         return Ok(());
     }
     if factor.version != pattern.version {
-        *factor = Factor::new(pattern, order)?;
+        *factor = Factor::new(pattern, order, factor.parallel)?;
         stats.analyses += 1;
     }
     factor.factorize(pattern, &a.values(pattern))?;
@@ -544,7 +547,7 @@ impl Pattern {
 impl Factor {
     /// The symbolic analysis of `pattern` in the order `order`, with storage for its
     /// factor.
-    fn new(pattern: &Pattern, order: &Order) -> Result<Self, FemError> {
+    fn new(pattern: &Pattern, order: &Order, parallel: bool) -> Result<Self, FemError> {
         let symbolic = analyse(&pattern.csc, order)?;
         let n = pattern.csc.ncols();
         let subtree = SubtreeSolve::new(supernodal(&symbolic)?);
@@ -562,6 +565,7 @@ impl Factor {
                 symbolic.factorize_numeric_llt_scratch::<f32>(Par::Seq, Default::default()),
             ),
             subtree,
+            parallel,
             symbolic,
             version: pattern.version,
             age: None,
@@ -605,7 +609,8 @@ impl Factor {
         for (w, f) in self.work.iter_mut().zip(fwd) {
             *w = v[*f] as f32;
         }
-        self.subtree.solve(symbolic, &self.half, &mut self.work);
+        self.subtree
+            .solve(symbolic, &self.half, &mut self.work, self.parallel);
         let scale = self.half.solve_scale();
         for (x, i) in v.iter_mut().zip(inv) {
             *x = f64::from(self.work[*i]) * scale;
@@ -810,7 +815,7 @@ mod tests {
         let vals0 = a.val().to_vec();
         let n = a.ncols();
         let (tets, dof) = t.solver_parts();
-        let mut solver = Solver::new(&t.mesh().nodes, &tets, &dof, n).unwrap();
+        let mut solver = Solver::new(&t.mesh().nodes, &tets, &dof, n, true).unwrap();
         let b: Vec<f64> = (0..n).map(|i| ((i * 7919) % 13) as f64 - 6.0).collect();
         let mut y = b.clone();
         solver.solve(&vals0, &mut y, PCG_TOLERANCE).unwrap();
@@ -820,7 +825,7 @@ mod tests {
         let mut pcg = b.clone();
         solver.solve(&vals1, &mut pcg, PCG_TOLERANCE).unwrap();
         assert_eq!(solver.factor.age, Some(1), "served by the stale factor");
-        let mut fresh = Solver::new(&t.mesh().nodes, &tets, &dof, n).unwrap();
+        let mut fresh = Solver::new(&t.mesh().nodes, &tets, &dof, n, true).unwrap();
         let mut direct = b.clone();
         fresh.solve(&vals1, &mut direct, PCG_TOLERANCE).unwrap();
         assert_close(&pcg, &direct, 1e-7);
@@ -850,7 +855,7 @@ mod tests {
         let t = Tissue::paper_cube(6, Material::default()).unwrap();
         let (tets, dof) = t.solver_parts();
         let n = t.free_dofs();
-        let mut solver = Solver::new(&t.mesh().nodes, &tets, &dof, n).unwrap();
+        let mut solver = Solver::new(&t.mesh().nodes, &tets, &dof, n, true).unwrap();
         let b: Vec<f64> = (0..n).map(|i| ((i * 7919) % 13) as f64 - 6.0).collect();
         let check = |solver: &mut Solver, vals: &[f64]| {
             let [a, bb, top] = solver.factor.subtree.group_sizes();
@@ -858,6 +863,12 @@ mod tests {
             assert!(a.min(bb) * 3 > a.max(bb), "balanced: {a} / {bb}");
             let mut split = b.clone();
             solver.factor.precondition(&mut split);
+            // The two subtrees one after the other: the same, bit for bit.
+            solver.factor.parallel = false;
+            let mut one_thread = b.clone();
+            solver.factor.precondition(&mut one_thread);
+            solver.factor.parallel = true;
+            assert_eq!(one_thread, split);
             let f = &mut solver.factor;
             // faer's serial solve with the factor as stored: rounded to half precision.
             let unscale = (1.0 / f.half.solve_scale().sqrt()) as f32;
@@ -900,7 +911,7 @@ mod tests {
         };
         let pair = (far(0.1), far(0.0));
         solver.ensure_blocks(&dof, [pair].into_iter()).unwrap();
-        solver.factor = Factor::new(&solver.pattern, &solver.order).unwrap();
+        solver.factor = Factor::new(&solver.pattern, &solver.order, true).unwrap();
         // The same matrix on the grown pattern (the coupling's entries zero).
         let mut vals = solver.slots().zero_values();
         for c in 0..n {
@@ -939,7 +950,7 @@ mod tests {
         let (tets, dof) = t.solver_parts();
         let nodes = &t.mesh().nodes;
         let n = t.free_dofs();
-        let mut solver = Solver::new(nodes, &tets, &dof, n).unwrap();
+        let mut solver = Solver::new(nodes, &tets, &dof, n, true).unwrap();
         let a = t.system_matrix(1.0, 4e-4).unwrap();
         let b: Vec<f64> = (0..n).map(|i| ((i * 7919) % 13) as f64 - 6.0).collect();
         solver
@@ -989,7 +1000,7 @@ mod tests {
         // A matrix that couples the far pair: the tissue's values moved to the grown
         // pattern plus a small symmetric block between the two nodes.
         let mut vals = solver.slots().zero_values();
-        let old = Solver::new(nodes, &tets, &dof, n).unwrap();
+        let old = Solver::new(nodes, &tets, &dof, n, true).unwrap();
         for (k, s) in old.slots().tissue_slots().iter().enumerate() {
             vals[solver.slots().tissue_slots()[k] as usize] = a.val()[*s as usize];
         }
@@ -1010,7 +1021,7 @@ mod tests {
             "served by the smaller pattern's factor"
         );
         assert_eq!(solver.stats().analyses, 1);
-        let mut fresh = Solver::new(nodes, &tets, &dof, n).unwrap();
+        let mut fresh = Solver::new(nodes, &tets, &dof, n, true).unwrap();
         fresh.ensure_blocks(&dof, [far].into_iter()).unwrap();
         let mut direct = b.clone();
         fresh.solve(&vals, &mut direct, PCG_TOLERANCE).unwrap();

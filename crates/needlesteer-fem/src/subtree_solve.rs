@@ -19,7 +19,7 @@
 //! separator: the supernodes split into a group `A`, a group `B` and the top `T`, such
 //! that no supernode of `A` touches a column of `B` or the reverse (every `R_s` of `A`
 //! lies in `A ∪ T`, of `B` in `B ∪ T`). Forward, `A` and `B` run at once (on two
-//! threads when the rayon pool has them), each subtracting its updates of the top's
+//! threads on large meshes, [`crate::parallel`]), each subtracting its updates of the top's
 //! rows into a buffer of its own; the two buffers are added to the top's right-hand
 //! side in a fixed order, then `T` runs. Backward, `T` runs first, then `A` and `B` at
 //! once, each reading the top's solution. The arithmetic is the same whatever the
@@ -93,6 +93,7 @@ impl SubtreeSolve {
         symbolic: &SymbolicSupernodalCholesky<usize>,
         half: &HalfValues,
         x: &mut [f32],
+        parallel: bool,
     ) {
         let l = Stored {
             symbolic,
@@ -107,7 +108,8 @@ impl SubtreeSolve {
         let (xb, xt) = rest.split_at_mut(col_top - col_b);
         up_a.fill(0.0);
         up_b.fill(0.0);
-        rayon::join(
+        crate::parallel::join(
+            parallel,
             || forward(l, ga.clone(), Part::new(xa, 0, col_top), up_a, tmp_a),
             || forward(l, gb.clone(), Part::new(xb, col_b, col_top), up_b, tmp_b),
         );
@@ -118,7 +120,8 @@ impl SubtreeSolve {
         forward(l, gt.clone(), Part::new(xt, col_top, n), &mut [], tmp_t);
         backward(l, gt, Part::new(xt, col_top, n), &[], tmp_t);
         let top: &[f32] = xt;
-        rayon::join(
+        crate::parallel::join(
+            parallel,
             || backward(l, ga, Part::new(xa, 0, col_top), top, tmp_a),
             || backward(l, gb, Part::new(xb, col_b, col_top), top, tmp_b),
         );
@@ -356,7 +359,7 @@ mod tests {
             })
             .collect();
         let mut got = b.clone();
-        split.solve(sn, &half, &mut got);
+        split.solve(sn, &half, &mut got, true);
         let scale = half.solve_scale();
         // The stored factor as a dense matrix in f64, and (L̃ L̃ᵀ)⁻¹ b by substitution.
         let mut l = vec![vec![0.0f64; n]; n];

@@ -197,11 +197,13 @@ pub(crate) struct StepSystem<'a> {
     pub h: f64,
     /// `(a_m, a_k)`.
     pub coefficients: (f64, f64),
+    /// Whether the halves of a product run on two threads ([`crate::parallel`]).
+    pub parallel: bool,
 }
 
 impl Operator for StepSystem<'_> {
     /// The elements in two fixed halves, each summed into a buffer of its own (on two
-    /// threads when the rayon pool has them), added in order, then the external
+    /// threads on large meshes, [`crate::parallel`]), added in order, then the external
     /// blocks: the same sums, bit for bit, whatever the number of threads.
     fn times(&self, x: &[f64]) -> Vec<f64> {
         let mut p = vec![Vector3::zeros(); self.dof.len() / 3];
@@ -211,7 +213,8 @@ impl Operator for StepSystem<'_> {
             }
         }
         let half = self.elements.len() / 2;
-        let (mut y, upper) = rayon::join(
+        let (mut y, upper) = crate::parallel::join(
+            self.parallel,
             || element_products(&self.elements[..half], &p),
             || element_products(&self.elements[half..], &p),
         );

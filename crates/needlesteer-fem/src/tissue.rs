@@ -73,6 +73,8 @@ pub struct Tissue {
     slots: ElementSlots,
     /// Each element's corotation at the last step: the warm start of the next.
     rotations: Vec<Matrix3<f64>>,
+    /// Whether a step's halves run on two threads ([`crate::parallel`]).
+    parallel: bool,
     /// Cumulative phase timings of the steps so far.
     timings: StepTimings,
     /// The smallest element volume ratio at the start of the last step.
@@ -170,7 +172,8 @@ impl Tissue {
         let n = mesh.nodes.len();
         let mass = node_masses(&tets, material.density, n);
         let (dof, free) = number_dofs(&mesh.nodes, fixed)?;
-        let solver = Solver::new(&mesh.nodes, &tets, &dof, free)?;
+        let parallel = crate::parallel::step_is_parallel(tets.len());
+        let solver = Solver::new(&mesh.nodes, &tets, &dof, free, parallel)?;
         let slots = ElementSlots::new(&tets, &dof);
         let x = mesh.nodes.clone();
         let rotations = vec![Matrix3::identity(); tets.len()];
@@ -186,6 +189,7 @@ impl Tissue {
             free,
             solver,
             slots,
+            parallel,
             timings: StepTimings::default(),
             last_min_volume_ratio: 1.0,
         })
@@ -386,6 +390,7 @@ impl Tissue {
             ext,
             h,
             coefficients: (a_m, a_k),
+            parallel: self.parallel,
         };
         self.solver
             .solve_operator(&system, &mut rhs, crate::solver::STEP_PCG_TOLERANCE)?;
@@ -412,7 +417,7 @@ impl Tissue {
     /// ([`RotatedElement`]).
     ///
     /// The elements are split into two fixed halves, each summed into buffers of its own
-    /// (on two threads when the rayon pool has them), and the halves are added in order:
+    /// (on two threads on large meshes, [`crate::parallel`]), and the halves are added in order:
     /// the same sums, bit for bit, whatever the number of threads.
     fn element_pass(&self, a_m: f64, a_k: f64) -> ElementPass {
         let (n, half) = (self.tets.len(), self.tets.len() / 2);
@@ -420,7 +425,8 @@ impl Tissue {
         let mut rotated = vec![RotatedElement::default(); n];
         let (r_low, r_high) = rotations.split_at_mut(half);
         let (e_low, e_high) = rotated.split_at_mut(half);
-        let (mut pass, upper) = rayon::join(
+        let (mut pass, upper) = crate::parallel::join(
+            self.parallel,
             || self.element_range(0..half, (r_low, e_low), a_m, a_k),
             || self.element_range(half..n, (r_high, e_high), a_m, a_k),
         );
@@ -740,6 +746,7 @@ mod tests {
             ext: &ext,
             h,
             coefficients,
+            parallel: true,
         };
         let vals = system.values(t.solver.slots());
         let pattern = t.solver.pattern();
@@ -757,6 +764,12 @@ mod tests {
             }
         }
         let got = system.times(&z);
+        // One after the other, the halves give the same sums, bit for bit.
+        let serial = StepSystem {
+            parallel: false,
+            ..system
+        };
+        assert_eq!(serial.times(&z), got);
         let scale = want.iter().fold(0.0, |m: f64, w| m.max(w.abs()));
         for (i, (g, w)) in got.iter().zip(&want).enumerate() {
             assert!((g - w).abs() <= 1e-12 * scale, "DOF {i}: {g} vs {w}");

@@ -1,0 +1,66 @@
+//! Whether a step's work runs on two threads.
+//!
+//! A time step splits three kinds of work into two fixed halves: the element pass
+//! ([`crate::Tissue::step`]), the matrix-free products with the step's matrix, and the
+//! triangular solves with the preconditioner's factor on the two subtrees below its top
+//! separator. Each half sums into buffers of its own, and the halves are added in a
+//! fixed order, so the result is the same, bit for bit, whether the two halves run one
+//! after the other or at once.
+//!
+//! Running them at once pays only when each half is long against the cost of handing it
+//! to the other thread. On the 2-core VM this project is measured on, a `rayon::join`
+//! of two 5 µs halves took 7 to 100 µs inside the pool and 30 to 240 µs from outside it
+//! (more when the other thread had gone to sleep), and halves of 5 ms sometimes ran no
+//! faster than one after the other. A tissue therefore splits its step across two
+//! threads only from [`PARALLEL_MIN_TETS`] elements on, and runs it on the calling
+//! thread below. A sweep of many trials keeps both cores busy with trials of its own
+//! (the experiments' `rayon` iterators), whatever a step does.
+
+/// The fewest elements for which a tissue runs the halves of its step on two threads
+/// (when the rayon pool has them).
+///
+/// Measured on the Figure 8 closed loop (`needlesteer bench --suite tissue --cells N`,
+/// medians of alternated runs): on 8 cells (3072 tets) 413 steps/s serial against 353
+/// on two threads, on 12 cells (10 368 tets) 98 against 81; on 16 cells (24 576 tets)
+/// the two-thread triangular solves win, 31–32 against 19–23 steps/s.
+pub const PARALLEL_MIN_TETS: usize = 16_384;
+
+/// Whether a tissue of `tets` elements runs its step on two threads
+/// ([`PARALLEL_MIN_TETS`]).
+pub(crate) fn step_is_parallel(tets: usize) -> bool {
+    tets >= PARALLEL_MIN_TETS
+}
+
+/// `(a(), b())`: at once through [`rayon::join`] when `parallel`, else `a` then `b` on
+/// the calling thread.
+pub(crate) fn join<A, B, RA, RB>(parallel: bool, a: A, b: B) -> (RA, RB)
+where
+    A: FnOnce() -> RA + Send,
+    B: FnOnce() -> RB + Send,
+    RA: Send,
+    RB: Send,
+{
+    if parallel {
+        rayon::join(a, b)
+    } else {
+        (a(), b())
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    /// Both forms return the two results in order; the threshold splits the meshes
+    /// measured: 8 and 12 cells run on one thread, 16 cells on two.
+    #[test]
+    fn join_returns_both_results_and_the_threshold_splits_the_meshes() {
+        for parallel in [false, true] {
+            assert_eq!(join(parallel, || 1, || "two"), (1, "two"));
+        }
+        let tets = |cells: usize| 6 * cells.pow(3);
+        assert!(!step_is_parallel(tets(8)));
+        assert!(!step_is_parallel(tets(12)));
+        assert!(step_is_parallel(tets(16)));
+    }
+}
