@@ -314,6 +314,9 @@ pub struct TissueBench {
     /// a fresh factor), per step.
     pub factorizations_per_step: f64,
     pub pcg_iterations_per_step: f64,
+    /// Whether the step's halves ran on two threads (meshes of at least
+    /// `needlesteer_fem::parallel::PARALLEL_MIN_TETS` elements).
+    pub parallel_step: bool,
 }
 
 /// `needlesteer bench --suite tissue`: the Figure 8 closed-loop trial, `--repeat`
@@ -361,6 +364,7 @@ fn bench_tissue(a: &BenchArgs) -> Result<()> {
         pattern_growth_s: r.timings.pattern_growth_s,
         factorizations_per_step: r.timings.solver.factorizations as f64 / n,
         pcg_iterations_per_step: r.timings.solver.pcg_iterations as f64 / n,
+        parallel_step: needlesteer_fem::parallel::step_is_parallel(r.tets),
     };
     if a.json {
         outln!("{}", serde_json::to_string(&out)?);
@@ -391,9 +395,10 @@ fn bench_tissue(a: &BenchArgs) -> Result<()> {
             out.analyses
         );
         outln!(
-            "  per step: {:.3} Cholesky factorizations, {:.2} conjugate-gradient iterations",
+            "  per step: {:.3} Cholesky factorizations, {:.2} conjugate-gradient iterations; the step on {}",
             out.factorizations_per_step,
-            out.pcg_iterations_per_step
+            out.pcg_iterations_per_step,
+            if out.parallel_step { "two threads" } else { "one thread" }
         );
     }
     Ok(())

@@ -13,7 +13,8 @@
 //! (more when the other thread had gone to sleep), and halves of 5 ms sometimes ran no
 //! faster than one after the other. A tissue therefore splits its step across two
 //! threads only from [`PARALLEL_MIN_TETS`] elements on, and runs it on the calling
-//! thread below. A sweep of many trials keeps both cores busy with trials of its own
+//! thread below. A two-thread step called from outside the pool runs inside it (one
+//! hand-over per step instead of one per join). A sweep of many trials keeps both cores busy with trials of its own
 //! (the experiments' `rayon` iterators), whatever a step does.
 
 /// The fewest elements for which a tissue runs the halves of its step on two threads
@@ -27,7 +28,7 @@ pub const PARALLEL_MIN_TETS: usize = 16_384;
 
 /// Whether a tissue of `tets` elements runs its step on two threads
 /// ([`PARALLEL_MIN_TETS`]).
-pub(crate) fn step_is_parallel(tets: usize) -> bool {
+pub fn step_is_parallel(tets: usize) -> bool {
     tets >= PARALLEL_MIN_TETS
 }
 

@@ -366,6 +366,11 @@ impl Tissue {
     /// (see the module documentation). Fixed DOFs keep their positions. The inputs are
     /// checked before anything changes.
     pub fn step_coupled(&mut self, h: f64, ext: &External) -> Result<(), FemError> {
+        // A two-thread step runs inside the rayon pool, where a join hands its half to
+        // the other thread far faster than from outside ([`crate::parallel`]).
+        if self.parallel && rayon::current_thread_index().is_none() {
+            return rayon::scope(|_| self.step_coupled(h, ext));
+        }
         positive("time step", h)?;
         ext.validate(self.x.len())?;
         let t0 = Instant::now();
@@ -580,6 +585,33 @@ impl Tissue {
 mod tests {
     use super::*;
     use crate::solver::visit_entries;
+
+    /// A mesh large enough for a two-thread step gives the same state, bit for bit,
+    /// stepped from outside the rayon pool (the step moves into it), inside a pool of
+    /// two threads, and inside a pool of one.
+    #[test]
+    fn two_thread_step_is_the_same_outside_and_inside_the_pool() {
+        let cells = 16;
+        assert!(crate::parallel::step_is_parallel(6 * cells * cells * cells));
+        let run = || {
+            let mut t = Tissue::paper_cube(cells, Material::default()).unwrap();
+            assert!(t.parallel);
+            let f = top_pressure(&t, 500.0);
+            for _ in 0..3 {
+                t.step(0.02, &f).unwrap();
+            }
+            assert!(t.x != t.mesh().nodes, "the pressure moved the top");
+            t.x
+        };
+        let outside = run();
+        for threads in [2, 1] {
+            let pool = rayon::ThreadPoolBuilder::new()
+                .num_threads(threads)
+                .build()
+                .unwrap();
+            assert!(pool.install(run) == outside, "{threads} threads");
+        }
+    }
 
     /// Consistent nodal loads of a uniform pressure `p` (Pa, pushing down) on the top
     /// face `y = L` of a structured cube: each boundary triangle gives a third of
