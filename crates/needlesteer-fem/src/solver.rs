@@ -20,7 +20,8 @@
 //! applied element by element and assembled only then ([`crate::system`]); a matrix
 //! given by its values is multiplied on two halves of its columns. The factor's
 //! triangular solves run on the two subtrees below the top separator at once
-//! ([`crate::subtree_solve`]). Both run on two threads when the rayon pool has them,
+//! ([`crate::subtree_solve`]). A given matrix's halves run on two threads when the rayon
+//! pool has them, a time step's subtrees only on large meshes ([`crate::parallel`]),
 //! with the same arithmetic whatever the number of threads. When an external term
 //! couples a node pair for the first time, the pattern grows in place: the new entries
 //! are merged into their columns and every slot moves along. The factor of the smaller
