@@ -14,7 +14,8 @@
 //! faster than one after the other. A tissue therefore splits its step across two
 //! threads only from [`PARALLEL_MIN_TETS`] elements on, and runs it on the calling
 //! thread below. A two-thread step called from outside the pool runs inside it (one
-//! hand-over per step instead of one per join). A sweep of many trials keeps both cores busy with trials of its own
+//! hand-over per step instead of one per join); [`crate::Tissue::set_parallel_step`]
+//! chooses either way for a given tissue, on a machine where the balance differs. A sweep of many trials keeps both cores busy with trials of its own
 //! (the experiments' `rayon` iterators), whatever a step does.
 
 /// The fewest elements for which a tissue runs the halves of its step on two threads

@@ -194,6 +194,11 @@ impl Solver {
         })
     }
 
+    /// Whether the factor's two subtrees are solved on two threads, from now on.
+    pub(crate) fn set_parallel(&mut self, parallel: bool) {
+        self.factor.parallel = parallel;
+    }
+
     /// What the solves so far took.
     pub(crate) fn stats(&self) -> SolveStats {
         self.stats

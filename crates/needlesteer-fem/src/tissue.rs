@@ -270,6 +270,21 @@ impl Tissue {
         }
     }
 
+    /// Whether a step runs its halves on two threads ([`crate::parallel`]: by default
+    /// from [`crate::parallel::PARALLEL_MIN_TETS`] elements on).
+    pub fn parallel_step(&self) -> bool {
+        self.parallel
+    }
+
+    /// Runs the steps' halves on two threads (when the rayon pool has them) or on the
+    /// calling thread, whatever the mesh size: the default threshold was measured on a
+    /// 2-core VM, where handing work to another thread is slow. The results are the
+    /// same, bit for bit, either way.
+    pub fn set_parallel_step(&mut self, parallel: bool) {
+        self.parallel = parallel;
+        self.solver.set_parallel(parallel);
+    }
+
     /// Number of free degrees of freedom.
     pub fn free_dofs(&self) -> usize {
         self.free
@@ -588,7 +603,7 @@ mod tests {
 
     /// A mesh large enough for a two-thread step gives the same state, bit for bit,
     /// stepped from outside the rayon pool (the step moves into it), inside a pool of
-    /// two threads, and inside a pool of one.
+    /// two threads, inside a pool of one, and with the step set to one thread.
     #[test]
     fn two_thread_step_is_the_same_outside_and_inside_the_pool() {
         let cells = 16;
@@ -604,6 +619,14 @@ mod tests {
             t.x
         };
         let outside = run();
+        let mut serial = Tissue::paper_cube(cells, Material::default()).unwrap();
+        serial.set_parallel_step(false);
+        assert!(!serial.parallel_step());
+        let f = top_pressure(&serial, 500.0);
+        for _ in 0..3 {
+            serial.step(0.02, &f).unwrap();
+        }
+        assert!(serial.x == outside, "one thread");
         for threads in [2, 1] {
             let pool = rayon::ThreadPoolBuilder::new()
                 .num_threads(threads)
