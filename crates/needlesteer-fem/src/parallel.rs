@@ -9,14 +9,15 @@
 //!
 //! Running them at once pays only when each half is long against the cost of handing it
 //! to the other thread. On the 2-core VM this project is measured on, a `rayon::join`
-//! of two 5 µs halves took 7 to 100 µs inside the pool and 30 to 240 µs from outside it
-//! (more when the other thread had gone to sleep), and halves of 5 ms sometimes ran no
-//! faster than one after the other. A tissue therefore splits its step across two
-//! threads only from [`PARALLEL_MIN_TETS`] elements on, and runs it on the calling
-//! thread below. A two-thread step called from outside the pool runs inside it (one
-//! hand-over per step instead of one per join); [`crate::Tissue::set_parallel_step`]
-//! chooses either way for a given tissue, on a machine where the balance differs. A sweep of many trials keeps both cores busy with trials of its own
-//! (the experiments' `rayon` iterators), whatever a step does.
+//! of two 5 µs halves took 6 to 84 µs inside the pool and 22 to 214 µs from outside it
+//! (the example `join_cost`; more when the other thread had gone to sleep), and halves
+//! of 5 ms sometimes ran no faster than one after the other. A tissue therefore splits
+//! its step across two threads only from [`PARALLEL_MIN_TETS`] elements on, and runs it
+//! on the calling thread below. A two-thread step called from outside the pool runs
+//! inside it (one hand-over per step instead of one per join);
+//! [`crate::Tissue::set_parallel_step`] chooses either way for a given tissue, on a
+//! machine where the balance differs. A sweep of many trials keeps both cores busy with
+//! trials of its own (the experiments' `rayon` iterators), whatever a step does.
 
 /// The fewest elements for which a tissue runs the halves of its step on two threads
 /// (when the rayon pool has them).
@@ -24,7 +25,7 @@
 /// Measured on the Figure 8 closed loop (`needlesteer bench --suite tissue --cells N`,
 /// medians of alternated runs): on 8 cells (3072 tets) 413 steps/s serial against 353
 /// on two threads, on 12 cells (10 368 tets) 98 against 81; on 16 cells (24 576 tets)
-/// the two-thread triangular solves win, 31–32 against 19–23 steps/s.
+/// the two-thread triangular solves win, 23–32 against 19–23 steps/s.
 pub const PARALLEL_MIN_TETS: usize = 16_384;
 
 /// Whether a tissue of `tets` elements runs its step on two threads
