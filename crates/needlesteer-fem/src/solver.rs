@@ -194,7 +194,13 @@ impl Solver {
         })
     }
 
-    /// Whether the factor's two subtrees are solved on two threads, from now on.
+    /// Whether the time steps run their halves on two threads ([`crate::parallel`]):
+    /// the factor's two subtrees, and the caller's element pass and products.
+    pub(crate) fn parallel(&self) -> bool {
+        self.factor.parallel
+    }
+
+    /// Runs the time steps' halves on two threads or not, from now on.
     pub(crate) fn set_parallel(&mut self, parallel: bool) {
         self.factor.parallel = parallel;
     }

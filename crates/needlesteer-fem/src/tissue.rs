@@ -73,8 +73,6 @@ pub struct Tissue {
     slots: ElementSlots,
     /// Each element's corotation at the last step: the warm start of the next.
     rotations: Vec<Matrix3<f64>>,
-    /// Whether a step's halves run on two threads ([`crate::parallel`]).
-    parallel: bool,
     /// Cumulative phase timings of the steps so far.
     timings: StepTimings,
     /// The smallest element volume ratio at the start of the last step.
@@ -189,7 +187,6 @@ impl Tissue {
             free,
             solver,
             slots,
-            parallel,
             timings: StepTimings::default(),
             last_min_volume_ratio: 1.0,
         })
@@ -273,7 +270,7 @@ impl Tissue {
     /// Whether a step runs its halves on two threads ([`crate::parallel`]: by default
     /// from [`crate::parallel::PARALLEL_MIN_TETS`] elements on).
     pub fn parallel_step(&self) -> bool {
-        self.parallel
+        self.solver.parallel()
     }
 
     /// Runs the steps' halves on two threads (when the rayon pool has them) or on the
@@ -281,7 +278,6 @@ impl Tissue {
     /// 2-core VM, where handing work to another thread is slow. The results are the
     /// same, bit for bit, either way.
     pub fn set_parallel_step(&mut self, parallel: bool) {
-        self.parallel = parallel;
         self.solver.set_parallel(parallel);
     }
 
@@ -383,7 +379,7 @@ impl Tissue {
     pub fn step_coupled(&mut self, h: f64, ext: &External) -> Result<(), FemError> {
         // A two-thread step runs inside the rayon pool, where a join hands its half to
         // the other thread far faster than from outside ([`crate::parallel`]).
-        if self.parallel && rayon::current_thread_index().is_none() {
+        if self.parallel_step() && rayon::current_thread_index().is_none() {
             return rayon::scope(|_| self.step_coupled(h, ext));
         }
         positive("time step", h)?;
@@ -410,7 +406,7 @@ impl Tissue {
             ext,
             h,
             coefficients: (a_m, a_k),
-            parallel: self.parallel,
+            parallel: self.parallel_step(),
         };
         self.solver
             .solve_operator(&system, &mut rhs, crate::solver::STEP_PCG_TOLERANCE)?;
@@ -446,7 +442,7 @@ impl Tissue {
         let (r_low, r_high) = rotations.split_at_mut(half);
         let (e_low, e_high) = rotated.split_at_mut(half);
         let (mut pass, upper) = crate::parallel::join(
-            self.parallel,
+            self.parallel_step(),
             || self.element_range(0..half, (r_low, e_low), a_m, a_k),
             || self.element_range(half..n, (r_high, e_high), a_m, a_k),
         );
@@ -610,7 +606,7 @@ mod tests {
         assert!(crate::parallel::step_is_parallel(6 * cells * cells * cells));
         let run = || {
             let mut t = Tissue::paper_cube(cells, Material::default()).unwrap();
-            assert!(t.parallel);
+            assert!(t.parallel_step());
             let f = top_pressure(&t, 500.0);
             for _ in 0..3 {
                 t.step(0.02, &f).unwrap();
