@@ -25,8 +25,6 @@ pub struct Tet {
     pub dm_inv: Matrix3<f64>,
     /// Rest volume `V`, m³.
     pub volume: f64,
-    /// Linear stiffness blocks `K_ab`, N/m.
-    pub k: [[Matrix3<f64>; 4]; 4],
     /// Shape-function gradients `∇N_a`, 1/m.
     pub grads: [Vector3<f64>; 4],
     /// Lamé parameters `(λ, μ)`, Pa.
@@ -54,26 +52,28 @@ impl Tet {
             *g = dm_inv.row(a - 1).transpose();
         }
         grads[0] = -(grads[1] + grads[2] + grads[3]);
-        let (lambda, mu) = material.lame();
-        let mut k = [[Matrix3::zeros(); 4]; 4];
-        for a in 0..4 {
-            for b in 0..4 {
-                let (ga, gb) = (grads[a], grads[b]);
-                k[a][b] = (ga * gb.transpose() * lambda
-                    + gb * ga.transpose() * mu
-                    + Matrix3::identity() * (mu * ga.dot(&gb)))
-                    * volume;
-            }
-        }
         Ok(Self {
             nodes,
             rest,
             dm_inv,
             volume,
-            k,
             grads,
-            lame: (lambda, mu),
+            lame: material.lame(),
         })
+    }
+
+    /// The linear stiffness block `K_ab = V (λ ∇N_a ∇N_bᵀ + μ ∇N_b ∇N_aᵀ + μ (∇N_a·∇N_b) I)`
+    /// of nodes `a` and `b` (0 to 3), N/m.
+    ///
+    /// Computed when asked rather than stored: the sixteen blocks would make the element
+    /// 1.5 kB instead of 0.3 kB, and a step reads every element's rest data.
+    pub fn stiffness_block(&self, a: usize, b: usize) -> Matrix3<f64> {
+        let (lambda, mu) = self.lame;
+        let (ga, gb) = (self.grads[a], self.grads[b]);
+        (ga * gb.transpose() * lambda
+            + gb * ga.transpose() * mu
+            + Matrix3::identity() * (mu * ga.dot(&gb)))
+            * self.volume
     }
 
     /// Deformation gradient `F` at current node positions `x`.
@@ -164,7 +164,7 @@ impl Tet {
         let mut f = [Vector3::zeros(); 4];
         let mut energy = 0.0;
         for a in 0..4 {
-            let s: Vector3<f64> = self.k[a].iter().zip(&u).map(|(k, ub)| k * ub).sum();
+            let s: Vector3<f64> = (0..4).map(|b| self.stiffness_block(a, b) * u[b]).sum();
             energy += 0.5 * u[a].dot(&s);
             f[a] = -(r * s);
         }
@@ -331,7 +331,7 @@ mod tests {
             let q = Rotation3::from_axis_angle(&Unit::new_normalize(axis), angle);
             let x = t.rest.map(|p| q * p + shift);
             let (f, r, e) = t.forces(&x);
-            let scale = t.k[0][0].norm() * 0.01;
+            let scale = t.stiffness_block(0, 0).norm() * 0.01;
             for fa in f {
                 assert!(fa.norm() < 1e-9 * scale, "{fa}");
             }
@@ -348,10 +348,10 @@ mod tests {
         for a in 0..4 {
             let mut row = Matrix3::zeros();
             for b in 0..4 {
-                assert!((t.k[a][b] - t.k[b][a].transpose()).norm() < 1e-9 * t.k[0][0].norm());
-                row += t.k[a][b];
+                assert!((t.stiffness_block(a, b) - t.stiffness_block(b, a).transpose()).norm() < 1e-9 * t.stiffness_block(0, 0).norm());
+                row += t.stiffness_block(a, b);
             }
-            assert!(row.norm() < 1e-9 * t.k[0][0].norm());
+            assert!(row.norm() < 1e-9 * t.stiffness_block(0, 0).norm());
         }
         let x = [
             t.rest[0] + Vector3::new(0.001, 0.0, 0.0),
@@ -424,14 +424,14 @@ mod tests {
         let scale = f.iter().map(|v| v.norm()).fold(0.0, f64::max);
         for (a, fa) in f.iter().enumerate() {
             assert!((c.forces[a] - fa).norm() < 1e-12 * scale, "{a}");
-            let want: Vector3<f64> = (0..4).map(|b| r * t.k[a][b] * r.transpose() * v[b]).sum();
+            let want: Vector3<f64> = (0..4).map(|b| r * t.stiffness_block(a, b) * r.transpose() * v[b]).sum();
             assert!(
                 (c.kv[a] - want).norm() < 1e-10 * want.norm().max(1.0),
                 "{a}"
             );
             let m = t.rotated_stiffness(&c.rotated_grads);
             for b in 0..4 {
-                let want = r * t.k[a][b] * r.transpose();
+                let want = r * t.stiffness_block(a, b) * r.transpose();
                 let got = Matrix3::from_fn(|i, j| {
                     // The packed form holds the lower triangle of a diagonal block.
                     let (i, j) = if a == b { (i.max(j), i.min(j)) } else { (i, j) };
