@@ -314,6 +314,10 @@ pub struct TissueBench {
     /// a fresh factor), per step.
     pub factorizations_per_step: f64,
     pub pcg_iterations_per_step: f64,
+    /// Forward solves per step for the tip contact's moving spring, which the
+    /// preconditioner follows between factorizations (each about half a preconditioner
+    /// application).
+    pub spring_solves_per_step: f64,
     /// Whether the step's halves ran on two threads (meshes of at least
     /// `needlesteer_fem::parallel::PARALLEL_MIN_TETS` elements).
     pub parallel_step: bool,
@@ -364,6 +368,7 @@ fn bench_tissue(a: &BenchArgs) -> Result<()> {
         pattern_growth_s: r.timings.pattern_growth_s,
         factorizations_per_step: r.timings.solver.factorizations as f64 / n,
         pcg_iterations_per_step: r.timings.solver.pcg_iterations as f64 / n,
+        spring_solves_per_step: r.timings.solver.spring_solves as f64 / n,
         parallel_step: needlesteer_fem::parallel::step_is_parallel(r.tets),
     };
     if a.json {
@@ -395,9 +400,10 @@ fn bench_tissue(a: &BenchArgs) -> Result<()> {
             out.analyses
         );
         outln!(
-            "  per step: {:.3} Cholesky factorizations, {:.2} conjugate-gradient iterations; the step on {}",
+            "  per step: {:.3} Cholesky factorizations, {:.2} conjugate-gradient iterations, {:.2} forward solves for the moving tip contact; the step on {}",
             out.factorizations_per_step,
             out.pcg_iterations_per_step,
+            out.spring_solves_per_step,
             if out.parallel_step { "two threads" } else { "one thread" }
         );
     }

@@ -56,7 +56,7 @@ fn fig8_closed_loop_error_on_the_default_mesh_is_bit_identical() {
     let scene = Scene::builtin("fig8").unwrap();
     assert_eq!(scene.cells, needlesteer_fem::mesh::DEFAULT_CELLS);
     let r = run_trial_fem(&scene, Mode::Closed, f64::INFINITY, &mut Quiet).unwrap();
-    assert_eq!(r.final_error_mm, 0.14568286972551817);
+    assert_eq!(r.final_error_mm, 0.14568271918572984);
 }
 
 /// The Figure 8 closed loop on the sweep mesh (8 cells), where the studies of many
@@ -68,5 +68,5 @@ fn fig8_closed_loop_error_is_bit_identical() {
         ..Scene::builtin("fig8").unwrap()
     };
     let r = run_trial_fem(&scene, Mode::Closed, f64::INFINITY, &mut Quiet).unwrap();
-    assert_eq!(r.final_error_mm, 0.08234379259715113);
+    assert_eq!(r.final_error_mm, 0.08234380095384475);
 }

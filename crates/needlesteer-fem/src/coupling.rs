@@ -15,8 +15,22 @@ use crate::embedding::Embedded;
 use crate::solver::Pattern;
 use crate::FemError;
 use nalgebra::{Matrix3, Vector3};
-use needlesteer_math::finite;
+use needlesteer_math::{finite, non_negative};
 use std::collections::HashMap;
+
+/// A spring of stiffness `k` (N/m) along the unit direction `t` at the embedded point
+/// `p`: the rank-one stiffness `k (w ⊗ t)(w ⊗ t)ᵀ` over the DOFs of `p`'s nodes (`w`
+/// its barycentric weights: `k w_a w_b t tᵀ` in node block `(n_a, n_b)`), N/m. The
+/// needle's tip contact is one: it moves with the cutting front at every step.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct MovingSpring {
+    /// Where the spring acts.
+    pub at: Embedded,
+    /// Its unit direction `t`.
+    pub direction: Vector3<f64>,
+    /// Its stiffness `k ≥ 0`, N/m.
+    pub stiffness: f64,
+}
 
 /// Forces and their derivatives from something coupled to the tissue, for one step.
 ///
@@ -32,6 +46,12 @@ pub struct External {
     pub stiffness: Vec<(usize, usize, Matrix3<f64>)>,
     /// Damping blocks `C_e = −∂f_e/∂v`, N·s/m.
     pub damping: Vec<(usize, usize, Matrix3<f64>)>,
+    /// A part of `stiffness` that moves from step to step, named so that the solver's
+    /// preconditioner follows it exactly instead of waiting for its next factorization
+    /// (a Woodbury update of the factor, see [`crate::tissue`]). It must be in `stiffness` as well, which alone carries it
+    /// into the step's matrix: a spring named here but not there costs iterations, not
+    /// accuracy.
+    pub moving_spring: Option<MovingSpring>,
 }
 
 impl External {
@@ -54,6 +74,16 @@ impl External {
                     finite(what, *c)?;
                 }
             }
+        }
+        if let Some(s) = &self.moving_spring {
+            for (n, w) in s.at.nodes.iter().zip(&s.at.weights) {
+                check_node("moving spring", *n, nodes)?;
+                finite("moving spring weight", *w)?;
+            }
+            for c in s.direction.iter() {
+                finite("moving spring direction component", *c)?;
+            }
+            non_negative("moving spring stiffness", s.stiffness)?;
         }
         Ok(())
     }
@@ -152,6 +182,7 @@ pub(crate) struct Accumulator {
     forces: HashMap<usize, Vector3<f64>>,
     stiffness: HashMap<(usize, usize), Matrix3<f64>>,
     damping: HashMap<(usize, usize), Matrix3<f64>>,
+    moving_spring: Option<MovingSpring>,
 }
 
 impl Accumulator {
@@ -193,6 +224,15 @@ impl Accumulator {
         Self::add(&mut self.stiffness, p, q, m);
     }
 
+    /// Adds the spring `spring` to the stiffness blocks and names it the moving spring
+    /// ([`External::moving_spring`]; a later one replaces it there, but both stay in the
+    /// blocks).
+    pub(crate) fn moving_spring(&mut self, spring: MovingSpring) {
+        let t = spring.direction;
+        self.stiffness(&spring.at, &spring.at, t * t.transpose() * spring.stiffness);
+        self.moving_spring = Some(spring);
+    }
+
     /// Adds the stiffness block `m` (N/m) of node `n` with itself.
     pub(crate) fn node_stiffness(&mut self, n: usize, m: Matrix3<f64>) {
         *self.stiffness.entry((n, n)).or_insert_with(Matrix3::zeros) += m;
@@ -217,6 +257,7 @@ impl Accumulator {
             forces,
             stiffness: blocks(self.stiffness),
             damping: blocks(self.damping),
+            moving_spring: self.moving_spring,
         }
     }
 }

@@ -348,7 +348,10 @@ mod tests {
         for a in 0..4 {
             let mut row = Matrix3::zeros();
             for b in 0..4 {
-                assert!((t.stiffness_block(a, b) - t.stiffness_block(b, a).transpose()).norm() < 1e-9 * t.stiffness_block(0, 0).norm());
+                assert!(
+                    (t.stiffness_block(a, b) - t.stiffness_block(b, a).transpose()).norm()
+                        < 1e-9 * t.stiffness_block(0, 0).norm()
+                );
                 row += t.stiffness_block(a, b);
             }
             assert!(row.norm() < 1e-9 * t.stiffness_block(0, 0).norm());
@@ -424,7 +427,9 @@ mod tests {
         let scale = f.iter().map(|v| v.norm()).fold(0.0, f64::max);
         for (a, fa) in f.iter().enumerate() {
             assert!((c.forces[a] - fa).norm() < 1e-12 * scale, "{a}");
-            let want: Vector3<f64> = (0..4).map(|b| r * t.stiffness_block(a, b) * r.transpose() * v[b]).sum();
+            let want: Vector3<f64> = (0..4)
+                .map(|b| r * t.stiffness_block(a, b) * r.transpose() * v[b])
+                .sum();
             assert!(
                 (c.kv[a] - want).norm() < 1e-10 * want.norm().max(1.0),
                 "{a}"

@@ -77,7 +77,7 @@
 //! bevel at the tip; how much of the base's turn reaches it (shaft torsion) is
 //! [`crate::torsion`]'s, applied by the plant.
 
-use crate::coupling::{Accumulator, External};
+use crate::coupling::{Accumulator, External, MovingSpring};
 use crate::embedding::{locate, Embedded};
 use crate::line::segment_quadrature;
 use crate::{FemError, Spread, Tissue};
@@ -793,7 +793,11 @@ impl Insertion {
                     Some(s) => acc.spread_force(s.weights().iter().copied(), f),
                     None => acc.force(e, f),
                 }
-                acc.stiffness(e, e, t * t.transpose() * p.contact_stiffness);
+                acc.moving_spring(MovingSpring {
+                    at: *e,
+                    direction: t,
+                    stiffness: p.contact_stiffness,
+                });
             }
         }
     }

@@ -5,7 +5,8 @@
 //! backward-Euler time integration ([`tissue`]), solved by conjugate gradients
 //! preconditioned with faer's sparse Cholesky factor of a recent step (symbolic analysis
 //! once, redone only after the needle coupled new nodes; a single-precision numeric
-//! factorization every 20 steps, stored in half precision for the solves).
+//! factorization every 20 steps, stored in half precision for the solves, and updated
+//! between factorizations for the needle's moving tip contact).
 //!
 //! **Units: SI** (metres, kilograms, seconds, pascals, newtons), unlike the rest of
 //! needlesteer. The default scene is the paper's: a 10 cm cube `[0, 0.1]³ m`, `y` up,
@@ -40,6 +41,7 @@ pub mod mesh;
 pub mod needle;
 pub mod parallel;
 pub mod plant;
+mod rank_update;
 pub mod sensing;
 mod solver;
 pub mod spread;
@@ -49,7 +51,7 @@ pub mod tissue;
 pub mod torsion;
 pub mod vtk;
 
-pub use coupling::External;
+pub use coupling::{External, MovingSpring};
 pub use element::Tet;
 pub use embedding::Embedded;
 pub use error::FemError;

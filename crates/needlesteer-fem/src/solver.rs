@@ -15,8 +15,11 @@
 //! (to a relative residual of [`PCG_TOLERANCE`] in a static solve, of
 //! [`STEP_PCG_TOLERANCE`] in a time step) for up to [`MAX_FACTOR_AGE`] solves,
 //! and is computed anew when it is older or conjugate gradients do not converge within
-//! [`MAX_PCG_ITERATIONS`] iterations. A solve sees the matrix as an [`Operator`]: its
-//! products, and its values when a factorization needs them. A time step's matrix is
+//! [`MAX_PCG_ITERATIONS`] iterations. Between factorizations the preconditioner follows
+//! the matrix's moving spring (the needle's tip contact) exactly, by a Woodbury update
+//! between its forward and backward solves ([`crate::rank_update`]). A solve sees the
+//! matrix as an [`Operator`]: its products, its values when a factorization needs them,
+//! and its moving spring. A time step's matrix is
 //! applied element by element and assembled only then ([`crate::system`]); a matrix
 //! given by its values is multiplied on two halves of its columns. The factor's
 //! triangular solves run on the two subtrees below the top separator at once
@@ -30,6 +33,7 @@
 
 use crate::element::Tet;
 use crate::half::HalfValues;
+use crate::rank_update::{RankUpdate, SolvedTerm};
 use crate::subtree_solve::SubtreeSolve;
 use crate::FemError;
 use faer::dyn_stack::{MemBuffer, MemStack};
@@ -77,6 +81,10 @@ pub struct SolveStats {
     /// Times the pattern grew (an external term coupled a node pair for the first
     /// time).
     pub pattern_growths: usize,
+    /// Forward solves for the moving spring ([`crate::External::moving_spring`]; each
+    /// less than half a preconditioner application): one at each factorization, and one
+    /// at each solve whose spring differs from the factored one.
+    pub spring_solves: usize,
 }
 
 /// A pattern with its slots.
@@ -119,6 +127,10 @@ struct Factor {
     age: Option<usize>,
     /// Whether the two subtrees' solves run on two threads ([`crate::parallel`]).
     parallel: bool,
+    /// The moving spring of the factored matrix, forward-solved.
+    factored_spring: Option<SolvedTerm>,
+    /// The present solve's update for the spring's move ([`crate::rank_update`]).
+    update: Option<RankUpdate>,
 }
 
 /// Most solves one numeric factorization serves as the preconditioner of conjugate
@@ -305,6 +317,11 @@ pub(crate) trait Operator {
     fn times(&self, x: &[f64]) -> Vec<f64>;
     /// The CSC values of `A`'s lower triangle on `pattern`.
     fn values(&self, pattern: &Pattern) -> Cow<'_, [f64]>;
+    /// The moving spring `c u uᵀ` that `A` holds, if any (`u` over the free DOFs, `c` in
+    /// `A`'s units), which the preconditioner follows ([`crate::rank_update`]).
+    fn moving_spring(&self) -> Option<(Vec<f64>, f64)> {
+        None
+    }
 }
 
 /// A matrix given by its CSC values.
@@ -345,6 +362,10 @@ fn solve_parts(
         stats.analyses += 1;
     }
     factor.factorize(pattern, &a.values(pattern))?;
+    factor.factored_spring = a.moving_spring().map(|(u, c)| {
+        stats.spring_solves += 1;
+        factor.solve_term(u, c)
+    });
     stats.factorizations += 1;
     let (k, converged) = iterate(factor, stats, a, rhs, tolerance, MAX_FRESH_PCG_ITERATIONS);
     if converged {
@@ -365,6 +386,9 @@ fn iterate(
     tolerance: f64,
     max_iterations: usize,
 ) -> (usize, bool) {
+    if factor.follow(a.moving_spring()) {
+        stats.spring_solves += 1;
+    }
     let (k, converged) = pcg(factor, a, rhs, tolerance, max_iterations);
     stats.pcg_iterations += k;
     (k, converged)
@@ -581,6 +605,8 @@ impl Factor {
             symbolic,
             version: pattern.version,
             age: None,
+            factored_spring: None,
+            update: None,
         })
     }
 
@@ -608,10 +634,48 @@ impl Factor {
         Ok(())
     }
 
-    /// `v ← (L Lᵀ)⁻¹ v` with the stored factor (in half precision): permuted into the
+    /// The term `c u uᵀ` forward-solved with the stored factor ([`SolvedTerm`]).
+    fn solve_term(&mut self, u: Vec<f64>, c: f64) -> SolvedTerm {
+        let mut v = vec![0.0; u.len()];
+        if let (Ok(symbolic), Some(perm)) = (supernodal(&self.symbolic), self.symbolic.perm()) {
+            for (w, f) in v.iter_mut().zip(perm.arrays().0) {
+                *w = u[*f] as f32;
+            }
+            let nonzero: Vec<usize> = (0..v.len()).filter(|i| v[*i] != 0.0).collect();
+            self.subtree
+                .forward_sparse(symbolic, &self.half, &mut v, &nonzero);
+        }
+        SolvedTerm {
+            d: self.half.solve_scale() * c,
+            u,
+            c,
+            v,
+        }
+    }
+
+    /// Sets the update of the next solves for the moving spring `spring` of their
+    /// matrix (see [`crate::rank_update`]); returns whether that took a forward solve
+    /// (the spring differs from the factored one).
+    fn follow(&mut self, spring: Option<(Vec<f64>, f64)>) -> bool {
+        let unchanged = match (&spring, &self.factored_spring) {
+            (Some((u, c)), Some(f)) => *u == f.u && *c == f.c,
+            (None, None) => true,
+            _ => false,
+        };
+        if unchanged {
+            self.update = None;
+            return false;
+        }
+        let solved = spring.map(|(u, c)| self.solve_term(u, c));
+        self.update = RankUpdate::new(solved.as_ref(), self.factored_spring.as_ref());
+        solved.is_some()
+    }
+
+    /// `v ← M'⁻¹ v` with the stored factor (in half precision) and the present update
+    /// for the moving spring, if any ([`crate::rank_update`]): permuted into the
     /// analysis's order (the fill-reducing order with faer's postorder of the
-    /// elimination tree), solved on two subtrees at once ([`SubtreeSolve`]), permuted
-    /// back and scaled.
+    /// elimination tree), solved forward and backward on two subtrees at once
+    /// ([`SubtreeSolve`]) with the update between, permuted back and scaled.
     fn precondition(&mut self, v: &mut [f64]) {
         // Factor::new accepts only supernodal analyses with an order.
         let (Ok(symbolic), Some(perm)) = (supernodal(&self.symbolic), self.symbolic.perm()) else {
@@ -622,7 +686,12 @@ impl Factor {
             *w = v[*f] as f32;
         }
         self.subtree
-            .solve(symbolic, &self.half, &mut self.work, self.parallel);
+            .forward(symbolic, &self.half, &mut self.work, self.parallel);
+        if let Some(update) = &self.update {
+            update.apply(&mut self.work);
+        }
+        self.subtree
+            .backward(symbolic, &self.half, &mut self.work, self.parallel);
         let scale = self.half.solve_scale();
         for (x, i) in v.iter_mut().zip(inv) {
             *x = f64::from(self.work[*i]) * scale;
@@ -783,6 +852,7 @@ pub(crate) fn visit_entries(
 #[cfg(test)]
 mod tests {
     use super::*;
+    use nalgebra::Vector3;
 
     /// Looking up an entry that the pattern does not hold is an error naming it; it
     /// does not fall back to the first entry of the column.
@@ -855,6 +925,136 @@ mod tests {
         assert!(stats.pcg_iterations >= MAX_FACTOR_AGE);
     }
 
+    /// A matrix given by its values plus a spring `c u uᵀ`, named or not.
+    struct WithSpring<'a> {
+        base: Assembled<'a>,
+        u: Vec<f64>,
+        c: f64,
+        named: bool,
+    }
+
+    impl Operator for WithSpring<'_> {
+        fn times(&self, x: &[f64]) -> Vec<f64> {
+            let ux: f64 = self.u.iter().zip(x).map(|(a, b)| a * b).sum();
+            let mut y = self.base.times(x);
+            for (y, u) in y.iter_mut().zip(&self.u) {
+                *y += self.c * u * ux;
+            }
+            y
+        }
+
+        fn values(&self, _pattern: &Pattern) -> Cow<'_, [f64]> {
+            let mut vals = self.base.vals.to_vec();
+            for (c, uc) in self.u.iter().enumerate().filter(|(_, u)| **u != 0.0) {
+                for (r, ur) in self
+                    .u
+                    .iter()
+                    .enumerate()
+                    .filter(|(r, u)| **u != 0.0 && *r >= c)
+                {
+                    vals[slot(self.base.csc, r, c).unwrap()] += self.c * ur * uc;
+                }
+            }
+            Cow::Owned(vals)
+        }
+
+        fn moving_spring(&self) -> Option<(Vec<f64>, f64)> {
+            self.named.then(|| (self.u.clone(), self.c))
+        }
+    }
+
+    /// A stiff spring (8 kg against node masses of 0.04 kg) that moves between two
+    /// elements far apart after the factorization: when the solver is told of it, the
+    /// stale factor with the Woodbury update solves the moved system in at most two
+    /// iterations where it took more without, and the solution is the fresh factor's.
+    #[test]
+    fn a_named_moving_spring_is_followed_by_the_stale_factor() {
+        use crate::{Material, Tissue};
+        let t = Tissue::paper_cube(3, Material::default()).unwrap();
+        let a = t.system_matrix(1.0, 4e-4).unwrap();
+        let n = a.ncols();
+        let (tets, dof) = t.solver_parts();
+        let spring_on = |e: usize, weights: [f64; 4]| {
+            let dir = Vector3::new(0.2, 0.3, 0.93).normalize();
+            let mut u = vec![0.0; n];
+            for (node, w) in tets[e].nodes.iter().zip(weights) {
+                for i in 0..3 {
+                    if let Some(d) = dof[3 * node + i] {
+                        u[d] += w * dir[i];
+                    }
+                }
+            }
+            u
+        };
+        let last = tets.len() - 1;
+        let (u0, u1) = (
+            spring_on(last, [0.25; 4]),
+            spring_on(last - 40, [0.1, 0.2, 0.3, 0.4]),
+        );
+        let b: Vec<f64> = (0..n).map(|i| ((i * 7919) % 13) as f64 - 6.0).collect();
+        let csc = Solver::new(&t.mesh().nodes, &tets, &dof, n, false)
+            .unwrap()
+            .pattern
+            .csc
+            .clone();
+        assert_eq!(csc.row_idx(), a.symbolic().row_idx());
+        let mut iterations = Vec::new();
+        let mut solutions = Vec::new();
+        for named in [true, false] {
+            let base = || Assembled {
+                csc: &csc,
+                vals: a.val(),
+            };
+            let mut solver = Solver::new(&t.mesh().nodes, &tets, &dof, n, false).unwrap();
+            let first = WithSpring {
+                base: base(),
+                u: u0.clone(),
+                c: 8.0,
+                named,
+            };
+            solver
+                .solve_operator(&first, &mut b.clone(), STEP_PCG_TOLERANCE)
+                .unwrap();
+            let moved = WithSpring {
+                base: base(),
+                u: u1.clone(),
+                c: 8.0,
+                named,
+            };
+            let before = solver.stats();
+            let mut y = b.clone();
+            solver
+                .solve_operator(&moved, &mut y, STEP_PCG_TOLERANCE)
+                .unwrap();
+            let after = solver.stats();
+            assert_eq!(after.factorizations, 1, "served by the stale factor");
+            assert_eq!(
+                after.spring_solves - before.spring_solves,
+                usize::from(named)
+            );
+            iterations.push(after.pcg_iterations - before.pcg_iterations);
+            solutions.push(y);
+        }
+        assert!(iterations[0] <= 2, "{iterations:?}");
+        assert!(iterations[1] > iterations[0] + 1, "{iterations:?}");
+        let mut fresh = Solver::new(&t.mesh().nodes, &tets, &dof, n, false).unwrap();
+        let mut direct = b.clone();
+        let moved = WithSpring {
+            base: Assembled {
+                csc: &csc,
+                vals: a.val(),
+            },
+            u: u1,
+            c: 8.0,
+            named: false,
+        };
+        let vals = moved.values(&fresh.pattern).to_vec();
+        fresh.solve(&vals, &mut direct, 1e-12).unwrap();
+        for y in &solutions {
+            assert_close(y, &direct, 1e-4);
+        }
+    }
+
     /// The preconditioner's solve on two subtrees at once agrees with faer's serial
     /// supernodal solve (the same factor, as stored in half precision) to
     /// single-precision rounding, on a pattern that splits evenly and on one grown by a
@@ -908,6 +1108,27 @@ mod tests {
                 "residual {}",
                 (res / norm).sqrt()
             );
+            // A right-hand side nonzero in four columns (in both subtrees and the top):
+            // the forward solve on their supernodes and those supernodes' ancestors
+            // alone agrees with the whole forward solve, which leaves the other columns
+            // zero.
+            let f = &mut solver.factor;
+            let symbolic = supernodal(&f.symbolic).unwrap();
+            let (col_b, col_top) = f.subtree.group_columns();
+            let cols = [1, col_b + 2, col_top + 1, n - 1];
+            let mut full = vec![0.0f32; n];
+            for (k, c) in cols.iter().enumerate() {
+                full[*c] = 1.0 + k as f32;
+            }
+            let mut sparse = full.clone();
+            f.subtree.forward(symbolic, &f.half, &mut full, true);
+            f.subtree
+                .forward_sparse(symbolic, &f.half, &mut sparse, &cols);
+            let support = |x: &[f32]| x.iter().filter(|v| **v != 0.0).count();
+            assert_eq!(support(&sparse), support(&full));
+            assert!(support(&full) < n / 2, "{} of {n}", support(&full));
+            let wide = |x: &[f32]| x.iter().map(|v| f64::from(*v)).collect::<Vec<_>>();
+            assert_close(&wide(&sparse), &wide(&full), 1e-6);
         };
         let a = t.system_matrix(1.0, 4e-4).unwrap();
         solver.factor.factorize(&solver.pattern, a.val()).unwrap();

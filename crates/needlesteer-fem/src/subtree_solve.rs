@@ -49,6 +49,10 @@ pub(crate) struct SubtreeSolve {
     tmp: [Vec<f32>; 3],
     /// `A`'s and `B`'s updates of the top's rows in a forward solve.
     top_updates: [Vec<f32>; 2],
+    /// Each supernode's parent in the elimination tree (`None` for a root).
+    parents: Vec<Option<usize>>,
+    /// The rows-below buffer of [`SubtreeSolve::forward_sparse`] (the longest `R_s`).
+    tmp_sparse: Vec<f32>,
 }
 
 impl SubtreeSolve {
@@ -64,12 +68,15 @@ impl SubtreeSolve {
             let longest = g.map(|s| symbolic.nnz_per_super()[s]).max();
             vec![0.0; longest.unwrap_or(0)]
         });
+        let longest = (0..n_super).map(|s| symbolic.nnz_per_super()[s]).max();
         Self {
             groups,
             col_b,
             col_top,
             tmp,
             top_updates: [vec![0.0; n - col_top], vec![0.0; n - col_top]],
+            parents: supernode_parents(symbolic),
+            tmp_sparse: vec![0.0; longest.unwrap_or(0)],
         }
     }
 
@@ -87,7 +94,9 @@ impl SubtreeSolve {
 
     /// `x ← (L̃ L̃ᵀ)⁻¹ x` for the stored factor `half` of the analysis `symbolic` that
     /// `self` was made for (`L̃ = 2⁻ᵏ L`: the caller scales by
-    /// [`HalfValues::solve_scale`]), `x` in the factor's (permuted) order.
+    /// [`HalfValues::solve_scale`]), `x` in the factor's (permuted) order: the forward
+    /// solve [`SubtreeSolve::forward`], then the backward solve [`SubtreeSolve::backward`].
+    #[cfg(test)]
     pub(crate) fn solve(
         &mut self,
         symbolic: &SymbolicSupernodalCholesky<usize>,
@@ -95,11 +104,20 @@ impl SubtreeSolve {
         x: &mut [f32],
         parallel: bool,
     ) {
-        let l = Stored {
-            symbolic,
-            values: half.values(),
-            kernels: half.kernels(),
-        };
+        self.forward(symbolic, half, x, parallel);
+        self.backward(symbolic, half, x, parallel);
+    }
+
+    /// `x ← L̃⁻¹ x`, the forward half of [`SubtreeSolve::solve`]: `A` and `B` at once,
+    /// their updates of the top's rows added in order, then the top.
+    pub(crate) fn forward(
+        &mut self,
+        symbolic: &SymbolicSupernodalCholesky<usize>,
+        half: &HalfValues,
+        x: &mut [f32],
+        parallel: bool,
+    ) {
+        let l = Stored::new(symbolic, half);
         let (col_b, col_top) = (self.col_b, self.col_top);
         let [ga, gb, gt] = self.groups.clone();
         let [tmp_a, tmp_b, tmp_t] = &mut self.tmp;
@@ -110,14 +128,69 @@ impl SubtreeSolve {
         up_b.fill(0.0);
         crate::parallel::join(
             parallel,
-            || forward(l, ga.clone(), Part::new(xa, 0, col_top), up_a, tmp_a),
-            || forward(l, gb.clone(), Part::new(xb, col_b, col_top), up_b, tmp_b),
+            || forward(l, ga, Part::new(xa, 0, col_top), up_a, tmp_a),
+            || forward(l, gb, Part::new(xb, col_b, col_top), up_b, tmp_b),
         );
         for ((x, a), b) in xt.iter_mut().zip(up_a.iter()).zip(up_b.iter()) {
             *x += *a + *b;
         }
         let n = col_top + xt.len();
-        forward(l, gt.clone(), Part::new(xt, col_top, n), &mut [], tmp_t);
+        forward(l, gt, Part::new(xt, col_top, n), &mut [], tmp_t);
+    }
+
+    /// `x ← L̃⁻¹ x` for an `x` that is zero but in the columns `nonzero` (in the
+    /// factor's order): only the supernodes that hold them and their ancestors in the
+    /// elimination tree, in increasing order (a supernode updates only its
+    /// ancestors' rows, and every descendant precedes it), the only ones whose columns
+    /// can become nonzero. One thread; the same arithmetic as
+    /// [`SubtreeSolve::forward`] but for the order in which the subtrees' updates of the
+    /// top are added.
+    pub(crate) fn forward_sparse(
+        &mut self,
+        symbolic: &SymbolicSupernodalCholesky<usize>,
+        half: &HalfValues,
+        x: &mut [f32],
+        nonzero: &[usize],
+    ) {
+        let l = Stored::new(symbolic, half);
+        let begin = symbolic.supernode_begin();
+        let mut path: Vec<usize> = Vec::new();
+        for &col in nonzero {
+            let mut s = Some(begin.partition_point(|&b| b <= col) - 1);
+            while let Some(node) = s.filter(|node| !path.contains(node)) {
+                path.push(node);
+                s = self.parents[node];
+            }
+        }
+        path.sort_unstable();
+        let n = x.len();
+        for s in path {
+            forward(
+                l,
+                s..s + 1,
+                Part::new(x, 0, n),
+                &mut [],
+                &mut self.tmp_sparse,
+            );
+        }
+    }
+
+    /// `x ← L̃⁻ᵀ x`, the backward half of [`SubtreeSolve::solve`]: the top, then `A`
+    /// and `B` at once, each reading the top's solution.
+    pub(crate) fn backward(
+        &mut self,
+        symbolic: &SymbolicSupernodalCholesky<usize>,
+        half: &HalfValues,
+        x: &mut [f32],
+        parallel: bool,
+    ) {
+        let l = Stored::new(symbolic, half);
+        let (col_b, col_top) = (self.col_b, self.col_top);
+        let [ga, gb, gt] = self.groups.clone();
+        let [tmp_a, tmp_b, tmp_t] = &mut self.tmp;
+        let (xa, rest) = x.split_at_mut(col_b);
+        let (xb, xt) = rest.split_at_mut(col_top - col_b);
+        let n = col_top + xt.len();
         backward(l, gt, Part::new(xt, col_top, n), &[], tmp_t);
         let top: &[f32] = xt;
         crate::parallel::join(
@@ -137,6 +210,14 @@ struct Stored<'a> {
 }
 
 impl<'a> Stored<'a> {
+    fn new(symbolic: &'a SymbolicSupernodalCholesky<usize>, half: &'a HalfValues) -> Self {
+        Self {
+            symbolic,
+            values: half.values(),
+            kernels: half.kernels(),
+        }
+    }
+
     /// Supernode `s`: its first column, its column count, its rows below the diagonal
     /// block and its values (column-major, the diagonal block's rows first).
     fn node(&self, s: usize) -> (usize, usize, &'a [usize], &'a [u16]) {
@@ -231,18 +312,23 @@ fn first_column(symbolic: &SymbolicSupernodalCholesky<usize>, s: usize) -> usize
         .unwrap_or(symbolic.nrows())
 }
 
-/// The elimination tree's split: `A` = supernodes `0..a`, `B` = `a..b`, the top `b..`,
-/// if the tree branches.
-fn find_split(symbolic: &SymbolicSupernodalCholesky<usize>) -> Option<(usize, usize)> {
-    let n_super = symbolic.n_supernodes();
+/// Each supernode's parent in the elimination tree: the supernode that holds the first
+/// row below its diagonal block (`None` for a root).
+fn supernode_parents(symbolic: &SymbolicSupernodalCholesky<usize>) -> Vec<Option<usize>> {
     let begin = symbolic.supernode_begin();
-    // The parent of a supernode holds the first row below its diagonal block.
-    let parent: Vec<Option<usize>> = (0..n_super)
+    (0..symbolic.n_supernodes())
         .map(|s| {
             let first = symbolic.supernode(s).pattern().iter().min().copied()?;
             Some(begin.partition_point(|&b| b <= first) - 1)
         })
-        .collect();
+        .collect()
+}
+
+/// The elimination tree's split: `A` = supernodes `0..a`, `B` = `a..b`, the top `b..`,
+/// if the tree branches.
+fn find_split(symbolic: &SymbolicSupernodalCholesky<usize>) -> Option<(usize, usize)> {
+    let n_super = symbolic.n_supernodes();
+    let parent = supernode_parents(symbolic);
     let mut children = vec![Vec::new(); n_super];
     let mut roots = Vec::new();
     for (s, p) in parent.iter().enumerate() {

@@ -191,6 +191,8 @@ pub(crate) struct StepSystem<'a> {
     pub elements: &'a [RotatedElement],
     /// Global DOF `3 node + axis` → free index.
     pub dof: &'a [Option<usize>],
+    /// The number of free DOFs.
+    pub free: usize,
     /// The coupled terms.
     pub ext: &'a External,
     /// The time step, s.
@@ -229,6 +231,21 @@ impl Operator for StepSystem<'_> {
             }
         }
         out
+    }
+
+    /// The external terms' moving spring `k (w ⊗ t)(w ⊗ t)ᵀ` as `h² k u uᵀ`, `u` the
+    /// free DOFs' part of `w ⊗ t`.
+    fn moving_spring(&self) -> Option<(Vec<f64>, f64)> {
+        let spring = self.ext.moving_spring.as_ref()?;
+        let mut u = vec![0.0; self.free];
+        for (n, w) in spring.at.nodes.iter().zip(&spring.at.weights) {
+            for (i, t) in spring.direction.iter().enumerate() {
+                if let Some(d) = self.dof[3 * n + i] {
+                    u[d] += w * t;
+                }
+            }
+        }
+        Some((u, self.h * self.h * spring.stiffness))
     }
 
     fn values(&self, pattern: &Pattern) -> Cow<'_, [f64]> {

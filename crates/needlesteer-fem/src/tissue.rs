@@ -9,8 +9,9 @@
 //!
 //! The system is solved by conjugate gradients to a relative residual of `10⁻⁵`,
 //! preconditioned by a Cholesky factor of a recent step's matrix (computed in single
-//! precision every 20 steps, stored in half precision; the crate's private `solver`,
-//! `subtree_solve` and `half` modules); its products with the matrix are computed
+//! precision every 20 steps, stored in half precision, and updated in between for the
+//! needle's moving tip contact; the crate's private `solver`, `subtree_solve`, `half`
+//! and `rank_update` modules); its products with the matrix are computed
 //! element by element, and the matrix is assembled only when a factorization needs it
 //! (the private `system` module). The sparsity pattern only grows when an
 //! external term couples two nodes that no element couples; the symbolic analysis is
@@ -403,6 +404,7 @@ impl Tissue {
             rotations: &pass.rotations,
             elements: &pass.rotated,
             dof: &self.dof,
+            free: self.free,
             ext,
             h,
             coefficients: (a_m, a_k),
@@ -782,6 +784,7 @@ mod tests {
                 (5, 5, block(1.0)),
                 (2, 9, block(7.0)),
             ],
+            moving_spring: None,
         };
         t.ensure_pattern(&ext).unwrap();
         let h = 0.02;
@@ -794,6 +797,7 @@ mod tests {
             rotations: &pass.rotations,
             elements: &pass.rotated,
             dof: &t.dof,
+            free: t.free,
             ext: &ext,
             h,
             coefficients,
@@ -825,6 +829,75 @@ mod tests {
         for (i, (g, w)) in got.iter().zip(&want).enumerate() {
             assert!((g - w).abs() <= 1e-12 * scale, "DOF {i}: {g} vs {w}");
         }
+    }
+
+    /// The moving spring that the accumulator names is the one it adds to the blocks:
+    /// `h² k (w ⊗ t)(w ⊗ t)ᵀ p` through the step system's `(u, c)` equals the blocks'
+    /// product, on the free DOFs (the spring's tet touches the fixed bottom).
+    #[test]
+    fn the_named_moving_spring_is_the_one_in_the_blocks() {
+        let t = Tissue::paper_cube(3, Material::default()).unwrap();
+        let (e, tet) = t
+            .tets
+            .iter()
+            .enumerate()
+            .find(|(_, tet)| tet.nodes.iter().any(|n| t.mesh().nodes[*n].y < 1e-12))
+            .unwrap();
+        let at = crate::Embedded {
+            tet: e,
+            nodes: tet.nodes,
+            weights: [0.1, 0.2, 0.3, 0.4],
+        };
+        let direction = Vector3::new(0.3, -0.5, 0.8).normalize();
+        let mut acc = crate::coupling::Accumulator::default();
+        acc.moving_spring(crate::MovingSpring {
+            at,
+            direction,
+            stiffness: 2e4,
+        });
+        let ext = acc.finish();
+        ext.validate(t.x.len()).unwrap();
+        let h = 0.02;
+        let pass = t.element_pass(1.0, 0.0);
+        let system = StepSystem {
+            tets: &t.tets,
+            slots: &t.slots,
+            density: t.material.density,
+            rotations: &pass.rotations,
+            elements: &pass.rotated,
+            dof: &t.dof,
+            free: t.free,
+            ext: &ext,
+            h,
+            coefficients: (1.0, 0.0),
+            parallel: false,
+        };
+        let (u, c) = crate::solver::Operator::moving_spring(&system).unwrap();
+        assert_eq!(c, h * h * 2e4);
+        let mut p = vec![Vector3::zeros(); t.x.len()];
+        for (g, d) in t.dof.iter().enumerate() {
+            if let Some(d) = d {
+                p[g / 3][g % 3] = (*d as f64 * 0.37).sin();
+            }
+        }
+        let mut want = vec![Vector3::zeros(); t.x.len()];
+        ext.add_matrix_times(h, &p, &mut want);
+        let free_p: Vec<f64> = (0..t.free)
+            .map(|d| {
+                let g = t.dof.iter().position(|x| *x == Some(d)).unwrap();
+                p[g / 3][g % 3]
+            })
+            .collect();
+        let up: f64 = u.iter().zip(&free_p).map(|(a, b)| a * b).sum();
+        let mut checked = 0;
+        for (g, d) in t.dof.iter().enumerate() {
+            if let Some(d) = d {
+                let (got, w) = (c * u[*d] * up, want[g / 3][g % 3]);
+                assert!((got - w).abs() <= 1e-12 * c, "DOF {g}: {got} vs {w}");
+                checked += usize::from(u[*d] != 0.0);
+            }
+        }
+        assert!(checked >= 6, "the spring acts on {checked} free DOFs");
     }
 
     /// With damping and no forcing, the total energy decays monotonically.
