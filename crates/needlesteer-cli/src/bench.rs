@@ -318,7 +318,8 @@ pub struct TissueBench {
     /// preconditioner follows between factorizations (each about half a preconditioner
     /// application).
     pub spring_solves_per_step: f64,
-    /// Whether the step's halves ran on two threads (meshes of at least
+    /// Whether the step's halves ran on two threads (the scene's `[tissue]
+    /// step_threads`; by default meshes of at least
     /// `needlesteer_fem::parallel::PARALLEL_MIN_TETS` elements).
     pub parallel_step: bool,
 }
@@ -369,7 +370,7 @@ fn bench_tissue(a: &BenchArgs) -> Result<()> {
         factorizations_per_step: r.timings.solver.factorizations as f64 / n,
         pcg_iterations_per_step: r.timings.solver.pcg_iterations as f64 / n,
         spring_solves_per_step: r.timings.solver.spring_solves as f64 / n,
-        parallel_step: needlesteer_fem::parallel::step_is_parallel(r.tets),
+        parallel_step: scene.step_threads.parallel(r.tets),
     };
     if a.json {
         outln!("{}", serde_json::to_string(&out)?);

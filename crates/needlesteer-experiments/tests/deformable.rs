@@ -81,6 +81,26 @@ fn bad_scenes_are_reported_with_key_and_line() {
     let bad = good.replace("cutting_force_n = 1.0", "cutting_force_n = -1.0");
     let e = Scene::parse(&bad, "s.toml").unwrap_err().to_string();
     assert!(e.contains("needle.cutting_force_n"), "{e}");
+    let threads = |value: &str| {
+        good.replace(
+            "# step_threads = \"auto\"",
+            &format!("step_threads = {value}"),
+        )
+    };
+    assert_ne!(threads("\"two\""), good);
+    let two = Scene::parse(&threads("\"two\""), "s.toml").unwrap();
+    assert_eq!(two.step_threads, needlesteer_fem::StepThreads::Two);
+    assert_eq!(
+        Scene::parse(good, "s.toml").unwrap().step_threads,
+        needlesteer_fem::StepThreads::Auto
+    );
+    let e = Scene::parse(&threads("\"four\""), "s.toml")
+        .unwrap_err()
+        .to_string();
+    assert!(
+        e.contains("tissue.step_threads") && e.contains("four"),
+        "{e}"
+    );
 }
 
 /// The mesh study's closed-loop metric over several targets is the mean of those

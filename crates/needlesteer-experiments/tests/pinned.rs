@@ -70,3 +70,16 @@ fn fig8_closed_loop_error_is_bit_identical() {
     let r = run_trial_fem(&scene, Mode::Closed, f64::INFINITY, &mut Quiet).unwrap();
     assert_eq!(r.final_error_mm, 0.08234380095384475);
 }
+
+/// The same trial with its steps on two threads (`[tissue] step_threads = "two"`): the
+/// same bits as on one.
+#[test]
+fn fig8_closed_loop_error_on_two_threads_per_step_is_bit_identical() {
+    let scene = Scene {
+        cells: needlesteer_fem::mesh::SWEEP_CELLS,
+        step_threads: needlesteer_fem::StepThreads::Two,
+        ..Scene::builtin("fig8").unwrap()
+    };
+    let r = run_trial_fem(&scene, Mode::Closed, f64::INFINITY, &mut Quiet).unwrap();
+    assert_eq!(r.final_error_mm, 0.08234380095384475);
+}

@@ -58,6 +58,7 @@ pub use error::FemError;
 pub use insertion::{Insertion, NeedleParams, TipPose};
 pub use material::Material;
 pub use mesh::Mesh;
+pub use parallel::StepThreads;
 pub use plant::{Drive, FemPlant};
 pub use sensing::RollReckoner;
 pub use solver::SolveStats;

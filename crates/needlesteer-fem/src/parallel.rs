@@ -15,8 +15,9 @@
 //! its step across two threads only from [`PARALLEL_MIN_TETS`] elements on, and runs it
 //! on the calling thread below. A two-thread step called from outside the pool runs
 //! inside it (one hand-over per step instead of one per join);
-//! [`crate::Tissue::set_parallel_step`] chooses either way for a given tissue, on a
-//! machine where the balance differs. A sweep of many trials keeps both cores busy with
+//! [`crate::Tissue::set_parallel_step`] (or [`StepThreads`], a scene's
+//! `[tissue] step_threads`) chooses either way for a given tissue, on a machine where
+//! the balance differs. A sweep of many trials keeps both cores busy with
 //! trials of its own (the experiments' `rayon` iterators), whatever a step does.
 
 /// The fewest elements for which a tissue runs the halves of its step on two threads
@@ -32,6 +33,37 @@ pub const PARALLEL_MIN_TETS: usize = 16_384;
 /// ([`PARALLEL_MIN_TETS`]).
 pub fn step_is_parallel(tets: usize) -> bool {
     tets >= PARALLEL_MIN_TETS
+}
+
+/// How many threads a tissue's step runs on: the scene files' `[tissue] step_threads`
+/// (`"auto"`, `"one"` or `"two"`). The results are the same, bit for bit, either way;
+/// only the wall time differs.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Default)]
+#[cfg_attr(
+    feature = "serde",
+    derive(serde::Deserialize, serde::Serialize),
+    serde(rename_all = "kebab-case")
+)]
+pub enum StepThreads {
+    /// Two threads from [`PARALLEL_MIN_TETS`] elements on, one below
+    /// ([`step_is_parallel`]).
+    #[default]
+    Auto,
+    /// One thread: the halves one after the other.
+    One,
+    /// Two threads (when the rayon pool has them) whatever the mesh size.
+    Two,
+}
+
+impl StepThreads {
+    /// Whether a tissue of `tets` elements runs the halves of its step at once.
+    pub fn parallel(self, tets: usize) -> bool {
+        match self {
+            StepThreads::Auto => step_is_parallel(tets),
+            StepThreads::One => false,
+            StepThreads::Two => true,
+        }
+    }
 }
 
 /// `(a(), b())`: at once through [`rayon::join`] when `parallel`, else `a` then `b` on
@@ -65,5 +97,13 @@ mod tests {
         assert!(!step_is_parallel(tets(8)));
         assert!(!step_is_parallel(tets(12)));
         assert!(step_is_parallel(tets(16)));
+        for cells in [8, 12, 16] {
+            assert_eq!(
+                StepThreads::Auto.parallel(tets(cells)),
+                step_is_parallel(tets(cells))
+            );
+            assert!(!StepThreads::One.parallel(tets(cells)));
+            assert!(StepThreads::Two.parallel(tets(cells)));
+        }
     }
 }

@@ -282,6 +282,12 @@ impl Tissue {
         self.solver.set_parallel(parallel);
     }
 
+    /// Chooses one or two threads for the steps by [`crate::StepThreads`] (for this
+    /// tissue's element count).
+    pub fn set_step_threads(&mut self, threads: crate::StepThreads) {
+        self.set_parallel_step(threads.parallel(self.tets.len()));
+    }
+
     /// Number of free degrees of freedom.
     pub fn free_dofs(&self) -> usize {
         self.free

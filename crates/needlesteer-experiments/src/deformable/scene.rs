@@ -5,7 +5,7 @@ use crate::toml_file::Document;
 use crate::ExperimentError;
 use nalgebra::{Point3, Vector3};
 use needlesteer_control::{ControllerConfig, EstimatorConfig, Workspace};
-use needlesteer_fem::{Material, NeedleParams, TipPose, Torsion};
+use needlesteer_fem::{Material, NeedleParams, StepThreads, TipPose, Torsion};
 use needlesteer_math::Pose;
 use needlesteer_sim::PoseNoise;
 use serde::de::Error as _;
@@ -33,7 +33,7 @@ impl Mode {
 
 /// A deformable scene file (TOML), as written: lengths in cm (imaging noise in mm and
 /// degrees), the material, the needle and the estimator in the library's own types (SI,
-/// as their keys say). `[tissue] cells` and
+/// as their keys say). `[tissue] cells`, `[tissue] step_threads` and
 /// `[needle] radius_cm` are hoisted out of those tables before the rest is read as a
 /// [`Material`] and [`NeedleParams`].
 #[derive(Debug, Clone, Deserialize)]
@@ -50,6 +50,8 @@ struct SceneFile {
         deserialize_with = "cells"
     )]
     cells: usize,
+    #[serde(rename = "tissue.step_threads", default)]
+    step_threads: StepThreads,
     #[serde(default)]
     tissue: Material,
     #[serde(
@@ -202,6 +204,9 @@ pub struct Scene {
     pub paper_mm: Option<(f64, f64)>,
     /// Hexes per side of the 10 cm cube.
     pub cells: usize,
+    /// How many threads a step of the tissue runs on (`[tissue] step_threads`; the same
+    /// results either way).
+    pub step_threads: StepThreads,
     /// Tissue material.
     pub material: Material,
     /// Needle and interaction parameters.
@@ -301,6 +306,7 @@ impl Scene {
     pub fn parse(text: &str, source: &str) -> Result<Self, ExperimentError> {
         let mut doc = Document::parse(text, source)?;
         doc.hoist("tissue", "cells", "tissue.cells");
+        doc.hoist("tissue", "step_threads", "tissue.step_threads");
         doc.hoist("needle", "radius_cm", "needle.radius_cm");
         let file: SceneFile = doc.deserialize()?;
         let i = &file.insertion;
@@ -316,6 +322,7 @@ impl Scene {
             description: file.description,
             paper_mm: file.paper.map(|p| (p.closed_mm, p.open_mm)),
             cells: file.cells,
+            step_threads: file.step_threads,
             material: file.tissue,
             needle: file.needle,
             radius: file.radius_cm / 100.0,

@@ -87,7 +87,8 @@ pub struct TrialOutcome {
 
 /// The needle at the scene's entry, in its tissue, toward its embedded target.
 fn fem_plant(scene: &Scene) -> Result<FemPlant, ExperimentError> {
-    let tissue = Tissue::paper_cube(scene.cells, scene.material)?;
+    let mut tissue = Tissue::paper_cube(scene.cells, scene.material)?;
+    tissue.set_step_threads(scene.step_threads);
     let target = locate_rest(&tissue, &scene.target).ok_or_else(|| ExperimentError::Scenario {
         origin: scene.name.clone(),
         line: None,
