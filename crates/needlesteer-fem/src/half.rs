@@ -331,15 +331,15 @@ mod avx {
         _mm_cvtss_f32(_mm_cvtph_ps(_mm_cvtsi32_si128(i32::from(h))))
     }
 
-    /// The first `n < 8` binary16 at `p`, widened, zeros after.
+    /// The first `n < 8` binary16 at `p`, widened, zeros after. Built in a register
+    /// (not through a buffer in memory, whose narrow stores a wide load cannot take
+    /// over without a stall).
     #[inline]
     #[target_feature(enable = "avx2,fma,f16c")]
     unsafe fn load_partial(p: *const u16, n: usize) -> __m256 {
-        let mut buf = [0f32; 8];
-        for (i, b) in buf.iter_mut().enumerate().take(n) {
-            *b = from_half(*p.add(i));
-        }
-        _mm256_loadu_ps(buf.as_ptr())
+        let h = |i: usize| if i < n { *p.add(i) as i16 } else { 0 };
+        let v = _mm_setr_epi16(h(0), h(1), h(2), h(3), h(4), h(5), h(6), h(7));
+        _mm256_cvtph_ps(v)
     }
 
     /// The mask of the first `n < 8` lanes.
@@ -359,13 +359,6 @@ mod avx {
         _mm256_maskload_ps(p, first_lanes(n))
     }
 
-    /// Stores the first `n < 8` lanes of `v` at `p`.
-    #[inline]
-    #[target_feature(enable = "avx2,fma,f16c")]
-    unsafe fn store_partial(p: *mut f32, n: usize, v: __m256) {
-        _mm256_maskstore_ps(p, first_lanes(n), v);
-    }
-
     #[inline]
     #[target_feature(enable = "avx2,fma,f16c")]
     unsafe fn axpy(a: &[u16], s: f32, y: &mut [f32]) {
@@ -377,14 +370,10 @@ mod avx {
             let r = _mm256_fmadd_ps(load8(pa.add(i)), sv, _mm256_loadu_ps(py.add(i)));
             _mm256_storeu_ps(py.add(i), r);
         }
-        if body < n {
-            let k = n - body;
-            let r = _mm256_fmadd_ps(
-                load_partial(pa.add(body), k),
-                sv,
-                load_partial_f32(py.add(body), k),
-            );
-            store_partial(py.add(body), k, r);
+        // The last few one by one, the same fused multiply-add per entry: a masked
+        // store there would stall the next column's read of its first entry.
+        for i in body..n {
+            *py.add(i) = from_half(*pa.add(i)).mul_add(s, *py.add(i));
         }
     }
 
@@ -406,13 +395,12 @@ mod avx {
             }
             _mm256_storeu_ps(py.add(i), r);
         }
-        if body < n {
-            let m = n - body;
-            let mut r = load_partial_f32(py.add(body), m);
+        for i in body..n {
+            let mut r = *py.add(i);
             for k in 0..4 {
-                r = _mm256_fmadd_ps(load_partial(pa[k].add(body), m), sv[k], r);
+                r = from_half(*pa[k].add(i)).mul_add(s[k], r);
             }
-            store_partial(py.add(body), m, r);
+            *py.add(i) = r;
         }
     }
 
