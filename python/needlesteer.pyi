@@ -158,9 +158,11 @@ def run_scenario(path: str, grid: Optional[int] = None, threads: Optional[int] =
     per-trial arrays (index, x, y, z, final_error, iterations, inserted_length) and a
     list "termination". Releases the GIL; Ctrl-C raises KeyboardInterrupt."""
 
-def tissue_trial(scene: str = "fig8", mode: str = "closed", cells: Optional[int] = None) -> Dict[str, Any]:
+def tissue_trial(scene: str = "fig8", mode: str = "closed", cells: Optional[int] = None,
+                 step_threads: Optional[str] = None) -> Dict[str, Any]:
     """One deformable-tissue trial of a built-in scene ("fig8", "fig1", "fig8-imaging")
     or a scene file, closed or open loop: tissue --json's fields plus "trace" (arrays at
     every refresh, mm) and "needle" ((n, 3) array, m). cells overrides the hexes per
-    side (default: the scene's, 12, 2197 nodes, about 5 s). Releases the GIL; Ctrl-C
-    raises KeyboardInterrupt."""
+    side (default: the scene's, 12, 2197 nodes, about 5 s); step_threads the threads per
+    step ("auto", "one" or "two"; the same results either way). Releases the GIL;
+    Ctrl-C raises KeyboardInterrupt."""

@@ -15,6 +15,7 @@ use needlesteer_control::{
 use needlesteer_experiments::baselines::ControllerKind;
 use needlesteer_experiments::deformable::{run_trial_fem, Mode, Quiet, Scene};
 use needlesteer_experiments::{paper, Scenario};
+use needlesteer_fem::StepThreads;
 use needlesteer_math::{Helix, Pose};
 use needlesteer_sim::{Perturbations, Trial, TrialConfig};
 use numpy::{PyArray1, PyArray2, PyReadonlyArray1, PyReadonlyArray2};
@@ -705,14 +706,17 @@ fn run_scenario<'py>(
 /// `distance_mm`, `twist_rad_per_m`, `tip_force_n`, `friction_n`), and `"needle"`, the
 /// final needle polyline as an (n, 3) array in metres (world frame of the tissue cube).
 /// `cells` overrides the mesh resolution (hexes per side; the scenes' default 12 gives
-/// 2197 nodes and takes about 5 s, 8 gives 729 nodes and about 1.2 s).
+/// 2197 nodes and takes about 5 s, 8 gives 729 nodes and about 1.2 s), `step_threads`
+/// the threads per step (`"auto"`, `"one"` or `"two"`, the scene's `[tissue]
+/// step_threads`; the same results either way).
 #[pyfunction]
-#[pyo3(signature = (scene = "fig8", mode = "closed", cells = None))]
+#[pyo3(signature = (scene = "fig8", mode = "closed", cells = None, step_threads = None))]
 fn tissue_trial<'py>(
     py: Python<'py>,
     scene: &str,
     mode: &str,
     cells: Option<usize>,
+    step_threads: Option<&str>,
 ) -> PyResult<Bound<'py, PyAny>> {
     let mut s = if scene.ends_with(".toml") {
         let text = std::fs::read_to_string(scene)
@@ -723,6 +727,18 @@ fn tissue_trial<'py>(
     };
     if let Some(c) = cells {
         s.cells = c;
+    }
+    if let Some(t) = step_threads {
+        s.step_threads = match t {
+            "auto" => StepThreads::Auto,
+            "one" => StepThreads::One,
+            "two" => StepThreads::Two,
+            _ => {
+                return Err(PyValueError::new_err(format!(
+                    "invalid step_threads '{t}': expected 'auto', 'one' or 'two'"
+                )))
+            }
+        };
     }
     let mode = match mode {
         "closed" => Mode::Closed,

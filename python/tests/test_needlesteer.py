@@ -183,6 +183,15 @@ def test_tissue_trial_matches_the_command_line():
         ns.tissue_trial("fig99")
 
 
+def test_tissue_trial_is_the_same_on_one_or_two_threads_per_step():
+    one = ns.tissue_trial("fig8", cells=8, step_threads="one")
+    two = ns.tissue_trial("fig8", cells=8, step_threads="two")
+    assert one["final_error_mm"] == two["final_error_mm"]
+    np.testing.assert_array_equal(one["trace"]["distance_mm"], two["trace"]["distance_mm"])
+    with pytest.raises(ValueError, match="step_threads 'four'"):
+        ns.tissue_trial("fig8", cells=8, step_threads="four")
+
+
 def test_the_readme_example_runs(monkeypatch):
     """README.md's Python example, executed as written (from the repository root)."""
     text = (ROOT / "README.md").read_text()
