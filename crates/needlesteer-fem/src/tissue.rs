@@ -436,6 +436,34 @@ impl Tissue {
         Ok(())
     }
 
+    /// The system matrix of a step of `h` seconds with the elements' data of `pass`, the
+    /// external terms `ext` and the coefficients `(a_m, a_k)` (see the module
+    /// documentation), on the tissue's threads per step: what
+    /// [`Tissue::step_coupled`] solves, for the tests (the step itself borrows the
+    /// fields one by one, beside its solver).
+    #[cfg(test)]
+    fn step_system<'a>(
+        &'a self,
+        pass: &'a ElementPass,
+        ext: &'a External,
+        h: f64,
+        coefficients: (f64, f64),
+    ) -> StepSystem<'a> {
+        StepSystem {
+            tets: &self.tets,
+            slots: &self.slots,
+            density: self.material.density,
+            rotations: &pass.rotations,
+            elements: &pass.rotated,
+            dof: &self.dof,
+            free: self.free,
+            ext,
+            h,
+            coefficients,
+            parallel: self.parallel_step(),
+        }
+    }
+
     /// One pass over the elements at the current state: rotation (warm-started at the
     /// last step's), forces, `K v`, `M v` and what products with `a_m M + a_k K` need
     /// ([`RotatedElement`]).
@@ -797,17 +825,8 @@ mod tests {
         let coefficients = (1.0 + h, h * h + 0.01 * h);
         let pass = t.element_pass(coefficients.0, coefficients.1);
         let system = StepSystem {
-            tets: &t.tets,
-            slots: &t.slots,
-            density: t.material.density,
-            rotations: &pass.rotations,
-            elements: &pass.rotated,
-            dof: &t.dof,
-            free: t.free,
-            ext: &ext,
-            h,
-            coefficients,
             parallel: true,
+            ..t.step_system(&pass, &ext, h, coefficients)
         };
         let vals = system.values(t.solver.slots());
         let pattern = t.solver.pattern();
@@ -865,19 +884,7 @@ mod tests {
         ext.validate(t.x.len()).unwrap();
         let h = 0.02;
         let pass = t.element_pass(1.0, 0.0);
-        let system = StepSystem {
-            tets: &t.tets,
-            slots: &t.slots,
-            density: t.material.density,
-            rotations: &pass.rotations,
-            elements: &pass.rotated,
-            dof: &t.dof,
-            free: t.free,
-            ext: &ext,
-            h,
-            coefficients: (1.0, 0.0),
-            parallel: false,
-        };
+        let system = t.step_system(&pass, &ext, h, (1.0, 0.0));
         let (u, c) = crate::solver::Operator::moving_spring(&system).unwrap();
         assert_eq!(c, h * h * 2e4);
         let mut p = vec![Vector3::zeros(); t.x.len()];
