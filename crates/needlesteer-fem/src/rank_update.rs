@@ -57,10 +57,11 @@ pub(crate) struct RankUpdate {
 
 impl RankUpdate {
     /// The update that adds the terms `add` and removes the term `remove` (each at most
-    /// one here, but any number would do): `None` if there is nothing to change (no
-    /// term, or the same term added as removed), if a term's coefficient is zero or not
-    /// finite, or if the updated matrix would not be positive definite (checked
-    /// through the inertia of `S`).
+    /// one here, but any number would do; a term with a zero coefficient changes
+    /// nothing and is left out): `None` if there is nothing to change (no term left, or
+    /// the same term added as removed), if a coefficient is not finite, or if the
+    /// updated matrix would not be positive definite (checked through the inertia of
+    /// `S`).
     pub(crate) fn new(add: Option<&SolvedTerm>, remove: Option<&SolvedTerm>) -> Option<Self> {
         if let (Some(a), Some(r)) = (add, remove) {
             if a.u == r.u && a.c == r.c {
@@ -71,8 +72,9 @@ impl RankUpdate {
             .map(|t| (&t.v[..], t.d))
             .into_iter()
             .chain(remove.map(|t| (&t.v[..], -t.d)))
+            .filter(|(_, d)| *d != 0.0)
             .collect();
-        if terms.is_empty() || terms.iter().any(|(_, d)| !(d.is_finite() && *d != 0.0)) {
+        if terms.is_empty() || terms.iter().any(|(_, d)| !d.is_finite()) {
             return None;
         }
         let k = terms.len();
@@ -177,7 +179,8 @@ mod tests {
 
     /// Removing a spring that the matrix does not hold can leave it indefinite
     /// (`I − 8 u uᵀ` with `|u|² = 0.625` has the eigenvalue −4): the update refuses,
-    /// as it does when nothing changes.
+    /// as it does when nothing changes; a spring of zero stiffness is left out of an
+    /// update.
     #[test]
     fn an_update_that_would_lose_definiteness_or_change_nothing_is_refused() {
         let spring = term(vec![0.0, 0.75, 0.25, 0.0, 0.0, 0.0], 8.0);
@@ -185,5 +188,10 @@ mod tests {
         assert!(RankUpdate::new(Some(&spring), Some(&spring)).is_none());
         assert!(RankUpdate::new(None, None).is_none());
         assert!(RankUpdate::new(Some(&term(vec![1.0; 6], 0.0)), None).is_none());
+        // A spring of zero stiffness added while a soft one is removed: the removal
+        // alone, which keeps the identity positive definite (1 − 0.5 · 0.625 > 0).
+        let soft = term(vec![0.0, 0.75, 0.25, 0.0, 0.0, 0.0], 0.5);
+        let up = RankUpdate::new(Some(&term(vec![1.0; 6], 0.0)), Some(&soft)).unwrap();
+        assert_eq!(up.v.len(), 1);
     }
 }
