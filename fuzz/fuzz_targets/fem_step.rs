@@ -1,10 +1,13 @@
 //! The FEM time step on small meshes with arbitrary materials, time steps and nodal
-//! forces: an error naming its value, or a finite state.
+//! forces, and a moving spring (the tip contact's kind: in the stiffness blocks and
+//! named, so that the preconditioner follows it) that jumps to another element at
+//! every step: an error naming its value, or a finite state.
 #![no_main]
 use libfuzzer_sys::arbitrary::{Result, Unstructured};
 use libfuzzer_sys::fuzz_target;
 use nalgebra::Vector3;
-use needlesteer_fem::{Material, Tissue};
+use nalgebra::Matrix3;
+use needlesteer_fem::{Embedded, External, Material, MovingSpring, Tissue};
 
 fn value(u: &mut Unstructured, typical: f64) -> Result<f64> {
     Ok(if u.ratio(1, 10)? {
@@ -38,6 +41,49 @@ fn setup(
     Ok((cells, m, h, forces, u.int_in_range(1..=5)?))
 }
 
+/// A spring on one of `tets` (any weights, direction and stiffness), or none.
+fn spring(u: &mut Unstructured, tets: &[[usize; 4]]) -> Result<Option<MovingSpring>> {
+    if !u.arbitrary::<bool>()? {
+        return Ok(None);
+    }
+    let tet = u.int_in_range(0..=tets.len() - 1)?;
+    let mut weights = [0.0; 4];
+    for w in &mut weights {
+        *w = value(u, 0.25)? * if u.arbitrary()? { -1.0 } else { 1.0 };
+    }
+    Ok(Some(MovingSpring {
+        at: Embedded {
+            tet,
+            nodes: tets[tet],
+            weights,
+        },
+        direction: Vector3::new(value(u, 1.0)?, value(u, 1.0)?, value(u, 1.0)?),
+        stiffness: value(u, 2e4)?,
+    }))
+}
+
+/// The spring's blocks `k w_a w_b t tᵀ` on its node pairs `a ≥ b`, and its name.
+fn external(forces: &[(usize, Vector3<f64>)], spring: Option<MovingSpring>) -> External {
+    let mut stiffness = Vec::new();
+    if let Some(s) = &spring {
+        let block = s.direction * s.direction.transpose() * s.stiffness;
+        for (a, wa) in s.at.nodes.iter().zip(&s.at.weights) {
+            for (b, wb) in s.at.nodes.iter().zip(&s.at.weights) {
+                if a >= b {
+                    let m: Matrix3<f64> = block * (wa * wb);
+                    stiffness.push((*a, *b, m));
+                }
+            }
+        }
+    }
+    External {
+        forces: forces.to_vec(),
+        stiffness,
+        damping: Vec::new(),
+        moving_spring: spring,
+    }
+}
+
 fuzz_target!(|data: &[u8]| {
     let mut u = Unstructured::new(data);
     let Ok((cells, material, h, forces, steps)) = setup(&mut u) else {
@@ -49,15 +95,25 @@ fuzz_target!(|data: &[u8]| {
     let Ok(mut tissue) = Tissue::paper_cube(cells, material) else {
         return;
     };
-    let mut f = vec![Vector3::zeros(); tissue.positions().len()];
-    for (node, force) in forces {
-        f[node] += force;
-    }
+    let tets = tissue.mesh().tets.clone();
     for _ in 0..steps {
-        match tissue.step(h, &f) {
+        let Ok(s) = spring(&mut u, &tets) else {
+            return;
+        };
+        let finite = forces.iter().all(|(_, v)| v.iter().all(|c| c.is_finite()))
+            && s.as_ref().is_none_or(|s| {
+                s.stiffness.is_finite()
+                    && s.at.weights.iter().all(|w| w.is_finite())
+                    && s.direction.iter().all(|c| c.is_finite())
+            });
+        let ext = external(&forces, s);
+        if std::env::var_os("FUZZ_DEBUG").is_some() {
+            eprintln!("spring {:?}", ext.moving_spring);
+        }
+        match tissue.step_coupled(h, &ext) {
             Ok(()) => {
-                // A finite input force gives a finite state, or an error, never NaN.
-                if f.iter().all(|v| v.iter().all(|c| c.is_finite())) {
+                // Finite inputs give a finite state, or an error, never NaN.
+                if finite {
                     assert!(
                         tissue
                             .positions()
