@@ -5,8 +5,8 @@
 #![no_main]
 use libfuzzer_sys::arbitrary::{Result, Unstructured};
 use libfuzzer_sys::fuzz_target;
-use nalgebra::Vector3;
 use nalgebra::Matrix3;
+use nalgebra::Vector3;
 use needlesteer_fem::{Embedded, External, Material, MovingSpring, Tissue};
 
 fn value(u: &mut Unstructured, typical: f64) -> Result<f64> {

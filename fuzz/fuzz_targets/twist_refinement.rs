@@ -55,8 +55,13 @@ fuzz_target!(|data: &[u8]| {
     );
     let start_twist = problem.twist.max(lo).min(hi);
     let start_d = problem.insertion.max(0.0).min(problem.horizon);
-    let start = Helix::new(problem.radius, start_twist).unwrap().position(start_d);
+    let start = Helix::new(problem.radius, start_twist)
+        .unwrap()
+        .position(start_d);
     let f0 = (start - p.coords).norm();
-    assert!(r.closest.distance <= f0 + 1e-12 * scale, "{r:?} worse than the start {f0}");
+    assert!(
+        r.closest.distance <= f0 + 1e-12 * scale,
+        "{r:?} worse than the start {f0}"
+    );
     assert!(r.evaluations <= problem.iterations + 1, "{r:?}");
 });
