@@ -48,9 +48,9 @@ pub struct External {
     pub damping: Vec<(usize, usize, Matrix3<f64>)>,
     /// A part of `stiffness` that moves from step to step, named so that the solver's
     /// preconditioner follows it exactly instead of waiting for its next factorization
-    /// (a Woodbury update of the factor, see [`crate::tissue`]). It must be in `stiffness` as well, which alone carries it
-    /// into the step's matrix: a spring named here but not there costs iterations, not
-    /// accuracy.
+    /// (a Woodbury update of the factor, see [`crate::tissue`]). It must be in
+    /// `stiffness` as well, which alone carries it into the step's matrix: a spring
+    /// named here but not there costs iterations, not accuracy.
     pub moving_spring: Option<MovingSpring>,
 }
 
