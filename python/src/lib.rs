@@ -29,6 +29,15 @@ fn err(e: impl std::fmt::Display) -> PyErr {
     PyValueError::new_err(e.to_string())
 }
 
+/// The variant of the library's enum `T` named `value`, by the names its files use
+/// (serde's): a `ValueError` naming the argument `what`, the value and the names
+/// expected otherwise.
+fn variant<T: serde::de::DeserializeOwned>(what: &str, value: &str) -> PyResult<T> {
+    use serde::de::IntoDeserializer;
+    T::deserialize(IntoDeserializer::<serde::de::value::Error>::into_deserializer(value))
+        .map_err(|e| PyValueError::new_err(format!("invalid {what} '{value}': {e}")))
+}
+
 fn point(a: &PyReadonlyArray1<'_, f64>, name: &str) -> PyResult<Point3<f64>> {
     let s = a.as_slice().map_err(err)?;
     match s {
@@ -729,26 +738,9 @@ fn tissue_trial<'py>(
         s.cells = c;
     }
     if let Some(t) = step_threads {
-        s.step_threads = match t {
-            "auto" => StepThreads::Auto,
-            "one" => StepThreads::One,
-            "two" => StepThreads::Two,
-            _ => {
-                return Err(PyValueError::new_err(format!(
-                    "invalid step_threads '{t}': expected 'auto', 'one' or 'two'"
-                )))
-            }
-        };
+        s.step_threads = variant::<StepThreads>("step_threads", t)?;
     }
-    let mode = match mode {
-        "closed" => Mode::Closed,
-        "open" => Mode::Open,
-        _ => {
-            return Err(PyValueError::new_err(format!(
-                "invalid mode '{mode}': expected 'closed' or 'open'"
-            )))
-        }
-    };
+    let mode = variant::<Mode>("mode", mode)?;
     let out =
         interruptible(py, || run_trial_fem(&s, mode, f64::INFINITY, &mut Quiet))?.map_err(err)?;
     let d = to_py(py, &out)?;
