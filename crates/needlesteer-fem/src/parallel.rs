@@ -21,13 +21,16 @@
 //! trials of its own (the experiments' `rayon` iterators), whatever a step does.
 
 /// The fewest elements for which a tissue runs the halves of its step on two threads
-/// (when the rayon pool has them).
+/// (when the rayon pool has them): the 8-cell mesh's 3072.
 ///
 /// Measured on the Figure 8 closed loop (`needlesteer bench --suite tissue --cells N`,
-/// medians of alternated runs): on 8 cells (3072 tets) 413 steps/s serial against 353
-/// on two threads, on 12 cells (10 368 tets) 98 against 81; on 16 cells (24 576 tets)
-/// the two-thread triangular solves win, 23–32 against 19–23 steps/s.
-pub const PARALLEL_MIN_TETS: usize = 16_384;
+/// alternated runs of one and two threads per step, the step inside the rayon pool):
+/// on 8 cells (3072 tets) 595–758 steps/s on two threads against 447–731 on one
+/// (five pairs), on 12 cells (10 368 tets) 141–217 against 120–168 (six pairs), and on
+/// 6 cells (1296 tets) 1110–1272 against 1175–1557 (three pairs), so one thread
+/// there. Before the step moved into the pool, two threads lost on 8 and 12 cells
+/// (176–336 against 331–551 and 70–96 against 85–104 steps/s).
+pub const PARALLEL_MIN_TETS: usize = 3_072;
 
 /// Whether a tissue of `tets` elements runs its step on two threads
 /// ([`PARALLEL_MIN_TETS`]).
@@ -87,17 +90,18 @@ mod tests {
     use super::*;
 
     /// Both forms return the two results in order; the threshold splits the meshes
-    /// measured: 8 and 12 cells run on one thread, 16 cells on two.
+    /// measured: 6 cells run on one thread, 8, 12 and 16 cells on two.
     #[test]
     fn join_returns_both_results_and_the_threshold_splits_the_meshes() {
         for parallel in [false, true] {
             assert_eq!(join(parallel, || 1, || "two"), (1, "two"));
         }
         let tets = |cells: usize| 6 * cells.pow(3);
-        assert!(!step_is_parallel(tets(8)));
-        assert!(!step_is_parallel(tets(12)));
+        assert!(!step_is_parallel(tets(6)));
+        assert!(step_is_parallel(tets(8)));
+        assert!(step_is_parallel(tets(12)));
         assert!(step_is_parallel(tets(16)));
-        for cells in [8, 12, 16] {
+        for cells in [6, 8, 12, 16] {
             assert_eq!(
                 StepThreads::Auto.parallel(tets(cells)),
                 step_is_parallel(tets(cells))

@@ -638,7 +638,7 @@ mod tests {
     /// two threads, inside a pool of one, and with the step set to one thread.
     #[test]
     fn two_thread_step_is_the_same_outside_and_inside_the_pool() {
-        let cells = 16;
+        let cells = 8;
         assert!(crate::parallel::step_is_parallel(6 * cells * cells * cells));
         let run = || {
             let mut t = Tissue::paper_cube(cells, Material::default()).unwrap();
