@@ -769,13 +769,16 @@ fn pcg(
     factor.precondition(&mut x);
     let ax = a.times(&x);
     let mut r: Vec<f64> = b.iter().zip(&ax).map(|(b, a)| b - a).collect();
-    let mut converged = dot(&r, &r).sqrt() <= tol;
+    if dot(&r, &r).sqrt() <= tol {
+        // The first preconditioned guess is close enough: no direction to search.
+        return finish(rhs, &x, 0);
+    }
     let mut z = r.clone();
     factor.precondition(&mut z);
     let mut p = z.clone();
     let mut rz = dot(&r, &z);
     let mut iterations = 0;
-    while !converged && iterations < max_iterations {
+    while iterations < max_iterations {
         iterations += 1;
         let ap = a.times(&p);
         let pap = dot(&p, &ap);
@@ -788,8 +791,7 @@ fn pcg(
             r[i] -= alpha * ap[i];
         }
         if dot(&r, &r).sqrt() <= tol {
-            converged = true;
-            break;
+            return finish(rhs, &x, iterations);
         }
         z.copy_from_slice(&r);
         factor.precondition(&mut z);
@@ -800,11 +802,16 @@ fn pcg(
             p[i] = z[i] + beta * p[i];
         }
     }
-    let converged = converged && x.iter().all(|v| v.is_finite());
-    if converged {
-        rhs.copy_from_slice(&x);
+    (iterations, false)
+}
+
+/// The end of a converged [`pcg`] run after `iterations`: `rhs ← x` if `x` is finite.
+fn finish(rhs: &mut [f64], x: &[f64], iterations: usize) -> (usize, bool) {
+    let finite = x.iter().all(|v| v.is_finite());
+    if finite {
+        rhs.copy_from_slice(x);
     }
-    (iterations, converged)
+    (iterations, finite)
 }
 
 /// Calls `f(k, row, col)` for the lower-triangle free entries of node block `(a, b)`,
