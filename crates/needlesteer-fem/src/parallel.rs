@@ -14,7 +14,8 @@
 //! of 5 ms sometimes ran no faster than one after the other. A tissue therefore splits
 //! its step across two threads only from [`PARALLEL_MIN_TETS`] elements on, and runs it
 //! on the calling thread below. A two-thread step called from outside the pool runs
-//! inside it (one hand-over per step instead of one per join);
+//! inside it (one hand-over per step instead of one per join), with the other worker
+//! kept awake and taking the halves for the step's duration ([`keep_awake`]);
 //! [`crate::Tissue::set_parallel_step`] (or [`StepThreads`], a scene's
 //! `[tissue] step_threads`) chooses either way for a given tissue, on a machine where
 //! the balance differs. A sweep of many trials keeps both cores busy with
@@ -65,6 +66,23 @@ impl StepThreads {
             StepThreads::Auto => step_is_parallel(tets),
             StepThreads::One => false,
             StepThreads::Two => true,
+        }
+    }
+}
+
+/// Runs the rayon pool's pending work on this thread, spinning between, until `done`.
+///
+/// A two-thread step called from outside the pool spawns this beside itself, so the
+/// other worker takes each half the moment a join offers it instead of going to sleep
+/// between joins and being woken for the next (a step has about ten joins). It never
+/// runs on the step's own thread while the step needs it: a job spawned first is the
+/// first that another worker steals, the step's thread pops only the halves it pushed
+/// after it, and if no other worker has taken it by the end of the step, the scope runs
+/// it there after `done` is set, and it returns at once.
+pub(crate) fn keep_awake(done: &std::sync::atomic::AtomicBool) {
+    while !done.load(std::sync::atomic::Ordering::Acquire) {
+        if rayon::yield_now() != Some(rayon::Yield::Executed) {
+            std::hint::spin_loop();
         }
     }
 }

@@ -385,9 +385,16 @@ impl Tissue {
     /// checked before anything changes.
     pub fn step_coupled(&mut self, h: f64, ext: &External) -> Result<(), FemError> {
         // A two-thread step runs inside the rayon pool, where a join hands its half to
-        // the other thread far faster than from outside ([`crate::parallel`]).
+        // the other thread far faster than from outside, and keeps the other worker
+        // awake for its duration ([`crate::parallel`]).
         if self.parallel_step() && rayon::current_thread_index().is_none() {
-            return rayon::scope(|_| self.step_coupled(h, ext));
+            let done = std::sync::atomic::AtomicBool::new(false);
+            return rayon::scope(|s| {
+                s.spawn(|_| crate::parallel::keep_awake(&done));
+                let result = self.step_coupled(h, ext);
+                done.store(true, std::sync::atomic::Ordering::Release);
+                result
+            });
         }
         positive("time step", h)?;
         ext.validate(self.x.len())?;
