@@ -1,7 +1,8 @@
 //! The FEM time step on small meshes with arbitrary materials, time steps and nodal
 //! forces, and a moving spring (the tip contact's kind: in the stiffness blocks and
 //! named, so that the preconditioner follows it) that jumps to another element at
-//! every step: an error naming its value, or a finite state.
+//! every step, on one thread per step or two: an error naming its value, or a finite
+//! state.
 #![no_main]
 use libfuzzer_sys::arbitrary::{Result, Unstructured};
 use libfuzzer_sys::fuzz_target;
@@ -95,6 +96,10 @@ fuzz_target!(|data: &[u8]| {
     let Ok(mut tissue) = Tissue::paper_cube(cells, material) else {
         return;
     };
+    // Two threads per step (from outside the pool: the step moves into it and keeps the
+    // other worker awake) for an even number of steps. Derived, not drawn, so the
+    // corpus's inputs keep their meaning.
+    tissue.set_parallel_step(steps % 2 == 0);
     let tets = tissue.mesh().tets.clone();
     for _ in 0..steps {
         let Ok(s) = spring(&mut u, &tets) else {
