@@ -15,11 +15,14 @@
 //! its step across two threads only from [`PARALLEL_MIN_TETS`] elements on, and runs it
 //! on the calling thread below. A two-thread step called from outside the pool runs
 //! inside it (one hand-over per step instead of one per join), with the other worker
-//! kept awake and taking the halves for the step's duration ([`keep_awake`]);
+//! kept awake and taking the halves for the step's duration (the private
+//! `in_pool_kept_awake`);
 //! [`crate::Tissue::set_parallel_step`] (or [`StepThreads`], a scene's
 //! `[tissue] step_threads`) chooses either way for a given tissue, on a machine where
 //! the balance differs. A sweep of many trials keeps both cores busy with
 //! trials of its own (the experiments' `rayon` iterators), whatever a step does.
+
+use std::sync::atomic::{AtomicBool, Ordering};
 
 /// The fewest elements for which a tissue runs the halves of its step on two threads
 /// (when the rayon pool has them): the 8-cell mesh's 3072.
@@ -70,17 +73,38 @@ impl StepThreads {
     }
 }
 
-/// Runs the rayon pool's pending work on this thread, spinning between, until `done`.
+/// `f()` run inside the rayon pool (called from outside it), with the pool's other
+/// worker kept busy taking the halves of `f`'s joins until `f` returns or unwinds.
 ///
-/// A two-thread step called from outside the pool spawns this beside itself, so the
-/// other worker takes each half the moment a join offers it instead of going to sleep
-/// between joins and being woken for the next (a step has about ten joins). It never
-/// runs on the step's own thread while the step needs it: a job spawned first is the
-/// first that another worker steals, the step's thread pops only the halves it pushed
-/// after it, and if no other worker has taken it by the end of the step, the scope runs
-/// it there after `done` is set, and it returns at once.
-pub(crate) fn keep_awake(done: &std::sync::atomic::AtomicBool) {
-    while !done.load(std::sync::atomic::Ordering::Acquire) {
+/// Without it the other worker goes to sleep between a step's joins (about ten per
+/// step) and has to be woken for each half. The job that keeps it awake ([`keep_awake`])
+/// never runs on `f`'s own thread while `f` needs that thread: it is spawned first, so it
+/// is the first job another worker steals, `f`'s thread pops only the halves it pushed
+/// after it, and if no other worker has taken it by the time `f` is done (a pool of one
+/// thread), the scope runs it then, and it returns at once.
+pub(crate) fn in_pool_kept_awake<R: Send>(f: impl FnOnce() -> R + Send) -> R {
+    let done = AtomicBool::new(false);
+    rayon::scope(|s| {
+        s.spawn(|_| keep_awake(&done));
+        // Set however `f` ends: if it unwinds, the scope waits for the keeper before
+        // passing the panic on.
+        let _done = SetOnDrop(&done);
+        f()
+    })
+}
+
+/// Sets its flag when dropped.
+struct SetOnDrop<'a>(&'a AtomicBool);
+
+impl Drop for SetOnDrop<'_> {
+    fn drop(&mut self) {
+        self.0.store(true, Ordering::Release);
+    }
+}
+
+/// Runs the rayon pool's pending work on this thread, spinning between, until `done`.
+fn keep_awake(done: &AtomicBool) {
+    while !done.load(Ordering::Acquire) {
         if rayon::yield_now() != Some(rayon::Yield::Executed) {
             std::hint::spin_loop();
         }
@@ -106,6 +130,29 @@ where
 #[cfg(test)]
 mod tests {
     use super::*;
+
+    /// A panic inside the pool ends the job that keeps the other worker awake, and is
+    /// passed on to the caller instead of leaving the scope waiting for that job.
+    #[test]
+    fn a_panic_kept_awake_is_passed_on_not_hung() {
+        let (send, receive) = std::sync::mpsc::channel();
+        std::thread::spawn(move || {
+            let caught = std::panic::catch_unwind(|| {
+                in_pool_kept_awake(|| {
+                    let (a, b) = join(true, || 1, || 2);
+                    if a + b == 3 {
+                        panic!("inside the pool");
+                    }
+                })
+            });
+            send.send(caught.is_err()).unwrap();
+        });
+        let panicked = receive
+            .recv_timeout(std::time::Duration::from_secs(60))
+            .expect("the panic came back within 60 s");
+        assert!(panicked);
+        assert_eq!(in_pool_kept_awake(|| join(true, || 4, || 5)), (4, 5));
+    }
 
     /// Both forms return the two results in order; the threshold splits the meshes
     /// measured: 6 cells run on one thread, 8, 12 and 16 cells on two.

@@ -388,13 +388,7 @@ impl Tissue {
         // the other thread far faster than from outside, and keeps the other worker
         // awake for its duration ([`crate::parallel`]).
         if self.parallel_step() && rayon::current_thread_index().is_none() {
-            let done = std::sync::atomic::AtomicBool::new(false);
-            return rayon::scope(|s| {
-                s.spawn(|_| crate::parallel::keep_awake(&done));
-                let result = self.step_coupled(h, ext);
-                done.store(true, std::sync::atomic::Ordering::Release);
-                result
-            });
+            return crate::parallel::in_pool_kept_awake(|| self.step_coupled(h, ext));
         }
         positive("time step", h)?;
         ext.validate(self.x.len())?;
