@@ -60,11 +60,13 @@ fn fig8_closed_loop_error_on_the_default_mesh_is_bit_identical() {
 }
 
 /// The Figure 8 closed loop on the sweep mesh (8 cells), where the studies of many
-/// trials run.
+/// trials run, with its steps on one thread (`[tissue] step_threads = "one"`; the
+/// default there is two).
 #[test]
 fn fig8_closed_loop_error_is_bit_identical() {
     let scene = Scene {
         cells: needlesteer_fem::mesh::SWEEP_CELLS,
+        step_threads: needlesteer_fem::StepThreads::One,
         ..Scene::builtin("fig8").unwrap()
     };
     let r = run_trial_fem(&scene, Mode::Closed, f64::INFINITY, &mut Quiet).unwrap();
