@@ -59,29 +59,33 @@ fn fig8_closed_loop_error_on_the_default_mesh_is_bit_identical() {
     assert_eq!(r.final_error_mm, 0.14568271918572984);
 }
 
-/// The Figure 8 closed loop on the sweep mesh (8 cells), where the studies of many
-/// trials run, with its steps on one thread (`[tissue] step_threads = "one"`; the
-/// default there is two).
-#[test]
-fn fig8_closed_loop_error_is_bit_identical() {
+/// The Figure 8 closed loop's final error on the sweep mesh (8 cells), where the studies
+/// of many trials run, mm: the same bits on one thread per step and on two.
+const FIG8_SWEEP_MESH_ERROR_MM: f64 = 0.08234380095384475;
+
+/// The Figure 8 closed loop's final error on the sweep mesh with `threads` per step
+/// (`[tissue] step_threads`), mm.
+fn fig8_on_the_sweep_mesh(threads: needlesteer_fem::StepThreads) -> f64 {
     let scene = Scene {
         cells: needlesteer_fem::mesh::SWEEP_CELLS,
-        step_threads: needlesteer_fem::StepThreads::One,
+        step_threads: threads,
         ..Scene::builtin("fig8").unwrap()
     };
-    let r = run_trial_fem(&scene, Mode::Closed, f64::INFINITY, &mut Quiet).unwrap();
-    assert_eq!(r.final_error_mm, 0.08234380095384475);
+    run_trial_fem(&scene, Mode::Closed, f64::INFINITY, &mut Quiet)
+        .unwrap()
+        .final_error_mm
 }
 
-/// The same trial with its steps on two threads (`[tissue] step_threads = "two"`): the
-/// same bits as on one.
+/// On one thread per step (`step_threads = "one"`; the default there is two).
+#[test]
+fn fig8_closed_loop_error_is_bit_identical() {
+    let got = fig8_on_the_sweep_mesh(needlesteer_fem::StepThreads::One);
+    assert_eq!(got, FIG8_SWEEP_MESH_ERROR_MM);
+}
+
+/// On two threads per step (`step_threads = "two"`): the same bits as on one.
 #[test]
 fn fig8_closed_loop_error_on_two_threads_per_step_is_bit_identical() {
-    let scene = Scene {
-        cells: needlesteer_fem::mesh::SWEEP_CELLS,
-        step_threads: needlesteer_fem::StepThreads::Two,
-        ..Scene::builtin("fig8").unwrap()
-    };
-    let r = run_trial_fem(&scene, Mode::Closed, f64::INFINITY, &mut Quiet).unwrap();
-    assert_eq!(r.final_error_mm, 0.08234380095384475);
+    let got = fig8_on_the_sweep_mesh(needlesteer_fem::StepThreads::Two);
+    assert_eq!(got, FIG8_SWEEP_MESH_ERROR_MM);
 }
