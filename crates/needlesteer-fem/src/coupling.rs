@@ -16,7 +16,7 @@ use crate::solver::Pattern;
 use crate::FemError;
 use nalgebra::{Matrix3, Vector3};
 use needlesteer_math::{finite, non_negative};
-use std::collections::HashMap;
+use rustc_hash::FxHashMap as HashMap;
 
 /// A spring of stiffness `k` (N/m) along the unit direction `t` at the embedded point
 /// `p`: the rank-one stiffness `k (w ⊗ t)(w ⊗ t)ᵀ` over the DOFs of `p`'s nodes (`w`
@@ -177,6 +177,11 @@ fn check_node(what: &'static str, index: usize, nodes: usize) -> Result<usize, F
 
 /// Sums forces on embedded points and blocks between them into [`External`] node terms
 /// (see the module documentation).
+///
+/// The maps are keyed by node indices and hashed with rustc's Fx hash, a multiply and a
+/// rotate per word: the default SipHash took about 4 % of the instructions of a
+/// Figure 8 trial at 8 cells. Each key's sum is added in call order and the terms are
+/// sorted at the end, so the hash does not touch the results.
 #[derive(Default)]
 pub(crate) struct Accumulator {
     forces: HashMap<usize, Vector3<f64>>,

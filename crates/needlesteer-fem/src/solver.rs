@@ -47,8 +47,8 @@ use faer::sparse::linalg::SupernodalThreshold;
 use faer::sparse::{Pair, SparseColMatRef, SymbolicSparseColMat};
 use faer::{Par, Side};
 use nalgebra::Point3;
+use rustc_hash::FxHashMap as HashMap;
 use std::borrow::Cow;
-use std::collections::HashMap;
 
 /// A permutation of the free DOFs: (forward, inverse).
 type Order = (Vec<usize>, Vec<usize>);
@@ -510,7 +510,7 @@ impl Pattern {
         Ok(Self {
             csc,
             slots,
-            extra_slots: HashMap::new(),
+            extra_slots: HashMap::default(),
             extra_pairs: 0,
             version: 0,
         })
