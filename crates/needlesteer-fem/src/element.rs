@@ -76,10 +76,16 @@ impl Tet {
             * self.volume
     }
 
-    /// Deformation gradient `F` at current node positions `x`.
+    /// Deformation gradient `F` at current node positions `x` (the product
+    /// `[x_1 − x_0, x_2 − x_0, x_3 − x_0] Dm⁻¹` written out in nalgebra's order).
     pub fn deformation_gradient(&self, x: &[Point3<f64>; 4]) -> Matrix3<f64> {
-        let ds = Matrix3::from_columns(&[x[1] - x[0], x[2] - x[0], x[3] - x[0]]);
-        ds * self.dm_inv
+        let mut ds = [[0.0; 3]; 3];
+        for (i, row) in ds.iter_mut().enumerate() {
+            for (k, d) in row.iter_mut().enumerate() {
+                *d = x[k + 1][i] - x[0][i];
+            }
+        }
+        matrix(&mul(&ds, &rows(&self.dm_inv)))
     }
 
     /// The rotation of the polar decomposition of `F`, robust to inversion.
@@ -115,27 +121,48 @@ impl Tet {
     /// `X` by `δ < 10⁻⁷` leaves an error of about `δ²/2 < 10⁻¹⁴`: the iteration stops
     /// there. Nearly inverted or inverted elements (`det F < 0.2`), and any iteration
     /// that has not converged in 12 steps, use the SVD of [`Tet::rotation`].
+    ///
+    /// Written out on arrays rather than through nalgebra's products (about half the
+    /// instructions), with every sum in nalgebra's order: the same results, bit for bit.
     pub fn rotation_from(f: &Matrix3<f64>, guess: &Matrix3<f64>) -> Matrix3<f64> {
         if f.determinant() < 0.2 {
             return Self::rotation(f);
         }
-        let mut x = guess.transpose() * f;
+        let (fa, g) = (rows(f), rows(guess));
+        let mut x = tmul(&g, &fa);
         for _ in 0..12 {
-            let cof = cofactors(&x);
-            let det = x.component_mul(&cof).row(0).sum();
+            let cof = cofactor_rows(&x);
+            let det = x[0][0] * cof[0][0] + x[0][1] * cof[0][1] + x[0][2] * cof[0][2];
             if det.is_nan() || det.abs() <= f64::MIN_POSITIVE {
                 break;
             }
-            let gamma = if (det - 1.0).abs() > 0.5 {
-                1.0 / det.abs().cbrt()
+            let mut next = [[0.0; 3]; 3];
+            if (det - 1.0).abs() > 0.5 {
+                let gamma = 1.0 / det.abs().cbrt();
+                let c = 1.0 / (det * gamma);
+                for i in 0..3 {
+                    for j in 0..3 {
+                        next[i][j] = (x[i][j] * gamma + cof[i][j] * c) * 0.5;
+                    }
+                }
             } else {
-                1.0
-            };
-            let next = (x * gamma + cof * (1.0 / (det * gamma))) * 0.5;
-            let change = (next - x).abs().max();
+                // γ = 1: `1 · X` is `X` exactly.
+                let c = 1.0 / det;
+                for i in 0..3 {
+                    for j in 0..3 {
+                        next[i][j] = (x[i][j] + cof[i][j] * c) * 0.5;
+                    }
+                }
+            }
+            let mut change = 0.0f64;
+            for i in 0..3 {
+                for j in 0..3 {
+                    change = change.max((next[i][j] - x[i][j]).abs());
+                }
+            }
             x = next;
             if change < 1e-7 {
-                return guess * x;
+                return matrix(&mul(&g, &x));
             }
         }
         Self::rotation(f)
@@ -172,14 +199,63 @@ impl Tet {
     }
 }
 
+/// A 3 × 3 matrix as rows, `m[i][j]` its entry `(i, j)`.
+type Rows = [[f64; 3]; 3];
+
+#[inline(always)]
+fn rows(m: &Matrix3<f64>) -> Rows {
+    let mut r = [[0.0; 3]; 3];
+    for (i, row) in r.iter_mut().enumerate() {
+        for (j, x) in row.iter_mut().enumerate() {
+            *x = m[(i, j)];
+        }
+    }
+    r
+}
+
+#[inline(always)]
+fn matrix(m: &Rows) -> Matrix3<f64> {
+    Matrix3::new(
+        m[0][0], m[0][1], m[0][2], m[1][0], m[1][1], m[1][2], m[2][0], m[2][1], m[2][2],
+    )
+}
+
+/// `a b`, each entry summed over `k = 0, 1, 2` in that order, as nalgebra's product.
+#[inline(always)]
+fn mul(a: &Rows, b: &Rows) -> Rows {
+    let mut c = [[0.0; 3]; 3];
+    for i in 0..3 {
+        for j in 0..3 {
+            c[i][j] = a[i][0] * b[0][j] + a[i][1] * b[1][j] + a[i][2] * b[2][j];
+        }
+    }
+    c
+}
+
+/// `aᵀ b`, as nalgebra's `a.transpose() * b`.
+#[inline(always)]
+fn tmul(a: &Rows, b: &Rows) -> Rows {
+    let mut c = [[0.0; 3]; 3];
+    for i in 0..3 {
+        for j in 0..3 {
+            c[i][j] = a[0][i] * b[0][j] + a[1][i] * b[1][j] + a[2][i] * b[2][j];
+        }
+    }
+    c
+}
+
 /// The cofactor matrix of `m` (`m⁻ᵀ det m`).
-fn cofactors(m: &Matrix3<f64>) -> Matrix3<f64> {
-    let c = |i: usize, j: usize| {
+#[inline(always)]
+fn cofactor_rows(m: &Rows) -> Rows {
+    let mut c = [[0.0; 3]; 3];
+    for (i, row) in c.iter_mut().enumerate() {
         let (r0, r1) = ((i + 1) % 3, (i + 2) % 3);
-        let (c0, c1) = ((j + 1) % 3, (j + 2) % 3);
-        m[(r0, c0)] * m[(r1, c1)] - m[(r0, c1)] * m[(r1, c0)]
-    };
-    Matrix3::from_fn(c)
+        for (j, x) in row.iter_mut().enumerate() {
+            let (c0, c1) = ((j + 1) % 3, (j + 2) % 3);
+            *x = m[r0][c0] * m[r1][c1] - m[r0][c1] * m[r1][c0];
+        }
+    }
+    c
 }
 
 /// An element's corotated quantities at one state (see [`Tet::corotated`]).
@@ -201,6 +277,9 @@ impl Tet {
     /// than the 12 × 12 matrix: with `ε = sym(Rᵀ F) − I` and `σ = λ tr(ε) I + 2 μ ε`,
     /// `f_a = −V R σ ∇N_a`, which equals `−R Σ_b K_ab (Rᵀ x_b − X_b)` exactly; likewise
     /// for `K v` with the velocity gradient `Ḟ = [v_b − v_0] Dm⁻¹`.
+    ///
+    /// Written out on arrays rather than through nalgebra's products, with every sum in
+    /// nalgebra's order: the same results, bit for bit.
     pub fn corotated(
         &self,
         f: &Matrix3<f64>,
@@ -208,25 +287,65 @@ impl Tet {
         r: &Matrix3<f64>,
     ) -> Corotated {
         let (lambda, mu) = self.lame;
-        let rt = r.transpose();
-        let fdot = Matrix3::from_columns(&[v[1] - v[0], v[2] - v[0], v[3] - v[0]]) * self.dm_inv;
-        let stress = |g: Matrix3<f64>| {
-            let e = (g + g.transpose()) * 0.5;
-            Matrix3::identity() * (lambda * e.trace()) + e * (2.0 * mu)
+        let two_mu = 2.0 * mu;
+        let (fa, ra, dm_inv) = (rows(f), rows(r), rows(&self.dm_inv));
+        let mut dv = [[0.0; 3]; 3];
+        for (i, row) in dv.iter_mut().enumerate() {
+            for (k, d) in row.iter_mut().enumerate() {
+                *d = v[k + 1][i] - v[0][i];
+            }
+        }
+        let stress = |g: &Rows| -> Rows {
+            let mut e = [[0.0; 3]; 3];
+            for i in 0..3 {
+                for j in 0..3 {
+                    e[i][j] = (g[i][j] + g[j][i]) * 0.5;
+                }
+            }
+            let lt = lambda * (e[0][0] + e[1][1] + e[2][2]);
+            for (i, row) in e.iter_mut().enumerate() {
+                for (j, x) in row.iter_mut().enumerate() {
+                    *x = if i == j {
+                        lt + *x * two_mu
+                    } else {
+                        *x * two_mu
+                    };
+                }
+            }
+            e
         };
-        let sigma = stress(rt * f - Matrix3::identity());
-        let sigma_dot = stress(rt * fdot);
+        let mut strain = tmul(&ra, &fa);
+        for (i, row) in strain.iter_mut().enumerate() {
+            row[i] -= 1.0;
+        }
+        let sigma = stress(&strain);
+        let sigma_dot = stress(&tmul(&ra, &mul(&dv, &dm_inv)));
+        let scaled = |mut m: Rows| -> Rows {
+            for row in m.iter_mut() {
+                for x in row.iter_mut() {
+                    *x *= self.volume;
+                }
+            }
+            m
+        };
         // R σ and R σ̇ once; node 0's terms are minus the sum of the others' (its
         // gradient is minus theirs).
-        let (p, pd) = (r * sigma * self.volume, r * sigma_dot * self.volume);
+        let (p, pd) = (scaled(mul(&ra, &sigma)), scaled(mul(&ra, &sigma_dot)));
+        let apply = |m: &Rows, g: &Vector3<f64>| {
+            Vector3::new(
+                m[0][0] * g[0] + m[0][1] * g[1] + m[0][2] * g[2],
+                m[1][0] * g[0] + m[1][1] * g[1] + m[1][2] * g[2],
+                m[2][0] * g[0] + m[2][1] * g[1] + m[2][2] * g[2],
+            )
+        };
         let mut forces = [Vector3::zeros(); 4];
         let mut kv = [Vector3::zeros(); 4];
         let mut rotated_grads = [Vector3::zeros(); 4];
         for a in 1..4 {
             let g = &self.grads[a];
-            forces[a] = -(p * g);
-            kv[a] = pd * g;
-            rotated_grads[a] = r * g;
+            forces[a] = -apply(&p, g);
+            kv[a] = apply(&pd, g);
+            rotated_grads[a] = apply(&ra, g);
         }
         forces[0] = -(forces[1] + forces[2] + forces[3]);
         kv[0] = -(kv[1] + kv[2] + kv[3]);
@@ -300,6 +419,128 @@ pub const fn packed_index(row: usize, col: usize) -> usize {
 mod tests {
     use super::*;
     use nalgebra::{Rotation3, Unit};
+    use proptest::prelude::*;
+
+    /// [`Tet::rotation_from`] through nalgebra's matrix products, as it was first
+    /// written: the reference of the written-out form.
+    fn rotation_from_matrices(f: &Matrix3<f64>, guess: &Matrix3<f64>) -> Matrix3<f64> {
+        if f.determinant() < 0.2 {
+            return Tet::rotation(f);
+        }
+        let mut x = guess.transpose() * f;
+        for _ in 0..12 {
+            let cof = matrix(&cofactor_rows(&rows(&x)));
+            let det = x.component_mul(&cof).row(0).sum();
+            if det.is_nan() || det.abs() <= f64::MIN_POSITIVE {
+                break;
+            }
+            let gamma = if (det - 1.0).abs() > 0.5 {
+                1.0 / det.abs().cbrt()
+            } else {
+                1.0
+            };
+            let next = (x * gamma + cof * (1.0 / (det * gamma))) * 0.5;
+            let change = (next - x).abs().max();
+            x = next;
+            if change < 1e-7 {
+                return guess * x;
+            }
+        }
+        Tet::rotation(f)
+    }
+
+    /// [`Tet::corotated`] through nalgebra's matrix products, as it was first written:
+    /// the reference of the written-out form.
+    fn corotated_matrices(
+        t: &Tet,
+        f: &Matrix3<f64>,
+        v: &[Vector3<f64>; 4],
+        r: &Matrix3<f64>,
+    ) -> Corotated {
+        let (lambda, mu) = t.lame;
+        let rt = r.transpose();
+        let fdot = Matrix3::from_columns(&[v[1] - v[0], v[2] - v[0], v[3] - v[0]]) * t.dm_inv;
+        let stress = |g: Matrix3<f64>| {
+            let e = (g + g.transpose()) * 0.5;
+            Matrix3::identity() * (lambda * e.trace()) + e * (2.0 * mu)
+        };
+        let sigma = stress(rt * f - Matrix3::identity());
+        let sigma_dot = stress(rt * fdot);
+        // R σ and R σ̇ once; node 0's terms are minus the sum of the others' (its
+        // gradient is minus theirs).
+        let (p, pd) = (r * sigma * t.volume, r * sigma_dot * t.volume);
+        let mut forces = [Vector3::zeros(); 4];
+        let mut kv = [Vector3::zeros(); 4];
+        let mut rotated_grads = [Vector3::zeros(); 4];
+        for a in 1..4 {
+            let g = &t.grads[a];
+            forces[a] = -(p * g);
+            kv[a] = pd * g;
+            rotated_grads[a] = r * g;
+        }
+        forces[0] = -(forces[1] + forces[2] + forces[3]);
+        kv[0] = -(kv[1] + kv[2] + kv[3]);
+        rotated_grads[0] = -(rotated_grads[1] + rotated_grads[2] + rotated_grads[3]);
+        Corotated {
+            forces,
+            kv,
+            rotated_grads,
+            volume_ratio: f.determinant(),
+        }
+    }
+
+    proptest! {
+        /// The written-out polar iteration gives the matrix form's rotation, bit for bit,
+        /// for stretches from 10⁻⁹ to 0.5 (one to several Newton steps, with and without
+        /// the scaling γ) about rotations up to 3 rad away from the guess.
+        #[test]
+        fn written_out_rotation_is_the_matrix_form(
+            axis in prop::array::uniform3(-1.0f64..1.0),
+            angle in -3.0f64..3.0,
+            guess_angle in -3.0f64..3.0,
+            stretch in prop::array::uniform3(-9.0f64..-0.3),
+            shear in prop::array::uniform3(-1.0f64..1.0),
+            scale in 0.3f64..3.0,
+        ) {
+            let axis = Unit::new_normalize(Vector3::from(axis) + Vector3::new(0.0, 0.0, 1e-3));
+            let rot = Rotation3::from_axis_angle(&axis, angle);
+            let guess = *Rotation3::from_axis_angle(&axis, guess_angle).matrix();
+            let s = stretch.map(|e| 10f64.powf(e));
+            let sym = Matrix3::new(
+                1.0 + s[0], shear[0] * s[1], shear[1] * s[2],
+                shear[0] * s[1], 1.0 - s[1], shear[2] * s[0],
+                shear[1] * s[2], shear[2] * s[0], 1.0 + s[2],
+            ) * scale;
+            let f = rot.matrix() * sym;
+            prop_assert_eq!(Tet::rotation_from(&f, &guess), rotation_from_matrices(&f, &guess));
+        }
+
+        /// The written-out deformation gradient is nalgebra's product, bit for bit.
+        #[test]
+        fn written_out_deformation_gradient_is_the_product(x in prop::array::uniform12(-0.2f64..0.2)) {
+            let t = tet();
+            let x = [0, 1, 2, 3].map(|a| Point3::new(x[3 * a], x[3 * a + 1], x[3 * a + 2]));
+            let ds = Matrix3::from_columns(&[x[1] - x[0], x[2] - x[0], x[3] - x[0]]);
+            prop_assert_eq!(t.deformation_gradient(&x), ds * t.dm_inv);
+        }
+
+        /// The written-out corotated forces, `K v` and rotated gradients are the matrix
+        /// form's, bit for bit.
+        #[test]
+        fn written_out_corotation_is_the_matrix_form(
+            f in prop::array::uniform9(-1.5f64..1.5),
+            v in prop::array::uniform12(-0.1f64..0.1),
+            axis in prop::array::uniform3(-1.0f64..1.0),
+            angle in -3.0f64..3.0,
+        ) {
+            let t = tet();
+            let f = Matrix3::from_row_slice(&f) + Matrix3::identity();
+            let v = [0, 1, 2, 3].map(|a| Vector3::new(v[3 * a], v[3 * a + 1], v[3 * a + 2]));
+            let axis = Unit::new_normalize(Vector3::from(axis) + Vector3::new(0.0, 0.0, 1e-3));
+            let r = *Rotation3::from_axis_angle(&axis, angle).matrix();
+            prop_assert_eq!(t.corotated(&f, &v, &r), corotated_matrices(&t, &f, &v, &r));
+        }
+    }
 
     fn tet() -> Tet {
         let rest = [
@@ -387,7 +628,7 @@ mod tests {
     fn cofactors_are_the_scaled_inverse_transpose() {
         let m = Matrix3::new(1.1, 0.2, -0.3, 0.05, 0.9, 0.4, -0.2, 0.3, 1.3);
         let want = m.try_inverse().unwrap().transpose() * m.determinant();
-        assert!((cofactors(&m) - want).norm() < 1e-15);
+        assert!((matrix(&cofactor_rows(&rows(&m))) - want).norm() < 1e-15);
     }
 
     /// An inverted element still gets a proper rotation (det = +1) and finite forces.
