@@ -122,8 +122,9 @@ impl Tet {
     /// there. Nearly inverted or inverted elements (`det F < 0.2`), and any iteration
     /// that has not converged in 12 steps, use the SVD of [`Tet::rotation`].
     ///
-    /// Written out on arrays rather than through nalgebra's products (about half the
-    /// instructions), with every sum in nalgebra's order: the same results, bit for bit.
+    /// Written out on arrays rather than through nalgebra's products (18 % fewer
+    /// instructions in the 8-cell Figure 8 bench), with every sum in nalgebra's order:
+    /// the same results, bit for bit.
     pub fn rotation_from(f: &Matrix3<f64>, guess: &Matrix3<f64>) -> Matrix3<f64> {
         if f.determinant() < 0.2 {
             return Self::rotation(f);
@@ -492,7 +493,7 @@ mod tests {
     proptest! {
         /// The written-out polar iteration gives the matrix form's rotation, bit for bit,
         /// for stretches from 10⁻⁹ to 0.5 (one to several Newton steps, with and without
-        /// the scaling γ) about rotations up to 3 rad away from the guess.
+        /// the scaling γ) and rotations up to π away from the guess.
         #[test]
         fn written_out_rotation_is_the_matrix_form(
             axis in prop::array::uniform3(-1.0f64..1.0),
