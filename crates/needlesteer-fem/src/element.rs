@@ -79,13 +79,7 @@ impl Tet {
     /// Deformation gradient `F` at current node positions `x` (the product
     /// `[x_1 − x_0, x_2 − x_0, x_3 − x_0] Dm⁻¹` written out in nalgebra's order).
     pub fn deformation_gradient(&self, x: &[Point3<f64>; 4]) -> Matrix3<f64> {
-        let mut ds = [[0.0; 3]; 3];
-        for (i, row) in ds.iter_mut().enumerate() {
-            for (k, d) in row.iter_mut().enumerate() {
-                *d = x[k + 1][i] - x[0][i];
-            }
-        }
-        matrix(&mul(&ds, &rows(&self.dm_inv)))
+        matrix(&mul(&edges(x), &rows(&self.dm_inv)))
     }
 
     /// The rotation of the polar decomposition of `F`, robust to inversion.
@@ -221,6 +215,18 @@ fn matrix(m: &Rows) -> Matrix3<f64> {
     )
 }
 
+/// The columns `p_1 − p_0, p_2 − p_0, p_3 − p_0` of four nodes' positions or velocities.
+#[inline(always)]
+fn edges<P: std::ops::Index<usize, Output = f64>>(p: &[P; 4]) -> Rows {
+    let mut e = [[0.0; 3]; 3];
+    for (i, row) in e.iter_mut().enumerate() {
+        for (k, d) in row.iter_mut().enumerate() {
+            *d = p[k + 1][i] - p[0][i];
+        }
+    }
+    e
+}
+
 /// `a b`, each entry summed over `k = 0, 1, 2` in that order, as nalgebra's product.
 #[inline(always)]
 fn mul(a: &Rows, b: &Rows) -> Rows {
@@ -290,12 +296,7 @@ impl Tet {
         let (lambda, mu) = self.lame;
         let two_mu = 2.0 * mu;
         let (fa, ra, dm_inv) = (rows(f), rows(r), rows(&self.dm_inv));
-        let mut dv = [[0.0; 3]; 3];
-        for (i, row) in dv.iter_mut().enumerate() {
-            for (k, d) in row.iter_mut().enumerate() {
-                *d = v[k + 1][i] - v[0][i];
-            }
-        }
+        let dv = edges(v);
         let stress = |g: &Rows| -> Rows {
             let mut e = [[0.0; 3]; 3];
             for i in 0..3 {
