@@ -45,6 +45,7 @@ mod rank_update;
 pub mod sensing;
 mod solver;
 pub mod spread;
+mod subtree_factor;
 mod subtree_solve;
 mod system;
 pub mod tissue;

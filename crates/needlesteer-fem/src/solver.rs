@@ -10,7 +10,9 @@
 //! The fill-reducing order is a nested dissection of the nodes
 //! ([`crate::mesh::nested_dissection`]), each node's free DOFs kept together. The
 //! supernodal symbolic Cholesky analysis of a pattern is done once and reused, with the
-//! factor's storage and the scratch buffers, by every numeric factorization `A = L Lᵀ`.
+//! factor's storage and the scratch buffers, by every numeric factorization `A = L Lᵀ`,
+//! which runs on parts of the elimination tree at once ([`crate::subtree_factor`]) and
+//! computes faer's serial factor, bit for bit.
 //! A numeric factor serves the next solves as the preconditioner of conjugate gradients
 //! (to a relative residual of [`PCG_TOLERANCE`] in a static solve, of
 //! [`STEP_PCG_TOLERANCE`] in a time step) for up to [`MAX_FACTOR_AGE`] solves,
@@ -34,9 +36,11 @@
 use crate::element::Tet;
 use crate::half::HalfValues;
 use crate::rank_update::{RankUpdate, SolvedTerm};
+use crate::subtree_factor::SubtreeFactor;
 use crate::subtree_solve::SubtreeSolve;
 use crate::FemError;
 use faer::dyn_stack::{MemBuffer, MemStack};
+use faer::linalg::cholesky::llt::factor::LltError;
 use faer::perm::PermRef;
 use faer::sparse::linalg::cholesky::supernodal::SymbolicSupernodalCholesky;
 use faer::sparse::linalg::cholesky::{
@@ -123,6 +127,9 @@ struct Factor {
     factor_scratch: MemBuffer,
     /// The solves' split of the supernodes into two independent subtrees.
     subtree: SubtreeSolve,
+    /// The factorization on the same two subtrees ([`crate::subtree_factor`]), or
+    /// `None` where faer's own factorization runs.
+    subtree_factor: Option<SubtreeFactor>,
     /// Solves since `values` was computed, `None` before the first factorization.
     age: Option<usize>,
     /// Whether the two subtrees' solves run on two threads ([`crate::parallel`]).
@@ -587,11 +594,13 @@ impl Factor {
         let symbolic = analyse(&pattern.csc, order)?;
         let n = pattern.csc.ncols();
         let subtree = SubtreeSolve::new(supernodal(&symbolic)?);
-        if symbolic.perm().is_none() {
+        let Some(perm) = symbolic.perm() else {
             return Err(FemError::Factorization(
                 "the symbolic analysis has no fill-reducing order".into(),
             ));
-        }
+        };
+        let subtree_factor =
+            SubtreeFactor::new(&pattern.csc, supernodal(&symbolic)?, perm.arrays().1);
         Ok(Self {
             values: vec![0.0; symbolic.len_val()],
             half: HalfValues::new(symbolic.len_val()),
@@ -601,6 +610,7 @@ impl Factor {
                 symbolic.factorize_numeric_llt_scratch::<f32>(Par::Seq, Default::default()),
             ),
             subtree,
+            subtree_factor,
             parallel,
             symbolic,
             version: pattern.version,
@@ -614,21 +624,32 @@ impl Factor {
     /// (the one analysed), in single precision, stored in half precision.
     fn factorize(&mut self, pattern: &Pattern, vals: &[f64]) -> Result<(), FemError> {
         debug_assert_eq!(self.version, pattern.version);
-        for (m, v) in self.matrix.iter_mut().zip(vals) {
-            *m = *v as f32;
+        if let Some(split) = &mut self.subtree_factor {
+            split
+                .factorize(
+                    supernodal(&self.symbolic)?,
+                    vals,
+                    &mut self.values,
+                    self.parallel,
+                )
+                .map_err(|index| factorization_error(LltError::NonPositivePivot { index }))?;
+        } else {
+            for (m, v) in self.matrix.iter_mut().zip(vals) {
+                *m = *v as f32;
+            }
+            let mat = SparseColMatRef::new(pattern.csc.as_ref(), &self.matrix[..]);
+            self.symbolic
+                .factorize_numeric_llt(
+                    &mut self.values,
+                    mat,
+                    Side::Lower,
+                    Default::default(),
+                    Par::Seq,
+                    MemStack::new(&mut self.factor_scratch),
+                    Default::default(),
+                )
+                .map_err(factorization_error)?;
         }
-        let mat = SparseColMatRef::new(pattern.csc.as_ref(), &self.matrix[..]);
-        self.symbolic
-            .factorize_numeric_llt(
-                &mut self.values,
-                mat,
-                Side::Lower,
-                Default::default(),
-                Par::Seq,
-                MemStack::new(&mut self.factor_scratch),
-                Default::default(),
-            )
-            .map_err(factorization_error)?;
         self.half.store(&self.values);
         self.age = Some(0);
         Ok(())
@@ -1169,6 +1190,104 @@ mod tests {
         let (col_b, col_top) = solver.factor.subtree.group_columns();
         assert!(column(pair.0) >= col_top, "{} < {col_top}", column(pair.0));
         assert!(column(pair.1) < col_b);
+    }
+
+    /// The factorization in parts ([`crate::subtree_factor`]) computes faer's serial
+    /// supernodal factor bit for bit: on two threads and on one, with the tree cut into
+    /// parts and the top separator's updates in two column ranges, also on a grown
+    /// pattern; a matrix that is not positive definite fails at faer's pivot.
+    #[test]
+    fn factorization_in_parts_is_faers_serial_factor_bit_for_bit() {
+        use crate::{Material, Tissue};
+        let t = Tissue::paper_cube(6, Material::default()).unwrap();
+        let (tets, dof) = t.solver_parts();
+        let n = t.free_dofs();
+        let mut solver = Solver::new(&t.mesh().nodes, &tets, &dof, n, true).unwrap();
+        let faer_factor = |f: &mut Factor, pattern: &Pattern, vals: &[f64]| {
+            for (m, v) in f.matrix.iter_mut().zip(vals) {
+                *m = *v as f32;
+            }
+            let mat = SparseColMatRef::new(pattern.csc.as_ref(), &f.matrix[..]);
+            let mut want = vec![0.0f32; f.values.len()];
+            let result = f
+                .symbolic
+                .factorize_numeric_llt(
+                    &mut want,
+                    mat,
+                    Side::Lower,
+                    Default::default(),
+                    Par::Seq,
+                    MemStack::new(&mut f.factor_scratch),
+                    Default::default(),
+                )
+                .map(|_| ())
+                .map_err(factorization_error);
+            (want, result)
+        };
+        let bits = |v: &[f32]| v.iter().map(|x| x.to_bits()).collect::<Vec<_>>();
+        let pool = rayon::ThreadPoolBuilder::new()
+            .num_threads(2)
+            .build()
+            .unwrap();
+        let check = |solver: &mut Solver, vals: &[f64]| {
+            let f = &mut solver.factor;
+            let parts = f.subtree_factor.as_ref().map(|p| p.parts());
+            let indexed = std::arch::is_x86_feature_detected!("avx2")
+                && std::arch::is_x86_feature_detected!("fma");
+            assert_eq!(parts.is_some(), indexed, "{parts:?}");
+            let Some(parts) = parts else { return };
+            assert!(parts >= 5, "{parts} parts");
+            let (want, result) = faer_factor(f, &solver.pattern, vals);
+            result.unwrap();
+            for parallel in [true, false] {
+                f.parallel = parallel;
+                f.values.fill(f32::NAN);
+                pool.install(|| f.factorize(&solver.pattern, vals)).unwrap();
+                assert!(bits(&f.values) == bits(&want), "parallel {parallel}");
+            }
+        };
+        let a = t.system_matrix(1.0, 4e-4).unwrap();
+        check(&mut solver, a.val());
+        // The widest supernode (the top separator) takes the split updates.
+        let symbolic = supernodal(&solver.factor.symbolic).unwrap();
+        let widest = (0..symbolic.n_supernodes())
+            .map(|s| symbolic.supernode_end()[s] - symbolic.supernode_begin()[s])
+            .max()
+            .unwrap();
+        assert!(
+            widest >= crate::subtree_factor::SPLIT_MIN_COLUMNS,
+            "{widest}"
+        );
+        // A grown pattern (a coupling across the top separator).
+        let nodes = &t.mesh().nodes;
+        let far = |z: f64| {
+            (0..nodes.len())
+                .find(|&i| {
+                    (nodes[i] - Point3::new(0.05, 0.1, z)).norm() < 1e-9 && dof[3 * i].is_some()
+                })
+                .unwrap()
+        };
+        solver
+            .ensure_blocks(&dof, [(far(0.1), far(0.0))].into_iter())
+            .unwrap();
+        solver.factor = Factor::new(&solver.pattern, &solver.order, true).unwrap();
+        let mut vals = solver.slots().zero_values();
+        for c in 0..n {
+            for k in a.symbolic().col_range(c) {
+                let r = a.symbolic().row_idx()[k];
+                vals[slot(&solver.pattern.csc, r, c).unwrap()] = a.val()[k];
+            }
+        }
+        check(&mut solver, &vals);
+        // Not positive definite at the last column of the factor's order: the same
+        // error as faer's.
+        let last = solver.factor.symbolic.perm().unwrap().arrays().0[n - 1];
+        vals[slot(&solver.pattern.csc, last, last).unwrap()] = -1e12;
+        let f = &mut solver.factor;
+        let (_, want) = faer_factor(f, &solver.pattern, &vals);
+        let got = f.factorize(&solver.pattern, &vals);
+        assert_eq!(format!("{got:?}"), format!("{want:?}"));
+        assert!(got.is_err());
     }
 
     fn assert_close(got: &[f64], want: &[f64], rel: f64) {

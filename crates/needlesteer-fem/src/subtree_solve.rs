@@ -314,7 +314,9 @@ fn first_column(symbolic: &SymbolicSupernodalCholesky<usize>, s: usize) -> usize
 
 /// Each supernode's parent in the elimination tree: the supernode that holds the first
 /// row below its diagonal block (`None` for a root).
-fn supernode_parents(symbolic: &SymbolicSupernodalCholesky<usize>) -> Vec<Option<usize>> {
+pub(crate) fn supernode_parents(
+    symbolic: &SymbolicSupernodalCholesky<usize>,
+) -> Vec<Option<usize>> {
     let begin = symbolic.supernode_begin();
     (0..symbolic.n_supernodes())
         .map(|s| {
