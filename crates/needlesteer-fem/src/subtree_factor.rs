@@ -1,4 +1,5 @@
-//! The numeric supernodal Cholesky factorization on two independent subtrees at once.
+//! The numeric supernodal Cholesky factorization on parts of the elimination tree at
+//! once.
 //!
 //! faer's supernodal factorization is left-looking. Supernode `s` (columns `C_s`, rows
 //! below its diagonal block `R_s`) is computed from the matrix and from the supernodes
@@ -11,10 +12,16 @@
 //! ```
 //!
 //! where `R_d≥` are the rows of `R_d` from the first in `C_s` on (all of them in
-//! `C_s ∪ R_s`). With the split of [`crate::subtree_solve`] into groups `A`, `B` and the
-//! top `T`, every `D_s` of `A` lies in `A` and of `B` in `B`: the two groups are
-//! factorized at once (on two threads when the step is, [`crate::parallel`]), then the
-//! top, which reads both.
+//! `C_s ∪ R_s`). Every `D_s` lies in `s`'s subtree, and in faer's postorder a subtree is
+//! a range of supernodes ending at its root. So the tree is cut into parts: a part is a
+//! chain of supernodes with one child each, below which its children's parts (the
+//! subtrees of the chain's lowest supernode) run at once, on two threads when the step
+//! does ([`crate::parallel`], `rayon::join` over the list of children); then the chain,
+//! in order. The cut goes [`PART_DEPTH`] levels deep, down to subtrees of
+//! [`PART_MIN_SHARE`] of the estimated work. A supernode of at least
+//! [`SPLIT_MIN_COLUMNS`] columns (the top separators) takes its updates in two column
+//! ranges at once, split where the multiply-adds are halved: each entry gets the same
+//! updates in the same order.
 //!
 //! Every supernode does faer's operations in faer's order with faer's kernels: the
 //! updates through the indexed product kernel that faer calls (`private_gemm_x86`,
@@ -42,10 +49,8 @@ const NONE: usize = usize::MAX;
 
 /// What the factorization needs of an analysis, made once per analysis.
 pub(crate) struct SubtreeFactor {
-    /// `D_s` of each supernode, ascending (compressed rows: `D_s` is
-    /// `updaters[updater_ptr[s]..updater_ptr[s + 1]]`).
-    updater_ptr: Vec<usize>,
-    updaters: Vec<usize>,
+    /// Which supernodes update which, and where wide ones split.
+    updates: Updates,
     /// Each lower-triangle CSC value's place in the factor's values.
     dest: Vec<usize>,
     /// The whole elimination tree, in parts.
@@ -61,6 +66,24 @@ struct Part {
     own: usize,
     children: Vec<Part>,
     scratch: Scratch,
+}
+
+/// The updates between supernodes.
+struct Updates {
+    /// `D_s` of each supernode, ascending (compressed rows: `D_s` is
+    /// `of[ptr[s]..ptr[s + 1]]`).
+    ptr: Vec<usize>,
+    of: Vec<usize>,
+    /// For each supernode, the local column that splits its updates into two ranges
+    /// of about equal work (0: not split).
+    split: Vec<usize>,
+}
+
+impl Updates {
+    /// `D_s`, ascending.
+    fn of(&self, s: usize) -> &[usize] {
+        &self.of[self.ptr[s]..self.ptr[s + 1]]
+    }
 }
 
 /// One part's scratch.
@@ -125,7 +148,14 @@ impl SubtreeFactor {
         for s in 0..n_super {
             updater_ptr[s + 1] += updater_ptr[s];
         }
-        let updaters: Vec<usize> = pairs.iter().map(|(_, d)| *d).collect();
+        let mut updates = Updates {
+            ptr: updater_ptr,
+            of: pairs.iter().map(|(_, d)| *d).collect(),
+            split: vec![0; n_super],
+        };
+        for s in 0..n_super {
+            updates.split[s] = split_column(symbolic, &updates, s);
+        }
         // Each value's place: column j = min, row i = max of the permuted indices.
         let cpv = symbolic.col_ptr_for_val();
         let mut local = vec![NONE; n];
@@ -154,12 +184,11 @@ impl SubtreeFactor {
                 local[r] = NONE;
             }
         }
-        let root = Tree::new(symbolic, (&updater_ptr, &updaters))
+        let root = Tree::new(symbolic, &updates)
             .map(|tree| tree.root())
             .unwrap_or_else(|| Part::leaf(symbolic, 0..n_super));
         Some(Self {
-            updater_ptr,
-            updaters,
+            updates,
             dest,
             root,
         })
@@ -181,8 +210,7 @@ impl SubtreeFactor {
         for (d, v) in self.dest.iter().zip(vals) {
             values[*d] += *v as f32;
         }
-        let updaters = (&self.updater_ptr[..], &self.updaters[..]);
-        self.root.run(symbolic, updaters, values, 0, parallel)
+        self.root.run(symbolic, &self.updates, values, 0, parallel)
     }
 
     /// How many parts the tree is cut into (leaves and parts with children).
@@ -209,10 +237,7 @@ struct Tree<'a> {
 }
 
 impl<'a> Tree<'a> {
-    fn new(
-        symbolic: &'a SymbolicSupernodalCholesky<usize>,
-        (updater_ptr, updaters): (&[usize], &[usize]),
-    ) -> Option<Self> {
+    fn new(symbolic: &'a SymbolicSupernodalCholesky<usize>, updates: &Updates) -> Option<Self> {
         let n_super = symbolic.n_supernodes();
         let parents = crate::subtree_solve::supernode_parents(symbolic);
         let mut children = vec![Vec::new(); n_super];
@@ -237,9 +262,7 @@ impl<'a> Tree<'a> {
                 work[s] += work[c];
             }
             let postorder = s + 1 - first[s] == size[s];
-            let below = updaters[updater_ptr[s]..updater_ptr[s + 1]]
-                .iter()
-                .all(|d| (first[s]..s).contains(d));
+            let below = updates.of(s).iter().all(|d| (first[s]..s).contains(d));
             if !postorder || !below {
                 return None;
             }
@@ -310,7 +333,7 @@ impl Part {
     fn run(
         &mut self,
         symbolic: &SymbolicSupernodalCholesky<usize>,
-        updaters: (&[usize], &[usize]),
+        updates: &Updates,
         values: &mut [f32],
         offset: usize,
         parallel: bool,
@@ -320,14 +343,14 @@ impl Part {
         run_parts(
             &mut self.children,
             symbolic,
-            updaters,
+            updates,
             below,
             offset,
             parallel,
         )?;
         factor_supernodes(
             symbolic,
-            updaters,
+            updates,
             self.own..self.range.end,
             values,
             offset,
@@ -342,22 +365,22 @@ impl Part {
 fn run_parts(
     parts: &mut [Part],
     symbolic: &SymbolicSupernodalCholesky<usize>,
-    updaters: (&[usize], &[usize]),
+    updates: &Updates,
     values: &mut [f32],
     offset: usize,
     parallel: bool,
 ) -> Result<(), usize> {
     match parts {
         [] => Ok(()),
-        [part] => part.run(symbolic, updaters, values, offset, parallel),
+        [part] => part.run(symbolic, updates, values, offset, parallel),
         _ => {
             let (left, right) = parts.split_at_mut(parts.len() / 2);
             let cut = symbolic.col_ptr_for_val()[right[0].range.start] - offset;
             let (vl, vr) = values.split_at_mut(cut);
             let (a, b) = crate::parallel::join(
                 parallel,
-                || run_parts(left, symbolic, updaters, vl, offset, parallel),
-                || run_parts(right, symbolic, updaters, vr, offset + cut, parallel),
+                || run_parts(left, symbolic, updates, vl, offset, parallel),
+                || run_parts(right, symbolic, updates, vr, offset + cut, parallel),
             );
             a.and(b)
         }
@@ -414,7 +437,7 @@ fn kernel() -> Option<()> {
 /// ranges, at once when `parallel`: each entry gets the same updates in the same order.
 fn factor_supernodes(
     symbolic: &SymbolicSupernodalCholesky<usize>,
-    (updater_ptr, updaters): (&[usize], &[usize]),
+    updates: &Updates,
     supernodes: Range<usize>,
     values: &mut [f32],
     offset: usize,
@@ -436,7 +459,7 @@ fn factor_supernodes(
         let head = &*head;
         let mut ls =
             MatMut::from_column_major_slice_mut(&mut tail[..cpv[s + 1] - cpv[s]], s_nrows, s_ncols);
-        let d_s = &updaters[updater_ptr[s]..updater_ptr[s + 1]];
+        let d_s = updates.of(s);
         let at = |d: usize| Updater::new(symbolic, head, offset, d, s_start, s_end);
         let Scratch {
             local, rows, cols, ..
@@ -444,8 +467,8 @@ fn factor_supernodes(
         let local = &*local;
         let [rows_a, rows_b] = rows;
         let [cols_a, cols_b] = cols;
-        if s_ncols >= SPLIT_MIN_COLUMNS {
-            let m = split_column(s_ncols, s_nrows);
+        let m = updates.split[s];
+        if m > 0 {
             let (mut left, mut right) = ls.rb_mut().split_at_col_mut(m);
             crate::parallel::join(
                 parallel,
@@ -490,15 +513,37 @@ fn factor_supernodes(
     Ok(())
 }
 
-/// The column (local) that splits the lower trapezoid of a supernode of `ncols`
-/// columns and `nrows` rows into halves of about equal area (column `j` has
-/// `nrows − j` entries), at least 1 and below `ncols`.
-fn split_column(ncols: usize, nrows: usize) -> usize {
-    let total: usize = (0..ncols).map(|j| nrows - j).sum();
-    let mut sum = 0;
-    for j in 0..ncols {
-        sum += nrows - j;
-        if 2 * sum >= total {
+/// The local column that splits supernode `s`'s updates into two column ranges of
+/// about equal work, for a supernode of at least [`SPLIT_MIN_COLUMNS`] columns (0
+/// otherwise). Column `j` takes, from each `d ∈ D_s` with a row in it (its `t`-th row
+/// in `s`'s columns), `(|R_d≥| − t) w_d` multiply-adds: the lower trapezoid of `d`'s
+/// update from that column on, `w_d` deep.
+fn split_column(
+    symbolic: &SymbolicSupernodalCholesky<usize>,
+    updates: &Updates,
+    s: usize,
+) -> usize {
+    let (begin, end) = (symbolic.supernode_begin(), symbolic.supernode_end());
+    let (s_start, s_end) = (begin[s], end[s]);
+    let ncols = s_end - s_start;
+    if ncols < SPLIT_MIN_COLUMNS {
+        return 0;
+    }
+    let mut work = vec![0.0f64; ncols];
+    for &d in updates.of(s) {
+        let d_pattern = pattern(symbolic, d);
+        let depth = (end[d] - begin[d]) as f64;
+        let start = d_pattern.partition_point(|&r| r < s_start);
+        let below = &d_pattern[start..];
+        for (t, &r) in below.iter().take_while(|&&r| r < s_end).enumerate() {
+            work[r - s_start] += (below.len() - t) as f64 * depth;
+        }
+    }
+    let total: f64 = work.iter().sum();
+    let mut sum = 0.0;
+    for (j, w) in work.iter().enumerate() {
+        sum += w;
+        if 2.0 * sum >= total {
             return (j + 1).clamp(1, ncols - 1);
         }
     }
