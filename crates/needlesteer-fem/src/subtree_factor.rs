@@ -111,7 +111,8 @@ impl SubtreeFactor {
     /// The factorization of the lower-triangle pattern `csc` (in the original order)
     /// with the analysis `symbolic` in the order whose inverse is `inverse` (original
     /// index → the factor's); `None` where faer's kernel is not the indexed one (no
-    /// AVX2 and FMA, or not x86-64).
+    /// AVX2 and FMA, or not x86-64), or if the analysis does not hold an entry of the
+    /// pattern.
     pub(crate) fn new(
         csc: &SymbolicSparseColMat<usize>,
         symbolic: &SymbolicSupernodalCholesky<usize>,
@@ -177,7 +178,10 @@ impl SubtreeFactor {
             }
             for &(k, i, j) in entries {
                 let row = if i < end[s] { i - begin[s] } else { local[i] };
-                debug_assert_ne!(row, NONE, "the analysis holds every entry");
+                if row == NONE {
+                    // Not an analysis of this pattern: faer's factorization serves.
+                    return None;
+                }
                 dest[k] = cpv[s] + (j - begin[s]) * s_nrows + row;
             }
             for &r in s_pattern {
