@@ -1090,12 +1090,8 @@ mod tests {
     /// accuracy (a relative residual of 7.4·10⁻⁴ on the first).
     #[test]
     fn subtree_solve_matches_the_serial_supernodal_solve() {
-        use crate::{Material, Tissue};
         use faer::sparse::linalg::cholesky::LltRef;
-        let t = Tissue::paper_cube(6, Material::default()).unwrap();
-        let (tets, dof) = t.solver_parts();
-        let n = t.free_dofs();
-        let mut solver = Solver::new(&t.mesh().nodes, &tets, &dof, n, true).unwrap();
+        let (t, dof, n, mut solver) = six_cell_solver();
         let b: Vec<f64> = (0..n).map(|i| ((i * 7919) % 13) as f64 - 6.0).collect();
         let check = |solver: &mut Solver, vals: &[f64]| {
             let [a, bb, top] = solver.factor.subtree.group_sizes();
@@ -1161,26 +1157,7 @@ mod tests {
         let a = t.system_matrix(1.0, 4e-4).unwrap();
         solver.factor.factorize(&solver.pattern, a.val()).unwrap();
         check(&mut solver, a.val());
-        // Two far free nodes on either side of the top separator (z = 0.05 m), coupled.
-        let nodes = &t.mesh().nodes;
-        let far = |z: f64| {
-            (0..nodes.len())
-                .find(|&i| {
-                    (nodes[i] - Point3::new(0.05, 0.1, z)).norm() < 1e-9 && dof[3 * i].is_some()
-                })
-                .unwrap()
-        };
-        let pair = (far(0.1), far(0.0));
-        solver.ensure_blocks(&dof, [pair].into_iter()).unwrap();
-        solver.factor = Factor::new(&solver.pattern, &solver.order, true).unwrap();
-        // The same matrix on the grown pattern (the coupling's entries zero).
-        let mut vals = solver.slots().zero_values();
-        for c in 0..n {
-            for k in a.symbolic().col_range(c) {
-                let r = a.symbolic().row_idx()[k];
-                vals[slot(&solver.pattern.csc, r, c).unwrap()] = a.val()[k];
-            }
-        }
+        let (pair, vals) = grow_across_the_top(&t, &dof, &mut solver, &a);
         solver.factor.factorize(&solver.pattern, &vals).unwrap();
         check(&mut solver, &vals);
         // The node on the far side became an ancestor of the near one: it joined the
@@ -1198,11 +1175,7 @@ mod tests {
     /// pattern; a matrix that is not positive definite fails at faer's pivot.
     #[test]
     fn factorization_in_parts_is_faers_serial_factor_bit_for_bit() {
-        use crate::{Material, Tissue};
-        let t = Tissue::paper_cube(6, Material::default()).unwrap();
-        let (tets, dof) = t.solver_parts();
-        let n = t.free_dofs();
-        let mut solver = Solver::new(&t.mesh().nodes, &tets, &dof, n, true).unwrap();
+        let (t, dof, n, mut solver) = six_cell_solver();
         let faer_factor = |f: &mut Factor, pattern: &Pattern, vals: &[f64]| {
             for (m, v) in f.matrix.iter_mut().zip(vals) {
                 *m = *v as f32;
@@ -1259,25 +1232,7 @@ mod tests {
             "{widest}"
         );
         // A grown pattern (a coupling across the top separator).
-        let nodes = &t.mesh().nodes;
-        let far = |z: f64| {
-            (0..nodes.len())
-                .find(|&i| {
-                    (nodes[i] - Point3::new(0.05, 0.1, z)).norm() < 1e-9 && dof[3 * i].is_some()
-                })
-                .unwrap()
-        };
-        solver
-            .ensure_blocks(&dof, [(far(0.1), far(0.0))].into_iter())
-            .unwrap();
-        solver.factor = Factor::new(&solver.pattern, &solver.order, true).unwrap();
-        let mut vals = solver.slots().zero_values();
-        for c in 0..n {
-            for k in a.symbolic().col_range(c) {
-                let r = a.symbolic().row_idx()[k];
-                vals[slot(&solver.pattern.csc, r, c).unwrap()] = a.val()[k];
-            }
-        }
+        let (_, mut vals) = grow_across_the_top(&t, &dof, &mut solver, &a);
         check(&mut solver, &vals);
         // Not positive definite at the last column of the factor's order: the same
         // error as faer's.
@@ -1288,6 +1243,47 @@ mod tests {
         let got = f.factorize(&solver.pattern, &vals);
         assert_eq!(format!("{got:?}"), format!("{want:?}"));
         assert!(got.is_err());
+    }
+
+    /// The 6-cell cube, its DOF numbering (global DOF → free index), its free DOF count
+    /// and its solver (subtrees on two threads).
+    fn six_cell_solver() -> (crate::Tissue, Vec<Option<usize>>, usize, Solver) {
+        let t = crate::Tissue::paper_cube(6, crate::Material::default()).unwrap();
+        let (tets, dof) = t.solver_parts();
+        let n = t.free_dofs();
+        let solver = Solver::new(&t.mesh().nodes, &tets, &dof, n, true).unwrap();
+        (t, dof, n, solver)
+    }
+
+    /// Couples two far free nodes on either side of the top separator (z = 0.1 and
+    /// 0 m), which grows the pattern, gives the solver a factor of the grown pattern,
+    /// and returns the pair and `a`'s values on the grown pattern (the coupling's
+    /// entries zero).
+    fn grow_across_the_top(
+        t: &crate::Tissue,
+        dof: &[Option<usize>],
+        solver: &mut Solver,
+        a: &faer::sparse::SparseColMat<usize, f64>,
+    ) -> ((usize, usize), Vec<f64>) {
+        let nodes = &t.mesh().nodes;
+        let far = |z: f64| {
+            (0..nodes.len())
+                .find(|&i| {
+                    (nodes[i] - Point3::new(0.05, 0.1, z)).norm() < 1e-9 && dof[3 * i].is_some()
+                })
+                .unwrap()
+        };
+        let pair = (far(0.1), far(0.0));
+        solver.ensure_blocks(dof, [pair].into_iter()).unwrap();
+        solver.factor = Factor::new(&solver.pattern, &solver.order, true).unwrap();
+        let mut vals = solver.slots().zero_values();
+        for c in 0..a.ncols() {
+            for k in a.symbolic().col_range(c) {
+                let r = a.symbolic().row_idx()[k];
+                vals[slot(&solver.pattern.csc, r, c).unwrap()] = a.val()[k];
+            }
+        }
+        (pair, vals)
     }
 
     fn assert_close(got: &[f64], want: &[f64], rel: f64) {

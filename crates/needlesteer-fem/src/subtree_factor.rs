@@ -86,6 +86,15 @@ impl Updates {
     }
 }
 
+/// What every part's factorization reads: the analysis, the updates, and whether
+/// parts run at once on two threads.
+#[derive(Clone, Copy)]
+struct Context<'a> {
+    symbolic: &'a SymbolicSupernodalCholesky<usize>,
+    updates: &'a Updates,
+    parallel: bool,
+}
+
 /// One part's scratch.
 struct Scratch {
     /// Global row → row in the present supernode's block (or [`NONE`]).
@@ -214,7 +223,12 @@ impl SubtreeFactor {
         for (d, v) in self.dest.iter().zip(vals) {
             values[*d] += *v as f32;
         }
-        self.root.run(symbolic, &self.updates, values, 0, parallel)
+        let cx = Context {
+            symbolic,
+            updates: &self.updates,
+            parallel,
+        };
+        self.root.run(cx, values, 0)
     }
 
     /// How many parts the tree is cut into (leaves and parts with children).
@@ -334,57 +348,39 @@ impl Part {
 
     /// Factorizes the part in `values` (the factor's values from index `offset` on,
     /// holding the part's supernodes).
-    fn run(
-        &mut self,
-        symbolic: &SymbolicSupernodalCholesky<usize>,
-        updates: &Updates,
-        values: &mut [f32],
-        offset: usize,
-        parallel: bool,
-    ) -> Result<(), usize> {
-        let cpv = symbolic.col_ptr_for_val();
+    fn run(&mut self, cx: Context<'_>, values: &mut [f32], offset: usize) -> Result<(), usize> {
+        let cpv = cx.symbolic.col_ptr_for_val();
         let (below, _) = values.split_at_mut(cpv[self.own] - offset);
-        run_parts(
-            &mut self.children,
-            symbolic,
-            updates,
-            below,
-            offset,
-            parallel,
-        )?;
+        run_parts(&mut self.children, cx, below, offset)?;
         factor_supernodes(
-            symbolic,
-            updates,
+            cx,
             self.own..self.range.end,
             values,
             offset,
             &mut self.scratch,
-            parallel,
         )
     }
 }
 
 /// Factorizes consecutive parts `parts` in `values` (from index `offset` on), the two
-/// halves of the list at once when `parallel`.
+/// halves of the list at once when `cx.parallel`.
 fn run_parts(
     parts: &mut [Part],
-    symbolic: &SymbolicSupernodalCholesky<usize>,
-    updates: &Updates,
+    cx: Context<'_>,
     values: &mut [f32],
     offset: usize,
-    parallel: bool,
 ) -> Result<(), usize> {
     match parts {
         [] => Ok(()),
-        [part] => part.run(symbolic, updates, values, offset, parallel),
+        [part] => part.run(cx, values, offset),
         _ => {
             let (left, right) = parts.split_at_mut(parts.len() / 2);
-            let cut = symbolic.col_ptr_for_val()[right[0].range.start] - offset;
+            let cut = cx.symbolic.col_ptr_for_val()[right[0].range.start] - offset;
             let (vl, vr) = values.split_at_mut(cut);
             let (a, b) = crate::parallel::join(
-                parallel,
-                || run_parts(left, symbolic, updates, vl, offset, parallel),
-                || run_parts(right, symbolic, updates, vr, offset + cut, parallel),
+                cx.parallel,
+                || run_parts(left, cx, vl, offset),
+                || run_parts(right, cx, vr, offset + cut),
             );
             a.and(b)
         }
@@ -438,16 +434,20 @@ fn kernel() -> Option<()> {
 /// Supernodes `supernodes` of the factor, in order, in `values` (the factor's values
 /// from index `offset` on, holding every supernode of the range and of its `D_s`). A
 /// supernode of at least [`SPLIT_MIN_COLUMNS`] columns takes its updates in two column
-/// ranges, at once when `parallel`: each entry gets the same updates in the same order.
+/// ranges, at once when `cx.parallel`: each entry gets the same updates in the same
+/// order.
 fn factor_supernodes(
-    symbolic: &SymbolicSupernodalCholesky<usize>,
-    updates: &Updates,
+    cx: Context<'_>,
     supernodes: Range<usize>,
     values: &mut [f32],
     offset: usize,
     scratch: &mut Scratch,
-    parallel: bool,
 ) -> Result<(), usize> {
+    let Context {
+        symbolic,
+        updates,
+        parallel,
+    } = cx;
     let begin = symbolic.supernode_begin();
     let end = symbolic.supernode_end();
     let cpv = symbolic.col_ptr_for_val();
