@@ -225,6 +225,30 @@ fn for_each_weight(v: &Vertex, support: Option<&Spread>, mut f: impl FnMut(usize
     }
 }
 
+/// The sums by node of `lists` (each ascending by node, its nodes distinct), ascending:
+/// a node's terms added in the order of the lists (`(t₀ + t₁) + t₂`), as a stable sort
+/// of their concatenation would add them.
+fn merge_by_node(lists: &[Vec<(usize, f64)>; 3], out: &mut Vec<(usize, f64)>) {
+    out.clear();
+    let mut at = [0; 3];
+    loop {
+        let next = (0..3)
+            .filter_map(|l| lists[l].get(at[l]).map(|(n, _)| *n))
+            .min();
+        let Some(n) = next else { break };
+        let mut sum: Option<f64> = None;
+        for l in 0..3 {
+            if let Some(&(m, w)) = lists[l].get(at[l]) {
+                if m == n {
+                    sum = Some(sum.map_or(w, |s| s + w));
+                    at[l] += 1;
+                }
+            }
+        }
+        out.extend(sum.map(|s| (n, s)));
+    }
+}
+
 /// What one step did.
 #[derive(Debug, Clone, Copy, PartialEq)]
 pub struct StepReport {
@@ -715,6 +739,9 @@ impl Insertion {
         let p = &self.params;
         let l = p.segment;
         let mut bend = vec![Vector3::zeros(); verts.len()];
+        // Each neighbour's weights `c_a w_a(n)`, ascending by node, and their sum by node.
+        let mut lists: [Vec<(usize, f64)>; 3] = Default::default();
+        let mut merged: Vec<(usize, f64)> = Vec::new();
         for i in 1..verts.len() - 1 {
             let (la, lb) = (seg[i - 1], seg[i]);
             if lb < 0.25 * l {
@@ -734,21 +761,15 @@ impl Insertion {
                 // The vertex's term is `scale/2 |Σ_a c_a q_a|²` with `q_a = Σ_n w_a(n) x_n`:
                 // its Hessian is `scale d dᵀ ⊗ I` with `d_n = Σ_a c_a w_a(n)`, bounded by
                 // the diagonal `scale |d_n| ‖d‖₁` (diagonally dominant difference).
-                let mut d: Vec<(usize, f64)> = Vec::new();
-                for (a, ca) in c.iter().enumerate() {
+                for ((a, ca), list) in c.iter().enumerate().zip(&mut lists) {
                     let k = i - 1 + a;
-                    for_each_weight(&verts[k], supports[k], |n, w| d.push((n, ca * w)));
+                    list.clear();
+                    for_each_weight(&verts[k], supports[k], |n, w| list.push((n, ca * w)));
+                    list.sort_unstable_by_key(|(n, _)| *n);
                 }
-                d.sort_by_key(|(n, _)| *n);
-                let mut merged: Vec<(usize, f64)> = Vec::with_capacity(d.len());
-                for (n, w) in d {
-                    match merged.last_mut() {
-                        Some((m, v)) if *m == n => *v += w,
-                        _ => merged.push((n, w)),
-                    }
-                }
+                merge_by_node(&lists, &mut merged);
                 let norm1: f64 = merged.iter().map(|(_, w)| w.abs()).sum();
-                for (n, w) in merged {
+                for &(n, w) in &merged {
                     acc.node_stiffness(n, Matrix3::identity() * (scale * w.abs() * norm1));
                 }
             } else {
@@ -872,6 +893,36 @@ mod tests {
     use super::*;
     use crate::Material;
     use nalgebra::DMatrix;
+    use proptest::prelude::*;
+
+    proptest! {
+        /// The merge of three node-sorted weight lists gives, bit for bit, the sums of
+        /// a stable sort of their concatenation merged in order (the bending terms'
+        /// former form).
+        #[test]
+        fn merging_the_weight_lists_sums_as_the_stable_sort_did(
+            raw in proptest::collection::vec(
+                proptest::collection::btree_map(0usize..40, -1.0f64..1.0, 0..12),
+                3,
+            ),
+        ) {
+            let lists: [Vec<(usize, f64)>; 3] =
+                std::array::from_fn(|l| raw[l].iter().map(|(n, w)| (*n, *w * 0.3)).collect());
+            let mut d: Vec<(usize, f64)> = lists.iter().flatten().copied().collect();
+            d.sort_by_key(|(n, _)| *n);
+            let mut want: Vec<(usize, f64)> = Vec::new();
+            for (n, w) in d {
+                match want.last_mut() {
+                    Some((m, v)) if *m == n => *v += w,
+                    _ => want.push((n, w)),
+                }
+            }
+            let mut got = Vec::new();
+            merge_by_node(&lists, &mut got);
+            let bits = |v: &[(usize, f64)]| v.iter().map(|(n, w)| (*n, w.to_bits())).collect::<Vec<_>>();
+            prop_assert_eq!(bits(&got), bits(&want));
+        }
+    }
 
     fn needle(cells: usize, params: NeedleParams) -> Insertion {
         let t = Tissue::paper_cube(cells, Material::default()).unwrap();
