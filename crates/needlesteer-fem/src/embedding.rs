@@ -68,6 +68,21 @@ pub fn locate(
     guess: &Point3<f64>,
     reach: usize,
 ) -> Option<Embedded> {
+    search(mesh, guess, reach, |t| {
+        barycentric(&mesh.tets[t].map(|a| x[a]), p)
+    })
+}
+
+/// The tetrahedron among the cells within `reach` of `guess`'s cell whose smallest
+/// barycentric weight (`weights(t)`, `None` for a degenerate one) is largest, if that
+/// weight is not below [`INSIDE_TOL`]'s margin; the first such in the search order on
+/// ties.
+fn search(
+    mesh: &Mesh,
+    guess: &Point3<f64>,
+    reach: usize,
+    weights: impl Fn(usize) -> Option<[f64; 4]>,
+) -> Option<Embedded> {
     let n = mesh.cells;
     let [ci, cj, ck] = cell_of(mesh, guess);
     let range = |c: usize| c.saturating_sub(reach)..(c + reach + 1).min(n);
@@ -77,8 +92,7 @@ pub fn locate(
             for k in range(ck) {
                 let first = 6 * ((i * n + j) * n + k);
                 for t in first..first + 6 {
-                    let nodes = mesh.tets[t];
-                    let Some(w) = barycentric(&nodes.map(|a| x[a]), p) else {
+                    let Some(w) = weights(t) else {
                         continue;
                     };
                     let worst = w.iter().copied().fold(f64::INFINITY, f64::min);
@@ -87,7 +101,7 @@ pub fn locate(
                             worst,
                             Embedded {
                                 tet: t,
-                                nodes,
+                                nodes: mesh.tets[t],
                                 weights: w,
                             },
                         ));
@@ -100,9 +114,17 @@ pub fn locate(
         .map(|(_, e)| e)
 }
 
-/// Embeds the rest point `p` of `tissue`'s structured mesh (rest configuration).
+/// Embeds the rest point `p` of `tissue`'s structured mesh (rest configuration). The
+/// weights are [`barycentric`]'s, from the elements' stored inverse edge matrices
+/// `Dm⁻¹` (the same inverse of the same rest edges, so the same numbers) instead of
+/// inverting six edge matrices per point.
 pub fn locate_rest(tissue: &Tissue, p: &Point3<f64>) -> Option<Embedded> {
-    locate(tissue.mesh(), &tissue.mesh().nodes, p, p, 0)
+    let tets = tissue.elements();
+    search(tissue.mesh(), p, 0, |t| {
+        let e = &tets[t];
+        let l = e.dm_inv * (p - e.rest[0]);
+        Some([1.0 - l.x - l.y - l.z, l.x, l.y, l.z])
+    })
 }
 
 #[cfg(test)]
@@ -142,5 +164,21 @@ mod tests {
             assert!((again.position(&x).coords - want).norm() < 1e-14);
         }
         assert!(locate_rest(&t, &Point3::new(0.11, 0.05, 0.05)).is_none());
+        // The stored inverses give the inverted edge matrices' weights, bit for bit, at
+        // points inside cells, on faces, edges and nodes.
+        let mesh = t.mesh();
+        for i in 0..=40 {
+            let p = Point3::new(
+                0.0025 * i as f64,
+                0.1 - 0.00237 * i as f64,
+                0.05 + 0.0011 * i as f64,
+            );
+            for q in [p, Point3::new(0.025 * (i % 5) as f64, p.y, p.z)] {
+                let want = locate(mesh, &mesh.nodes, &q, &q, 0);
+                let got = locate_rest(&t, &q);
+                let bits = |e: &Option<Embedded>| e.map(|e| (e.tet, e.weights.map(f64::to_bits)));
+                assert_eq!(bits(&got), bits(&want), "{q}");
+            }
+        }
     }
 }

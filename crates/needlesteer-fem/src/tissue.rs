@@ -304,6 +304,11 @@ impl Tissue {
         self.timings
     }
 
+    /// The elements (rest data), in the mesh's order.
+    pub(crate) fn elements(&self) -> &[Tet] {
+        &self.tets
+    }
+
     /// The elements and the free-DOF numbering, for the solver's tests.
     #[cfg(test)]
     pub(crate) fn solver_parts(&self) -> (Vec<Tet>, Vec<Option<usize>>) {
