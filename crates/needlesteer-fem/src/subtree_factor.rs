@@ -492,6 +492,9 @@ fn factor_supernodes(
                 at(d).apply(ls.rb_mut(), 0..s_ncols, local, rows_a, cols_a);
             }
         }
+        for &r in s_pattern {
+            scratch.local[r] = NONE;
+        }
         let (mut top, mut bottom) = ls.split_at_row_mut(s_ncols);
         cholesky_in_place(
             top.rb_mut(),
@@ -510,9 +513,6 @@ fn factor_supernodes(
             bottom.rb_mut().transpose_mut(),
             Par::Seq,
         );
-        for &r in s_pattern {
-            scratch.local[r] = NONE;
-        }
     }
     Ok(())
 }
