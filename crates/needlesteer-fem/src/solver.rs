@@ -1172,7 +1172,8 @@ mod tests {
     /// The factorization in parts ([`crate::subtree_factor`]) computes faer's serial
     /// supernodal factor bit for bit: on two threads and on one, with the tree cut into
     /// parts and the top separator's updates in two column ranges, also on a grown
-    /// pattern; a matrix that is not positive definite fails at faer's pivot.
+    /// pattern; a matrix that is not positive definite fails at faer's pivot, and the
+    /// next factorization is faer's factor again.
     #[test]
     fn factorization_in_parts_is_faers_serial_factor_bit_for_bit() {
         let (t, dof, n, mut solver) = six_cell_solver();
@@ -1234,15 +1235,22 @@ mod tests {
         // A grown pattern (a coupling across the top separator).
         let (_, mut vals) = grow_across_the_top(&t, &dof, &mut solver, &a);
         check(&mut solver, &vals);
-        // Not positive definite at the last column of the factor's order: the same
-        // error as faer's.
-        let last = solver.factor.symbolic.perm().unwrap().arrays().0[n - 1];
-        vals[slot(&solver.pattern.csc, last, last).unwrap()] = -1e12;
-        let f = &mut solver.factor;
-        let (_, want) = faer_factor(f, &solver.pattern, &vals);
-        let got = f.factorize(&solver.pattern, &vals);
-        assert_eq!(format!("{got:?}"), format!("{want:?}"));
-        assert!(got.is_err());
+        // Not positive definite at the first or the last column of the factor's order
+        // (a leaf part's first supernode, the top's): the same error as faer's, and
+        // the positive definite matrix factorized after it is faer's factor again.
+        for at in [0, n - 1] {
+            let col = solver.factor.symbolic.perm().unwrap().arrays().0[at];
+            let diagonal = slot(&solver.pattern.csc, col, col).unwrap();
+            let kept = vals[diagonal];
+            vals[diagonal] = -1e12;
+            let f = &mut solver.factor;
+            let (_, want) = faer_factor(f, &solver.pattern, &vals);
+            let got = pool.install(|| f.factorize(&solver.pattern, &vals));
+            assert_eq!(format!("{got:?}"), format!("{want:?}"));
+            assert!(got.is_err());
+            vals[diagonal] = kept;
+            check(&mut solver, &vals);
+        }
     }
 
     /// The 6-cell cube, its DOF numbering (global DOF → free index), its free DOF count
