@@ -121,15 +121,12 @@ struct Factor {
     values: Vec<f32>,
     /// The factor's values in half precision, what the solves read ([`crate::half`]).
     half: HalfValues,
-    /// The matrix values, and a right-hand side, rounded to single precision.
-    matrix: Vec<f32>,
+    /// A right-hand side in the factor's order, rounded to single precision.
     work: Vec<f32>,
-    factor_scratch: MemBuffer,
+    /// How the numeric factor is computed.
+    numeric: Numeric,
     /// The solves' split of the supernodes into two independent subtrees.
     subtree: SubtreeSolve,
-    /// The factorization on the same two subtrees ([`crate::subtree_factor`]), or
-    /// `None` where faer's own factorization runs.
-    subtree_factor: Option<SubtreeFactor>,
     /// Solves since `values` was computed, `None` before the first factorization.
     age: Option<usize>,
     /// Whether the two subtrees' solves run on two threads ([`crate::parallel`]).
@@ -138,6 +135,18 @@ struct Factor {
     factored_spring: Option<SolvedTerm>,
     /// The present solve's update for the spring's move ([`crate::rank_update`]).
     update: Option<RankUpdate>,
+}
+
+/// How a [`Factor`]'s numeric factorization is computed.
+enum Numeric {
+    /// On parts of the elimination tree at once ([`crate::subtree_factor`]).
+    Parts(Box<SubtreeFactor>),
+    /// faer's serial factorization (where [`SubtreeFactor::new`] declines), with the
+    /// matrix values rounded to single precision and faer's scratch.
+    Faer {
+        matrix: Vec<f32>,
+        scratch: MemBuffer,
+    },
 }
 
 /// Most solves one numeric factorization serves as the preconditioner of conjugate
@@ -448,6 +457,34 @@ fn block_slots(
     result.map(|()| out)
 }
 
+/// faer's serial numeric factorization of the matrix with CSC values `vals` on
+/// `pattern` (analysed by `symbolic`), rounded into `matrix`, into `values`.
+fn faer_factorize(
+    symbolic: &SymbolicCholesky<usize>,
+    pattern: &Pattern,
+    vals: &[f64],
+    matrix: &mut [f32],
+    scratch: &mut MemBuffer,
+    values: &mut [f32],
+) -> Result<(), FemError> {
+    for (m, v) in matrix.iter_mut().zip(vals) {
+        *m = *v as f32;
+    }
+    let mat = SparseColMatRef::new(pattern.csc.as_ref(), &matrix[..]);
+    symbolic
+        .factorize_numeric_llt(
+            values,
+            mat,
+            Side::Lower,
+            Default::default(),
+            Par::Seq,
+            MemStack::new(scratch),
+            Default::default(),
+        )
+        .map(|_| ())
+        .map_err(factorization_error)
+}
+
 /// The supernodal part of an analysis (always there: [`analyse`] forces it).
 fn supernodal(
     symbolic: &SymbolicCholesky<usize>,
@@ -599,18 +636,22 @@ impl Factor {
                 "the symbolic analysis has no fill-reducing order".into(),
             ));
         };
-        let subtree_factor =
-            SubtreeFactor::new(&pattern.csc, supernodal(&symbolic)?, perm.arrays().1);
+        let numeric =
+            match SubtreeFactor::new(&pattern.csc, supernodal(&symbolic)?, perm.arrays().1) {
+                Some(parts) => Numeric::Parts(Box::new(parts)),
+                None => Numeric::Faer {
+                    matrix: vec![0.0; pattern.csc.row_idx().len()],
+                    scratch: MemBuffer::new(
+                        symbolic.factorize_numeric_llt_scratch::<f32>(Par::Seq, Default::default()),
+                    ),
+                },
+            };
         Ok(Self {
             values: vec![0.0; symbolic.len_val()],
             half: HalfValues::new(symbolic.len_val()),
-            matrix: vec![0.0; pattern.csc.row_idx().len()],
             work: vec![0.0; n],
-            factor_scratch: MemBuffer::new(
-                symbolic.factorize_numeric_llt_scratch::<f32>(Par::Seq, Default::default()),
-            ),
+            numeric,
             subtree,
-            subtree_factor,
             parallel,
             symbolic,
             version: pattern.version,
@@ -624,31 +665,23 @@ impl Factor {
     /// (the one analysed), in single precision, stored in half precision.
     fn factorize(&mut self, pattern: &Pattern, vals: &[f64]) -> Result<(), FemError> {
         debug_assert_eq!(self.version, pattern.version);
-        if let Some(split) = &mut self.subtree_factor {
-            split
+        match &mut self.numeric {
+            Numeric::Parts(parts) => parts
                 .factorize(
                     supernodal(&self.symbolic)?,
                     vals,
                     &mut self.values,
                     self.parallel,
                 )
-                .map_err(|index| factorization_error(LltError::NonPositivePivot { index }))?;
-        } else {
-            for (m, v) in self.matrix.iter_mut().zip(vals) {
-                *m = *v as f32;
-            }
-            let mat = SparseColMatRef::new(pattern.csc.as_ref(), &self.matrix[..]);
-            self.symbolic
-                .factorize_numeric_llt(
-                    &mut self.values,
-                    mat,
-                    Side::Lower,
-                    Default::default(),
-                    Par::Seq,
-                    MemStack::new(&mut self.factor_scratch),
-                    Default::default(),
-                )
-                .map_err(factorization_error)?;
+                .map_err(|index| factorization_error(LltError::NonPositivePivot { index }))?,
+            Numeric::Faer { matrix, scratch } => faer_factorize(
+                &self.symbolic,
+                pattern,
+                vals,
+                matrix,
+                scratch,
+                &mut self.values,
+            )?,
         }
         self.half.store(&self.values);
         self.age = Some(0);
@@ -1178,24 +1211,20 @@ mod tests {
     fn factorization_in_parts_is_faers_serial_factor_bit_for_bit() {
         let (t, dof, n, mut solver) = six_cell_solver();
         let faer_factor = |f: &mut Factor, pattern: &Pattern, vals: &[f64]| {
-            for (m, v) in f.matrix.iter_mut().zip(vals) {
-                *m = *v as f32;
-            }
-            let mat = SparseColMatRef::new(pattern.csc.as_ref(), &f.matrix[..]);
+            let mut matrix = vec![0.0f32; vals.len()];
+            let mut scratch = MemBuffer::new(
+                f.symbolic
+                    .factorize_numeric_llt_scratch::<f32>(Par::Seq, Default::default()),
+            );
             let mut want = vec![0.0f32; f.values.len()];
-            let result = f
-                .symbolic
-                .factorize_numeric_llt(
-                    &mut want,
-                    mat,
-                    Side::Lower,
-                    Default::default(),
-                    Par::Seq,
-                    MemStack::new(&mut f.factor_scratch),
-                    Default::default(),
-                )
-                .map(|_| ())
-                .map_err(factorization_error);
+            let result = faer_factorize(
+                &f.symbolic,
+                pattern,
+                vals,
+                &mut matrix,
+                &mut scratch,
+                &mut want,
+            );
             (want, result)
         };
         let bits = |v: &[f32]| v.iter().map(|x| x.to_bits()).collect::<Vec<_>>();
@@ -1205,7 +1234,10 @@ mod tests {
             .unwrap();
         let check = |solver: &mut Solver, vals: &[f64]| {
             let f = &mut solver.factor;
-            let parts = f.subtree_factor.as_ref().map(|p| p.parts());
+            let parts = match &f.numeric {
+                Numeric::Parts(p) => Some(p.parts()),
+                Numeric::Faer { .. } => None,
+            };
             let indexed = std::arch::is_x86_feature_detected!("avx2")
                 && std::arch::is_x86_feature_detected!("fma");
             assert_eq!(parts.is_some(), indexed, "{parts:?}");
