@@ -141,7 +141,7 @@ impl SubtreeFactor {
         let mut pairs: Vec<(usize, usize)> = Vec::new();
         for d in 0..n_super {
             let mut last = None;
-            for &r in pattern(symbolic, d) {
+            for &r in symbolic.supernode(d).pattern() {
                 let s = super_of[r];
                 if last != Some(s) {
                     pairs.push((s, d));
@@ -179,7 +179,7 @@ impl SubtreeFactor {
             }
         }
         for (s, entries) in by_super.iter().enumerate() {
-            let s_pattern = pattern(symbolic, s);
+            let s_pattern = symbolic.supernode(s).pattern();
             let s_ncols = end[s] - begin[s];
             let s_nrows = s_ncols + s_pattern.len();
             for (l, &r) in s_pattern.iter().enumerate() {
@@ -272,7 +272,7 @@ impl<'a> Tree<'a> {
         let mut work = vec![0.0; n_super];
         for s in 0..n_super {
             let w = (symbolic.supernode_end()[s] - symbolic.supernode_begin()[s]) as f64;
-            let m = w + pattern(symbolic, s).len() as f64;
+            let m = w + symbolic.supernode(s).pattern().len() as f64;
             work[s] += w * m * m;
             for &c in &children[s] {
                 first[s] = first[s].min(first[c]);
@@ -407,11 +407,6 @@ impl Scratch {
     }
 }
 
-/// The rows below supernode `s`'s diagonal block.
-fn pattern(symbolic: &SymbolicSupernodalCholesky<usize>, s: usize) -> &[usize] {
-    &symbolic.row_idx()[symbolic.col_ptr_for_row_idx()[s]..][..symbolic.nnz_per_super()[s]]
-}
-
 /// faer's indexed product kernel for `f32` on this processor, as faer chooses it.
 #[cfg(target_arch = "x86_64")]
 fn kernel() -> Option<private_gemm_x86::InstrSet> {
@@ -453,7 +448,7 @@ fn factor_supernodes(
     let cpv = symbolic.col_ptr_for_val();
     for s in supernodes {
         let (s_start, s_end) = (begin[s], end[s]);
-        let s_pattern = pattern(symbolic, s);
+        let s_pattern = symbolic.supernode(s).pattern();
         let s_ncols = s_end - s_start;
         let s_nrows = s_ncols + s_pattern.len();
         for (l, &r) in s_pattern.iter().enumerate() {
@@ -535,7 +530,7 @@ fn split_column(
     }
     let mut work = vec![0.0f64; ncols];
     for &d in updates.of(s) {
-        let d_pattern = pattern(symbolic, d);
+        let d_pattern = symbolic.supernode(d).pattern();
         let depth = (end[d] - begin[d]) as f64;
         let start = d_pattern.partition_point(|&r| r < s_start);
         let below = &d_pattern[start..];
@@ -575,7 +570,7 @@ impl<'a> Updater<'a> {
         s_end: usize,
     ) -> Self {
         let cpv = symbolic.col_ptr_for_val();
-        let d_pattern = pattern(symbolic, d);
+        let d_pattern = symbolic.supernode(d).pattern();
         let d_ncols = symbolic.supernode_end()[d] - symbolic.supernode_begin()[d];
         let d_nrows = d_ncols + d_pattern.len();
         let ld = MatRef::from_column_major_slice(
