@@ -188,15 +188,35 @@ impl Kernels {
     }
 }
 
-/// The supernode's forward and backward parts over a module's `axpy`, `axpy4`, `dot`
-/// and `dot4` (the same loops for the vector and the scalar kernels).
+/// The supernode's forward and backward parts over a module's `axpy`, `axpy4`, `dot`,
+/// `dot4` and `dot8` (the same loops for the vector and the scalar kernels).
 macro_rules! node_kernels {
     ($(#[$feature:meta] $unsafety:ident)?) => {
         $(#[$feature])?
         #[allow(unused_unsafe)]
         pub(super) $($unsafety)? fn forward(node: &[u16], size: usize, x: &mut [f32], below: &mut [f32]) {
             let rows = node.len() / size;
-            for j in 0..size {
+            // The diagonal block four columns at a time: the 4 × 4 triangle column by
+            // column, then its columns' updates of the rows below it in one pass
+            // (`axpy4`). Each entry takes the same fused multiply-adds in the same
+            // (column) order as one axpy per column, which would wait at every column
+            // for its diagonal entry and run a scalar tail.
+            let mut j = 0;
+            while j + 4 <= size {
+                for k in j..j + 4 {
+                    let col = &node[k * rows..(k + 1) * rows];
+                    let xk = x[k] / unsafe { from_half(col[k]) };
+                    x[k] = xk;
+                    for i in k + 1..j + 4 {
+                        x[i] = unsafe { from_half(col[i]) }.mul_add(-xk, x[i]);
+                    }
+                }
+                let s = [-x[j], -x[j + 1], -x[j + 2], -x[j + 3]];
+                let block = &node[j * rows..(j + 4) * rows];
+                unsafe { axpy4(block, rows, j + 4, s, &mut x[j + 4..size]) };
+                j += 4;
+            }
+            for j in j..size {
                 let col = &node[j * rows..(j + 1) * rows];
                 let xj = x[j] / unsafe { from_half(col[j]) };
                 x[j] = xj;
@@ -221,7 +241,17 @@ macro_rules! node_kernels {
         pub(super) $($unsafety)? fn backward(node: &[u16], size: usize, x: &mut [f32], below: &[f32]) {
             let rows = node.len() / size;
             let below = &below[..rows - size];
+            // Eight columns' dot products at a time (independent chains of fused
+            // multiply-adds), then four, then one.
             let mut j = 0;
+            while j + 8 <= size {
+                let block = &node[j * rows..(j + 8) * rows];
+                let d = unsafe { dot8(block, rows, size, below) };
+                for k in 0..8 {
+                    x[j + k] -= d[k];
+                }
+                j += 8;
+            }
             while j + 4 <= size {
                 let block = &node[j * rows..(j + 4) * rows];
                 let d = unsafe { dot4(block, rows, size, below) };
@@ -280,6 +310,10 @@ mod scalar {
 
     fn dot4(block: &[u16], rows: usize, skip: usize, b: &[f32]) -> [f32; 4] {
         [0, 1, 2, 3].map(|k| dot(&block[k * rows + skip..(k + 1) * rows], b))
+    }
+
+    fn dot8(block: &[u16], rows: usize, skip: usize, b: &[f32]) -> [f32; 8] {
+        [0, 1, 2, 3, 4, 5, 6, 7].map(|k| dot(&block[k * rows + skip..(k + 1) * rows], b))
     }
 }
 
@@ -453,6 +487,32 @@ mod avx {
         }
         acc.map(|a| reduce(a))
     }
+
+    /// Eight dot products of the columns of `block` (`rows` each) from row `skip` on
+    /// with `b`.
+    #[inline]
+    #[target_feature(enable = "avx2,fma,f16c")]
+    unsafe fn dot8(block: &[u16], rows: usize, skip: usize, b: &[f32]) -> [f32; 8] {
+        assert!(block.len() >= 8 * rows && skip <= rows);
+        let n = (rows - skip).min(b.len());
+        let body = n - n % 8;
+        let mut acc = [_mm256_setzero_ps(); 8];
+        let pa = [0, 1, 2, 3, 4, 5, 6, 7].map(|k| block.as_ptr().add(k * rows + skip));
+        for i in (0..body).step_by(8) {
+            let bv = _mm256_loadu_ps(b.as_ptr().add(i));
+            for k in 0..8 {
+                acc[k] = _mm256_fmadd_ps(load8(pa[k].add(i)), bv, acc[k]);
+            }
+        }
+        if body < n {
+            let m = n - body;
+            let bv = load_partial_f32(b.as_ptr().add(body), m);
+            for k in 0..8 {
+                acc[k] = _mm256_fmadd_ps(load_partial(pa[k].add(body), m), bv, acc[k]);
+            }
+        }
+        acc.map(|a| reduce(a))
+    }
 }
 
 #[cfg(test)]
@@ -607,6 +667,79 @@ mod tests {
                 let bits = |v: &[f32]| v.iter().map(|x| x.to_bits()).collect::<Vec<_>>();
                 assert_eq!(bits(&results[0].0), bits(&results[1].0), "size {size}");
                 assert_eq!(bits(&results[0].1), bits(&results[1].1), "size {size}");
+            }
+        }
+    }
+
+    /// The kernels' arithmetic is that of one column at a time, bit for bit: forward,
+    /// `x_j ← x_j / L_jj` then `x_i ← fma(L_ij, −x_j, x_i)` for the rows below it and
+    /// `below_i ← fma(L_ij, x_j, below_i)` from zero, column after column; backward,
+    /// each column's dot product over eight lanes (`i mod 8`, reduced in the module's
+    /// order) of the rows below, then of the diagonal block's rows below the diagonal,
+    /// columns last to first. Sizes around the blocks of four and eight columns, both
+    /// kernel forms. Pins the blocked triangle and the eight-column dot products to the
+    /// column-by-column form they replaced.
+    #[test]
+    fn kernels_keep_the_column_by_column_arithmetic() {
+        fn dot(a: &[f32], b: &[f32]) -> f32 {
+            let mut lanes = [0.0f32; 8];
+            for (i, (x, y)) in a.iter().zip(b).enumerate() {
+                lanes[i % 8] = x.mul_add(*y, lanes[i % 8]);
+            }
+            let l = lanes;
+            ((l[0] + l[4]) + (l[2] + l[6])) + ((l[1] + l[5]) + (l[3] + l[7]))
+        }
+        let mut rng = Pcg64::seed_from_u64(10);
+        for size in (1..=13).chain([16, 17, 23, 40]) {
+            for below in [0, 3, 8, 21] {
+                let rows = size + below;
+                let mut l = vec![0.0f32; rows * size];
+                for j in 0..size {
+                    l[j * rows + j] = rng.random_range(1.0..2.0);
+                    for i in j + 1..rows {
+                        l[j * rows + i] = rng.random_range(-0.5..0.5);
+                    }
+                }
+                let b: Vec<f32> = (0..size).map(|_| rng.random_range(-1.0..1.0)).collect();
+                let g: Vec<f32> = (0..below).map(|_| rng.random_range(-1.0..1.0)).collect();
+                for simd in [false, true] {
+                    let mut hv = HalfValues::with_kernels(l.len(), simd);
+                    hv.store(&l);
+                    let lh: Vec<f32> = hv.values().iter().map(|h| from_half(*h)).collect();
+                    let col = |j: usize| &lh[j * rows..(j + 1) * rows];
+                    // The reference, one column at a time.
+                    let mut x = b.clone();
+                    let mut tmp = vec![0.0f32; below];
+                    for j in 0..size {
+                        x[j] /= col(j)[j];
+                        for i in j + 1..size {
+                            x[i] = col(j)[i].mul_add(-x[j], x[i]);
+                        }
+                    }
+                    for (j, xj) in x.iter().enumerate() {
+                        for (t, a) in tmp.iter_mut().zip(&col(j)[size..]) {
+                            *t = a.mul_add(*xj, *t);
+                        }
+                    }
+                    let forward = (x.clone(), tmp);
+                    for (j, xj) in x.iter_mut().enumerate() {
+                        *xj -= dot(&col(j)[size..], &g);
+                    }
+                    for j in (0..size).rev() {
+                        let d = dot(&col(j)[j + 1..size], &x[j + 1..size]);
+                        x[j] = (x[j] - d) / col(j)[j];
+                    }
+                    let k = hv.kernels();
+                    let mut got = b.clone();
+                    let mut got_below = vec![0.0f32; below];
+                    k.forward(hv.values(), size, &mut got, &mut got_below);
+                    let bits = |v: &[f32]| v.iter().map(|x| x.to_bits()).collect::<Vec<_>>();
+                    let case = format!("size {size}, below {below}, simd {simd}");
+                    assert_eq!(bits(&got), bits(&forward.0), "forward, {case}");
+                    assert_eq!(bits(&got_below), bits(&forward.1), "below, {case}");
+                    k.backward(hv.values(), size, &mut got, &g);
+                    assert_eq!(bits(&got), bits(&x), "backward, {case}");
+                }
             }
         }
     }
