@@ -13,6 +13,7 @@
 
 use crate::{FemError, Material};
 use nalgebra::{Matrix3, Point3, Vector3};
+use std::ops::{Add, Div, Mul, Neg, Sub};
 
 /// One tetrahedron's precomputed rest data.
 #[derive(Debug, Clone, PartialEq)]
@@ -194,11 +195,33 @@ impl Tet {
     }
 }
 
+/// The arithmetic the element's written-out formulas run on: one `f64`, or several
+/// elements' values at once ([`crate::lanes::Lanes`]), each operation rounded as one
+/// `f64` operation, so the two give the same results, bit for bit.
+pub(crate) trait Real:
+    Copy
+    + Add<Output = Self>
+    + Sub<Output = Self>
+    + Mul<Output = Self>
+    + Div<Output = Self>
+    + Neg<Output = Self>
+{
+    /// `x` (in every lane).
+    fn splat(x: f64) -> Self;
+}
+
+impl Real for f64 {
+    #[inline(always)]
+    fn splat(x: f64) -> Self {
+        x
+    }
+}
+
 /// A 3 × 3 matrix as rows, `m[i][j]` its entry `(i, j)`.
-type Rows = [[f64; 3]; 3];
+pub(crate) type Rows<T = f64> = [[T; 3]; 3];
 
 #[inline(always)]
-fn rows(m: &Matrix3<f64>) -> Rows {
+pub(crate) fn rows(m: &Matrix3<f64>) -> Rows {
     let mut r = [[0.0; 3]; 3];
     for (i, row) in r.iter_mut().enumerate() {
         for (j, x) in row.iter_mut().enumerate() {
@@ -209,7 +232,7 @@ fn rows(m: &Matrix3<f64>) -> Rows {
 }
 
 #[inline(always)]
-fn matrix(m: &Rows) -> Matrix3<f64> {
+pub(crate) fn matrix(m: &Rows) -> Matrix3<f64> {
     Matrix3::new(
         m[0][0], m[0][1], m[0][2], m[1][0], m[1][1], m[1][2], m[2][0], m[2][1], m[2][2],
     )
@@ -229,8 +252,8 @@ fn edges<P: std::ops::Index<usize, Output = f64>>(p: &[P; 4]) -> Rows {
 
 /// `a b`, each entry summed over `k = 0, 1, 2` in that order, as nalgebra's product.
 #[inline(always)]
-fn mul(a: &Rows, b: &Rows) -> Rows {
-    let mut c = [[0.0; 3]; 3];
+pub(crate) fn mul<T: Real>(a: &Rows<T>, b: &Rows<T>) -> Rows<T> {
+    let mut c = [[T::splat(0.0); 3]; 3];
     for i in 0..3 {
         for j in 0..3 {
             c[i][j] = a[i][0] * b[0][j] + a[i][1] * b[1][j] + a[i][2] * b[2][j];
@@ -241,8 +264,8 @@ fn mul(a: &Rows, b: &Rows) -> Rows {
 
 /// `aᵀ b`, as nalgebra's `a.transpose() * b`.
 #[inline(always)]
-fn tmul(a: &Rows, b: &Rows) -> Rows {
-    let mut c = [[0.0; 3]; 3];
+pub(crate) fn tmul<T: Real>(a: &Rows<T>, b: &Rows<T>) -> Rows<T> {
+    let mut c = [[T::splat(0.0); 3]; 3];
     for i in 0..3 {
         for j in 0..3 {
             c[i][j] = a[0][i] * b[0][j] + a[1][i] * b[1][j] + a[2][i] * b[2][j];
@@ -253,8 +276,8 @@ fn tmul(a: &Rows, b: &Rows) -> Rows {
 
 /// The cofactor matrix of `m` (`m⁻ᵀ det m`).
 #[inline(always)]
-fn cofactor_rows(m: &Rows) -> Rows {
-    let mut c = [[0.0; 3]; 3];
+pub(crate) fn cofactor_rows<T: Real>(m: &Rows<T>) -> Rows<T> {
+    let mut c = [[T::splat(0.0); 3]; 3];
     for (i, row) in c.iter_mut().enumerate() {
         let (r0, r1) = ((i + 1) % 3, (i + 2) % 3);
         for (j, x) in row.iter_mut().enumerate() {
@@ -263,6 +286,111 @@ fn cofactor_rows(m: &Rows) -> Rows {
         }
     }
     c
+}
+
+/// `det m` by nalgebra's formula for 3 × 3 matrices (the expansion along the first
+/// row, its minors and sums in nalgebra's order).
+#[inline(always)]
+pub(crate) fn determinant<T: Real>(m: &Rows<T>) -> T {
+    let minor_12_23 = m[1][1] * m[2][2] - m[2][1] * m[1][2];
+    let minor_11_23 = m[1][0] * m[2][2] - m[2][0] * m[1][2];
+    let minor_11_22 = m[1][0] * m[2][1] - m[2][0] * m[1][1];
+    m[0][0] * minor_12_23 - m[0][1] * minor_11_23 + m[0][2] * minor_11_22
+}
+
+/// What [`stress_terms`] needs of an element's rest data: Lamé parameters (Pa), rest
+/// volume (m³), `Dm⁻¹` and the gradients `∇N_1`, `∇N_2`, `∇N_3` (1/m).
+pub(crate) struct RestTerms<T> {
+    pub lambda: T,
+    pub mu: T,
+    pub volume: T,
+    pub dm_inv: Rows<T>,
+    pub grads: [[T; 3]; 3],
+}
+
+/// The stress `λ tr(ε) I + 2 μ ε` of the strain `ε = sym(g)`.
+#[inline(always)]
+fn stress<T: Real>(g: &Rows<T>, lambda: T, two_mu: T) -> Rows<T> {
+    let mut e = [[T::splat(0.0); 3]; 3];
+    for (i, row) in e.iter_mut().enumerate() {
+        for (j, x) in row.iter_mut().enumerate() {
+            *x = (g[i][j] + g[j][i]) * T::splat(0.5);
+        }
+    }
+    let lt = lambda * (e[0][0] + e[1][1] + e[2][2]);
+    for (i, row) in e.iter_mut().enumerate() {
+        for (j, x) in row.iter_mut().enumerate() {
+            *x = if i == j {
+                lt + *x * two_mu
+            } else {
+                *x * two_mu
+            };
+        }
+    }
+    e
+}
+
+/// `s m`, every entry.
+#[inline(always)]
+fn scaled<T: Real>(mut m: Rows<T>, s: T) -> Rows<T> {
+    for row in m.iter_mut() {
+        for x in row.iter_mut() {
+            *x = *x * s;
+        }
+    }
+    m
+}
+
+/// `m g`.
+#[inline(always)]
+fn apply<T: Real>(m: &Rows<T>, g: &[T; 3]) -> [T; 3] {
+    [
+        m[0][0] * g[0] + m[0][1] * g[1] + m[0][2] * g[2],
+        m[1][0] * g[0] + m[1][1] * g[1] + m[1][2] * g[2],
+        m[2][0] * g[0] + m[2][1] * g[1] + m[2][2] * g[2],
+    ]
+}
+
+/// The arithmetic of [`Tet::corotated`] at deformation gradient `fa`, velocity edges
+/// `dv` (`[v_b − v_0]`, columns) and rotation `ra`: the node forces, `R K Rᵀ v` and
+/// the rotated gradients `R ∇N_a`, nodes 0 to 3.
+#[inline(always)]
+pub(crate) fn stress_terms<T: Real>(
+    k: &RestTerms<T>,
+    fa: &Rows<T>,
+    dv: &Rows<T>,
+    ra: &Rows<T>,
+) -> [[[T; 3]; 4]; 3] {
+    let two_mu = T::splat(2.0) * k.mu;
+    let mut strain = tmul(ra, fa);
+    for (i, row) in strain.iter_mut().enumerate() {
+        row[i] = row[i] - T::splat(1.0);
+    }
+    let sigma = stress(&strain, k.lambda, two_mu);
+    let sigma_dot = stress(&tmul(ra, &mul(dv, &k.dm_inv)), k.lambda, two_mu);
+    // R σ and R σ̇ once; node 0's terms are minus the sum of the others' (its
+    // gradient is minus theirs).
+    let (p, pd) = (
+        scaled(mul(ra, &sigma), k.volume),
+        scaled(mul(ra, &sigma_dot), k.volume),
+    );
+    let zero = [T::splat(0.0); 3];
+    let mut out = [[zero; 4]; 3];
+    for (a, g) in (1..4).zip(&k.grads) {
+        let f = apply(&p, g);
+        out[0][a] = [-f[0], -f[1], -f[2]];
+        out[1][a] = apply(&pd, g);
+        out[2][a] = apply(ra, g);
+    }
+    for m in out.iter_mut() {
+        let [_, a, b, c] = *m;
+        m[0] = [
+            -(a[0] + b[0] + c[0]),
+            -(a[1] + b[1] + c[1]),
+            -(a[2] + b[2] + c[2]),
+        ];
+    }
+    out
 }
 
 /// An element's corotated quantities at one state (see [`Tet::corotated`]).
@@ -293,70 +421,25 @@ impl Tet {
         v: &[Vector3<f64>; 4],
         r: &Matrix3<f64>,
     ) -> Corotated {
-        let (lambda, mu) = self.lame;
-        let two_mu = 2.0 * mu;
-        let (fa, ra, dm_inv) = (rows(f), rows(r), rows(&self.dm_inv));
-        let dv = edges(v);
-        let stress = |g: &Rows| -> Rows {
-            let mut e = [[0.0; 3]; 3];
-            for i in 0..3 {
-                for j in 0..3 {
-                    e[i][j] = (g[i][j] + g[j][i]) * 0.5;
-                }
-            }
-            let lt = lambda * (e[0][0] + e[1][1] + e[2][2]);
-            for (i, row) in e.iter_mut().enumerate() {
-                for (j, x) in row.iter_mut().enumerate() {
-                    *x = if i == j {
-                        lt + *x * two_mu
-                    } else {
-                        *x * two_mu
-                    };
-                }
-            }
-            e
-        };
-        let mut strain = tmul(&ra, &fa);
-        for (i, row) in strain.iter_mut().enumerate() {
-            row[i] -= 1.0;
-        }
-        let sigma = stress(&strain);
-        let sigma_dot = stress(&tmul(&ra, &mul(&dv, &dm_inv)));
-        let scaled = |mut m: Rows| -> Rows {
-            for row in m.iter_mut() {
-                for x in row.iter_mut() {
-                    *x *= self.volume;
-                }
-            }
-            m
-        };
-        // R σ and R σ̇ once; node 0's terms are minus the sum of the others' (its
-        // gradient is minus theirs).
-        let (p, pd) = (scaled(mul(&ra, &sigma)), scaled(mul(&ra, &sigma_dot)));
-        let apply = |m: &Rows, g: &Vector3<f64>| {
-            Vector3::new(
-                m[0][0] * g[0] + m[0][1] * g[1] + m[0][2] * g[2],
-                m[1][0] * g[0] + m[1][1] * g[1] + m[1][2] * g[2],
-                m[2][0] * g[0] + m[2][1] * g[1] + m[2][2] * g[2],
-            )
-        };
-        let mut forces = [Vector3::zeros(); 4];
-        let mut kv = [Vector3::zeros(); 4];
-        let mut rotated_grads = [Vector3::zeros(); 4];
-        for a in 1..4 {
-            let g = &self.grads[a];
-            forces[a] = -apply(&p, g);
-            kv[a] = apply(&pd, g);
-            rotated_grads[a] = apply(&ra, g);
-        }
-        forces[0] = -(forces[1] + forces[2] + forces[3]);
-        kv[0] = -(kv[1] + kv[2] + kv[3]);
-        rotated_grads[0] = -(rotated_grads[1] + rotated_grads[2] + rotated_grads[3]);
+        let [forces, kv, rotated] = stress_terms(&self.rest_terms(), &rows(f), &edges(v), &rows(r));
         Corotated {
-            forces,
-            kv,
-            rotated_grads,
+            forces: forces.map(Vector3::from),
+            kv: kv.map(Vector3::from),
+            rotated_grads: rotated.map(Vector3::from),
             volume_ratio: f.determinant(),
+        }
+    }
+
+    /// The rest data [`stress_terms`] reads.
+    #[inline(always)]
+    pub(crate) fn rest_terms(&self) -> RestTerms<f64> {
+        let (lambda, mu) = self.lame;
+        RestTerms {
+            lambda,
+            mu,
+            volume: self.volume,
+            dm_inv: rows(&self.dm_inv),
+            grads: [1, 2, 3].map(|a| self.grads[a].into()),
         }
     }
 

@@ -35,6 +35,7 @@ pub mod embedding;
 pub mod error;
 mod half;
 pub mod insertion;
+mod lanes;
 pub mod line;
 pub mod material;
 pub mod mesh;

@@ -19,7 +19,8 @@
 //! factor's storage and the scratch buffers.
 
 use crate::coupling::External;
-use crate::element::Tet;
+use crate::element::{Corotated, Tet};
+use crate::lanes::{corotated4, LANES};
 use crate::solver::Solver;
 use crate::system::{element_values, ElementSlots, RotatedElement, StepSystem};
 use crate::{FemError, Material, Mesh};
@@ -517,30 +518,85 @@ impl Tissue {
         a_m: f64,
         a_k: f64,
     ) -> NodeSums {
+        #[cfg(target_arch = "x86_64")]
+        if std::arch::is_x86_feature_detected!("avx") {
+            // SAFETY: the processor has AVX.
+            return unsafe { self.element_range_avx(range, out, a_m, a_k) };
+        }
+        self.element_range_body(range, out, a_m, a_k)
+    }
+
+    /// [`Tissue::element_range`] compiled for AVX (four elements' `f64` lanes in one
+    /// instruction; the same results).
+    #[cfg(target_arch = "x86_64")]
+    #[target_feature(enable = "avx")]
+    unsafe fn element_range_avx(
+        &self,
+        range: std::ops::Range<usize>,
+        out: (&mut [Matrix3<f64>], &mut [RotatedElement]),
+        a_m: f64,
+        a_k: f64,
+    ) -> NodeSums {
+        self.element_range_body(range, out, a_m, a_k)
+    }
+
+    /// The body of [`Tissue::element_range`].
+    #[inline(always)]
+    fn element_range_body(
+        &self,
+        range: std::ops::Range<usize>,
+        out: (&mut [Matrix3<f64>], &mut [RotatedElement]),
+        a_m: f64,
+        a_k: f64,
+    ) -> NodeSums {
         let n_nodes = self.x.len();
         let mut f = vec![Vector3::zeros(); n_nodes];
         let mut kv = vec![Vector3::zeros(); n_nodes];
         let mut mv = vec![Vector3::zeros(); n_nodes];
         let mut min_ratio = f64::INFINITY;
         let (rotations, rotated) = out;
-        for ((e, r_out), p_out) in range.zip(rotations).zip(rotated) {
-            let (t, guess) = (&self.tets[e], &self.rotations[e]);
+        let density = self.material.density;
+        let mut add = |e: usize, vs: &[Vector3<f64>; 4], r: Matrix3<f64>, c: &Corotated| {
+            let t = &self.tets[e];
+            min_ratio = min_ratio.min(c.volume_ratio);
+            // M_e v: ρV/20 (v_a + Σ_b v_b) on node a.
+            let m = density * t.volume / 20.0;
+            let sum: Vector3<f64> = vs.iter().sum();
+            for (a, &n) in t.nodes.iter().enumerate() {
+                f[n] += c.forces[a];
+                kv[n] += c.kv[a];
+                mv[n] += (vs[a] + sum) * m;
+            }
+            let i = e - range.start;
+            rotated[i] = RotatedElement::new(t, &c.rotated_grads, density, (a_m, a_k));
+            rotations[i] = r;
+        };
+        // Four elements at once ([`crate::lanes`]), the last few one by one: the same
+        // results, bit for bit, added in element order.
+        let mut e = range.start;
+        while e + LANES <= range.end {
+            let tets = [0, 1, 2, 3].map(|k| &self.tets[e + k]);
+            let guesses = [0, 1, 2, 3].map(|k| &self.rotations[e + k]);
+            let mut xs = [[Point3::origin(); 4]; LANES];
+            let mut vs = [[Vector3::zeros(); 4]; LANES];
+            for k in 0..LANES {
+                for a in 0..4 {
+                    let n = tets[k].nodes[a];
+                    xs[k][a] = self.x[n];
+                    vs[k][a] = self.v[n];
+                }
+            }
+            corotated4(tets, &xs, &vs, guesses, |k, r, c| add(e + k, &vs[k], r, c));
+            e += LANES;
+        }
+        for e in e..range.end {
+            let t = &self.tets[e];
             let xs = t.nodes.map(|n| self.x[n]);
             let vs = t.nodes.map(|n| self.v[n]);
             let f_e = t.deformation_gradient(&xs);
-            let r = Tet::rotation_from(&f_e, guess);
+            let r = Tet::rotation_from(&f_e, &self.rotations[e]);
             let c = t.corotated(&f_e, &vs, &r);
-            min_ratio = min_ratio.min(c.volume_ratio);
-            // M_e v: ρV/20 (v_a + Σ_b v_b) on node a.
-            let m = self.material.density * t.volume / 20.0;
-            let sum: Vector3<f64> = vs.iter().sum();
-            for (a, n) in t.nodes.iter().enumerate() {
-                f[*n] += c.forces[a];
-                kv[*n] += c.kv[a];
-                mv[*n] += (vs[a] + sum) * m;
-            }
-            *p_out = RotatedElement::new(t, &c.rotated_grads, self.material.density, (a_m, a_k));
-            *r_out = r;
+            add(e, &vs, r, &c);
         }
         NodeSums {
             forces: f,
