@@ -3,7 +3,10 @@
 //!
 //! Applying the factor streams all of it twice (a forward and a backward solve), a
 //! few times per step; on the 16-cell mesh the factor is 6.2 million entries, far
-//! beyond the caches, so the solves are bound by memory bandwidth. Stored in IEEE
+//! beyond a core's L2 cache, so the solves read it from the shared cache or memory,
+//! and the kernels are written to keep that stream going rather than wait on chains
+//! of dependent operations (the diagonal blocks in blocks of four columns forward and
+//! of eight backward, several columns' dot products at once). Stored in IEEE
 //! binary16 (`u16` bits: 1 sign, 5 exponent, 10 mantissa bits, relative rounding
 //! `2⁻¹¹ ≈ 4.9·10⁻⁴`) it reads half the bytes of single precision. The arithmetic
 //! stays single precision: each entry is widened as it is read, and the conjugate
@@ -263,11 +266,35 @@ macro_rules! node_kernels {
             for j in j..size {
                 x[j] -= unsafe { dot(&node[j * rows + size..(j + 1) * rows], below) };
             }
-            for j in (0..size).rev() {
-                let col = &node[j * rows..(j + 1) * rows];
-                let (head, tail) = x.split_at_mut(j + 1);
-                let d = unsafe { dot(&col[j + 1..size], &tail[..size - j - 1]) };
-                head[j] = (head[j] - d) / unsafe { from_half(col[j]) };
+            // The diagonal block eight columns at a time from the last: the block's
+            // dot products with the rows after it, solved already (eight independent
+            // chains of fused multiply-adds, `dot8`), then the block's own triangle
+            // column by column, each entry's sum continued by fused multiply-adds. A
+            // dot product per column over all the rows after it would be one chain,
+            // each column waiting for the one after it.
+            let mut end = size;
+            while end > 0 {
+                let start = end.saturating_sub(8);
+                let (head, tail) = x.split_at_mut(end);
+                let tail = &tail[..size - end];
+                let mut d = [0.0f32; 8];
+                if start + 8 == end {
+                    d = unsafe { dot8(&node[start * rows..end * rows], rows, end, tail) };
+                } else {
+                    for (k, d) in d.iter_mut().enumerate().take(end - start) {
+                        let col = &node[(start + k) * rows..(start + k + 1) * rows];
+                        *d = unsafe { dot(&col[end..], tail) };
+                    }
+                }
+                for j in (start..end).rev() {
+                    let col = &node[j * rows..(j + 1) * rows];
+                    let mut s = d[j - start];
+                    for i in j + 1..end {
+                        s = unsafe { from_half(col[i]) }.mul_add(head[i], s);
+                    }
+                    head[j] = (head[j] - s) / unsafe { from_half(col[j]) };
+                }
+                end = start;
             }
         }
     };
@@ -671,16 +698,18 @@ mod tests {
         }
     }
 
-    /// The kernels' arithmetic is that of one column at a time, bit for bit: forward,
-    /// `x_j ← x_j / L_jj` then `x_i ← fma(L_ij, −x_j, x_i)` for the rows below it and
-    /// `below_i ← fma(L_ij, x_j, below_i)` from zero, column after column; backward,
-    /// each column's dot product over eight lanes (`i mod 8`, reduced in the module's
-    /// order) of the rows below, then of the diagonal block's rows below the diagonal,
-    /// columns last to first. Sizes around the blocks of four and eight columns, both
-    /// kernel forms. Pins the blocked triangle and the eight-column dot products to the
-    /// column-by-column form they replaced.
+    /// The kernels' arithmetic, bit for bit, against a reference written one column
+    /// at a time. Forward: `x_j ← x_j / L_jj` then `x_i ← fma(L_ij, −x_j, x_i)` for
+    /// the rows below it and `below_i ← fma(L_ij, x_j, below_i)` from zero, column
+    /// after column. Backward: each column's dot product with the rows below the
+    /// supernode subtracted; then the diagonal block in blocks of eight columns from
+    /// the last (the first block the remainder), each column's dot product with the
+    /// rows after its block, continued by `s ← fma(L_ij, x_i, s)` over the block's rows
+    /// after it, `x_j ← (x_j − s) / L_jj`. Dot products are over eight lanes (`i mod
+    /// 8`) reduced in the module's order. Sizes around the blocks of four and eight
+    /// columns, both kernel forms. Pins the blocked forms to the order they define.
     #[test]
-    fn kernels_keep_the_column_by_column_arithmetic() {
+    fn kernels_keep_their_defined_arithmetic() {
         fn dot(a: &[f32], b: &[f32]) -> f32 {
             let mut lanes = [0.0f32; 8];
             for (i, (x, y)) in a.iter().zip(b).enumerate() {
@@ -725,9 +754,17 @@ mod tests {
                     for (j, xj) in x.iter_mut().enumerate() {
                         *xj -= dot(&col(j)[size..], &g);
                     }
-                    for j in (0..size).rev() {
-                        let d = dot(&col(j)[j + 1..size], &x[j + 1..size]);
-                        x[j] = (x[j] - d) / col(j)[j];
+                    let mut end = size;
+                    while end > 0 {
+                        let start = end.saturating_sub(8);
+                        for j in (start..end).rev() {
+                            let mut s = dot(&col(j)[end..size], &x[end..size]);
+                            for i in j + 1..end {
+                                s = col(j)[i].mul_add(x[i], s);
+                            }
+                            x[j] = (x[j] - s) / col(j)[j];
+                        }
+                        end = start;
                     }
                     let k = hv.kernels();
                     let mut got = b.clone();
