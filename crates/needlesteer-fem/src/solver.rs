@@ -154,8 +154,12 @@ enum Numeric {
 pub const MAX_FACTOR_AGE: usize = 20;
 
 /// Most preconditioned conjugate-gradient iterations before a solve falls back to a
-/// fresh factorization.
-pub const MAX_PCG_ITERATIONS: usize = 12;
+/// fresh factorization. When the needle's bending couples a new vertex, the external
+/// stiffness gains blocks that the old factor lacks, and the solves on it took 6 to 11
+/// iterations instead of 2 to 4 (Figure 8 bench, 8 to 16 cells) until the factor was
+/// 20 solves old. At 6, such a solve stops and factorizes anew: 6 % (8 cells) to 8 %
+/// (16 cells) fewer iterations per step, for one more factorization per trial.
+pub const MAX_PCG_ITERATIONS: usize = 6;
 
 /// Most conjugate-gradient iterations on a fresh factorization (one in the Figure 8
 /// trial at 12 cells, to the time step's tolerance); past them the solve is an error.
