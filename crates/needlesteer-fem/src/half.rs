@@ -759,8 +759,8 @@ mod tests {
                         let start = end.saturating_sub(8);
                         for j in (start..end).rev() {
                             let mut s = dot(&col(j)[end..size], &x[end..size]);
-                            for i in j + 1..end {
-                                s = col(j)[i].mul_add(x[i], s);
+                            for (a, xi) in col(j)[j + 1..end].iter().zip(&x[j + 1..end]) {
+                                s = a.mul_add(*xi, s);
                             }
                             x[j] = (x[j] - s) / col(j)[j];
                         }
