@@ -191,8 +191,8 @@ impl Kernels {
     }
 }
 
-/// The supernode's forward and backward parts over a module's `axpy`, `axpy4`, `dot`,
-/// `dot4` and `dot8` (the same loops for the vector and the scalar kernels).
+/// The supernode's forward and backward parts over a module's `axpy`, `axpy4`, `dot`
+/// and `dots` (the same loops for the vector and the scalar kernels).
 macro_rules! node_kernels {
     ($(#[$feature:meta] $unsafety:ident)?) => {
         $(#[$feature])?
@@ -249,7 +249,7 @@ macro_rules! node_kernels {
             let mut j = 0;
             while j + 8 <= size {
                 let block = &node[j * rows..(j + 8) * rows];
-                let d = unsafe { dot8(block, rows, size, below) };
+                let d: [f32; 8] = unsafe { dots(block, rows, size, below) };
                 for k in 0..8 {
                     x[j + k] -= d[k];
                 }
@@ -257,7 +257,7 @@ macro_rules! node_kernels {
             }
             while j + 4 <= size {
                 let block = &node[j * rows..(j + 4) * rows];
-                let d = unsafe { dot4(block, rows, size, below) };
+                let d: [f32; 4] = unsafe { dots(block, rows, size, below) };
                 for k in 0..4 {
                     x[j + k] -= d[k];
                 }
@@ -268,7 +268,7 @@ macro_rules! node_kernels {
             }
             // The diagonal block eight columns at a time from the last: the block's
             // dot products with the rows after it, solved already (eight independent
-            // chains of fused multiply-adds, `dot8`), then the block's own triangle
+            // chains of fused multiply-adds, `dots`), then the block's own triangle
             // column by column, each entry's sum continued by fused multiply-adds. A
             // dot product per column over all the rows after it would be one chain,
             // each column waiting for the one after it.
@@ -279,7 +279,7 @@ macro_rules! node_kernels {
                 let tail = &tail[..size - end];
                 let mut d = [0.0f32; 8];
                 if start + 8 == end {
-                    d = unsafe { dot8(&node[start * rows..end * rows], rows, end, tail) };
+                    d = unsafe { dots(&node[start * rows..end * rows], rows, end, tail) };
                 } else {
                     for (k, d) in d.iter_mut().enumerate().take(end - start) {
                         let col = &node[(start + k) * rows..(start + k + 1) * rows];
@@ -335,12 +335,8 @@ mod scalar {
         ((l[0] + l[4]) + (l[2] + l[6])) + ((l[1] + l[5]) + (l[3] + l[7]))
     }
 
-    fn dot4(block: &[u16], rows: usize, skip: usize, b: &[f32]) -> [f32; 4] {
-        [0, 1, 2, 3].map(|k| dot(&block[k * rows + skip..(k + 1) * rows], b))
-    }
-
-    fn dot8(block: &[u16], rows: usize, skip: usize, b: &[f32]) -> [f32; 8] {
-        [0, 1, 2, 3, 4, 5, 6, 7].map(|k| dot(&block[k * rows + skip..(k + 1) * rows], b))
+    fn dots<const K: usize>(block: &[u16], rows: usize, skip: usize, b: &[f32]) -> [f32; K] {
+        std::array::from_fn(|k| dot(&block[k * rows + skip..(k + 1) * rows], b))
     }
 }
 
@@ -489,52 +485,26 @@ mod avx {
         reduce(acc)
     }
 
-    /// Four dot products of the columns of `block` (`rows` each) from row `skip` on
-    /// with `b`.
+    /// `K` dot products of the columns of `block` (`rows` each) from row `skip` on
+    /// with `b`, side by side (independent chains of fused multiply-adds).
     #[inline]
     #[target_feature(enable = "avx2,fma,f16c")]
-    unsafe fn dot4(block: &[u16], rows: usize, skip: usize, b: &[f32]) -> [f32; 4] {
-        assert!(block.len() >= 4 * rows && skip <= rows);
+    unsafe fn dots<const K: usize>(block: &[u16], rows: usize, skip: usize, b: &[f32]) -> [f32; K] {
+        assert!(block.len() >= K * rows && skip <= rows);
         let n = (rows - skip).min(b.len());
         let body = n - n % 8;
-        let mut acc = [_mm256_setzero_ps(); 4];
-        let pa = [0, 1, 2, 3].map(|k| block.as_ptr().add(k * rows + skip));
+        let mut acc = [_mm256_setzero_ps(); K];
+        let pa: [*const u16; K] = std::array::from_fn(|k| block.as_ptr().add(k * rows + skip));
         for i in (0..body).step_by(8) {
             let bv = _mm256_loadu_ps(b.as_ptr().add(i));
-            for k in 0..4 {
+            for k in 0..K {
                 acc[k] = _mm256_fmadd_ps(load8(pa[k].add(i)), bv, acc[k]);
             }
         }
         if body < n {
             let m = n - body;
             let bv = load_partial_f32(b.as_ptr().add(body), m);
-            for k in 0..4 {
-                acc[k] = _mm256_fmadd_ps(load_partial(pa[k].add(body), m), bv, acc[k]);
-            }
-        }
-        acc.map(|a| reduce(a))
-    }
-
-    /// Eight dot products of the columns of `block` (`rows` each) from row `skip` on
-    /// with `b`.
-    #[inline]
-    #[target_feature(enable = "avx2,fma,f16c")]
-    unsafe fn dot8(block: &[u16], rows: usize, skip: usize, b: &[f32]) -> [f32; 8] {
-        assert!(block.len() >= 8 * rows && skip <= rows);
-        let n = (rows - skip).min(b.len());
-        let body = n - n % 8;
-        let mut acc = [_mm256_setzero_ps(); 8];
-        let pa = [0, 1, 2, 3, 4, 5, 6, 7].map(|k| block.as_ptr().add(k * rows + skip));
-        for i in (0..body).step_by(8) {
-            let bv = _mm256_loadu_ps(b.as_ptr().add(i));
-            for k in 0..8 {
-                acc[k] = _mm256_fmadd_ps(load8(pa[k].add(i)), bv, acc[k]);
-            }
-        }
-        if body < n {
-            let m = n - body;
-            let bv = load_partial_f32(b.as_ptr().add(body), m);
-            for k in 0..8 {
+            for k in 0..K {
                 acc[k] = _mm256_fmadd_ps(load_partial(pa[k].add(body), m), bv, acc[k]);
             }
         }
