@@ -157,8 +157,9 @@ pub const MAX_FACTOR_AGE: usize = 20;
 /// fresh factorization. When the needle's bending couples a new vertex, the external
 /// stiffness gains blocks that the old factor lacks, and the solves on it took 6 to 11
 /// iterations where the others took 1 to 5 (Figure 8 bench, 8 to 16 cells) until the
-/// factor was 20 solves old. At 6, such a solve stops and factorizes anew: 6 % (8 cells) to 8 %
-/// (16 cells) fewer iterations per step, for one more factorization per trial.
+/// factor was 20 solves old. At 6, such a solve stops and factorizes anew: 6 % (8
+/// cells) to 8 % (16 cells) fewer iterations per step, for one more factorization per
+/// trial.
 pub const MAX_PCG_ITERATIONS: usize = 6;
 
 /// Most conjugate-gradient iterations on a fresh factorization (one in the Figure 8
