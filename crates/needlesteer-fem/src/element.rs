@@ -221,7 +221,7 @@ impl Real for f64 {
 pub(crate) type Rows<T = f64> = [[T; 3]; 3];
 
 #[inline(always)]
-pub(crate) fn rows(m: &Matrix3<f64>) -> Rows {
+fn rows(m: &Matrix3<f64>) -> Rows {
     let mut r = [[0.0; 3]; 3];
     for (i, row) in r.iter_mut().enumerate() {
         for (j, x) in row.iter_mut().enumerate() {
