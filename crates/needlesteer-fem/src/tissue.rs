@@ -75,6 +75,8 @@ pub struct Tissue {
     slots: ElementSlots,
     /// Each element's corotation at the last step: the warm start of the next.
     rotations: Vec<Matrix3<f64>>,
+    /// The per-element outputs' storage of the next step's element pass.
+    buffers: PassBuffers,
     /// Cumulative phase timings of the steps so far.
     timings: StepTimings,
     /// The smallest element volume ratio at the start of the last step.
@@ -85,6 +87,15 @@ pub struct Tissue {
 struct Assembly {
     rotations: Vec<Matrix3<f64>>,
     energy: f64,
+}
+
+/// Storage for a step's per-element outputs (rotations and product data), kept
+/// between steps: the pass writes every element's entries, so a step neither
+/// allocates nor clears them (at 16 cells they are 4.9 MB).
+#[derive(Debug, Clone, Default)]
+struct PassBuffers {
+    rotations: Vec<Matrix3<f64>>,
+    rotated: Vec<RotatedElement>,
 }
 
 /// What one pass over the elements gives for a step.
@@ -179,6 +190,7 @@ impl Tissue {
         let rotations = vec![Matrix3::identity(); tets.len()];
         Ok(Self {
             rotations,
+            buffers: PassBuffers::default(),
             v: vec![Vector3::zeros(); n],
             x,
             mesh,
@@ -402,7 +414,8 @@ impl Tissue {
         self.ensure_pattern(ext)?;
         let (alpha, beta) = (self.material.mass_damping, self.material.stiffness_damping);
         let (a_m, a_k) = (1.0 + h * alpha, h * beta + h * h);
-        let mut pass = self.element_pass(a_m, a_k);
+        let buffers = std::mem::take(&mut self.buffers);
+        let mut pass = self.element_pass(a_m, a_k, buffers);
         self.last_min_volume_ratio = pass.min_volume_ratio;
         let t1 = Instant::now();
         ext.add_forces(&mut pass.forces);
@@ -438,7 +451,12 @@ impl Tissue {
         self.timings.rhs_s += (t2 - t1).as_secs_f64();
         self.timings.solve_s += (t3 - t2).as_secs_f64();
         self.timings.solver = self.solver.stats();
-        self.rotations = pass.rotations;
+        // The last rotations become the next pass's storage.
+        let rotations = std::mem::replace(&mut self.rotations, pass.rotations);
+        self.buffers = PassBuffers {
+            rotations,
+            rotated: pass.rotated,
+        };
         self.advance(h, &rhs);
         Ok(())
     }
@@ -473,15 +491,20 @@ impl Tissue {
 
     /// One pass over the elements at the current state: rotation (warm-started at the
     /// last step's), forces, `K v`, `M v` and what products with `a_m M + a_k K` need
-    /// ([`RotatedElement`]).
+    /// ([`RotatedElement`]), written into `buffers`' storage.
     ///
     /// The elements are split into two fixed halves, each summed into buffers of its own
     /// (on two threads on large meshes, [`crate::parallel`]), and the halves are added in order:
     /// the same sums, bit for bit, whatever the number of threads.
-    fn element_pass(&self, a_m: f64, a_k: f64) -> ElementPass {
+    fn element_pass(&self, a_m: f64, a_k: f64, buffers: PassBuffers) -> ElementPass {
         let (n, half) = (self.tets.len(), self.tets.len() / 2);
-        let mut rotations = vec![Matrix3::zeros(); n];
-        let mut rotated = vec![RotatedElement::default(); n];
+        let PassBuffers {
+            mut rotations,
+            mut rotated,
+        } = buffers;
+        // Every entry is written below: the old values need no clearing.
+        rotations.resize(n, Matrix3::zeros());
+        rotated.resize(n, RotatedElement::default());
         let (r_low, r_high) = rotations.split_at_mut(half);
         let (e_low, e_high) = rotated.split_at_mut(half);
         let (mut pass, upper) = crate::parallel::join(
@@ -885,7 +908,7 @@ mod tests {
         t.ensure_pattern(&ext).unwrap();
         let h = 0.02;
         let coefficients = (1.0 + h, h * h + 0.01 * h);
-        let pass = t.element_pass(coefficients.0, coefficients.1);
+        let pass = t.element_pass(coefficients.0, coefficients.1, Default::default());
         let system = StepSystem {
             parallel: true,
             ..t.step_system(&pass, &ext, h, coefficients)
@@ -945,7 +968,7 @@ mod tests {
         let ext = acc.finish();
         ext.validate(t.x.len()).unwrap();
         let h = 0.02;
-        let pass = t.element_pass(1.0, 0.0);
+        let pass = t.element_pass(1.0, 0.0, Default::default());
         let system = t.step_system(&pass, &ext, h, (1.0, 0.0));
         let (u, c) = crate::solver::Operator::moving_spring(&system).unwrap();
         assert_eq!(c, h * h * 2e4);
