@@ -43,6 +43,7 @@ pub mod needle;
 pub mod parallel;
 pub mod plant;
 mod rank_update;
+mod renewal;
 pub mod sensing;
 mod solver;
 pub mod spread;

@@ -1,8 +1,8 @@
 //! Following a moving rank-one term of the step's matrix in the preconditioner: a
 //! Woodbury update of the factor between its factorizations.
 //!
-//! The factor `M = L Lᵀ` of [`crate::solver`] serves the steps for up to
-//! [`crate::solver::MAX_FACTOR_AGE`] solves. Most of the matrix changes slowly (the
+//! The factor `M = L Lᵀ` of [`crate::solver`] serves the steps until it is renewed
+//! ([`crate::renewal`]). Most of the matrix changes slowly (the
 //! element rotations), but the needle's tip contact, a spring `c u uᵀ` with
 //! `c = h² k_c` and `u = w ⊗ t` on the cutting front's tet ([`crate::MovingSpring`]),
 //! moves at every step, and it is stiff: `h² k_c` = 8 kg in the 20 ms step against a

@@ -15,9 +15,11 @@
 //! computes faer's serial factor, bit for bit.
 //! A numeric factor serves the next solves as the preconditioner of conjugate gradients
 //! (to a relative residual of [`PCG_TOLERANCE`] in a static solve, of
-//! [`STEP_PCG_TOLERANCE`] in a time step) for up to [`MAX_FACTOR_AGE`] solves,
-//! and is computed anew when it is older or conjugate gradients do not converge within
-//! [`MAX_PCG_ITERATIONS`] iterations. Between factorizations the preconditioner follows
+//! [`STEP_PCG_TOLERANCE`] in a time step) until the renewal rule holds it due (the
+//! last solve cost more iterations than the factor's mean per solve so far, its
+//! factorization's estimated cost included, [`crate::renewal`]), until it is
+//! [`MAX_FACTOR_AGE`] solves old, or until conjugate gradients do not converge within
+//! [`MAX_PCG_ITERATIONS`] iterations; then it is computed anew. Between factorizations the preconditioner follows
 //! the matrix's moving spring (the needle's tip contact) exactly, by a Woodbury update
 //! between its forward and backward solves ([`crate::rank_update`]). A solve sees the
 //! matrix as an [`Operator`]: its products, its values when a factorization needs them,
@@ -36,6 +38,7 @@
 use crate::element::Tet;
 use crate::half::HalfValues;
 use crate::rank_update::{RankUpdate, SolvedTerm};
+use crate::renewal::{factorization_cost, Renewal};
 use crate::subtree_factor::SubtreeFactor;
 use crate::subtree_solve::SubtreeSolve;
 use crate::FemError;
@@ -129,6 +132,9 @@ struct Factor {
     subtree: SubtreeSolve,
     /// Solves since `values` was computed, `None` before the first factorization.
     age: Option<usize>,
+    /// The costs of the factor's cycle, which say when it is due to be computed anew
+    /// ([`crate::renewal`]).
+    renewal: Renewal,
     /// Whether the two subtrees' solves run on two threads ([`crate::parallel`]).
     parallel: bool,
     /// The moving spring of the factored matrix, forward-solved.
@@ -150,16 +156,17 @@ enum Numeric {
 }
 
 /// Most solves one numeric factorization serves as the preconditioner of conjugate
-/// gradients before it is computed anew.
-pub const MAX_FACTOR_AGE: usize = 20;
+/// gradients before it is computed anew; it is renewed sooner when the solves on it
+/// cost more than their mean, the factorization's cost included ([`crate::renewal`]).
+/// In the Figure 8 bench a factor serves 39 solves on average at 8 cells and 31 at 16.
+pub const MAX_FACTOR_AGE: usize = 100;
 
 /// Most preconditioned conjugate-gradient iterations before a solve falls back to a
 /// fresh factorization. When the needle's bending couples a new vertex, the external
 /// stiffness gains blocks that the old factor lacks, and the solves on it took 6 to 11
-/// iterations where the others took 1 to 5 (Figure 8 bench, 8 to 16 cells) until the
-/// factor was 20 solves old. At 6, such a solve stops and factorizes anew: 6 % (8
-/// cells) to 8 % (16 cells) fewer iterations per step, for one more factorization per
-/// trial.
+/// iterations where the others took 1 to 5 (Figure 8 bench, 8 to 16 cells, factors
+/// renewed at 20 solves). At 6, such a solve stops and factorizes anew: 6 % (8 cells)
+/// to 8 % (16 cells) fewer iterations per step, for one more factorization per trial.
 pub const MAX_PCG_ITERATIONS: usize = 6;
 
 /// Most conjugate-gradient iterations on a fresh factorization (one in the Figure 8
@@ -372,11 +379,13 @@ fn solve_parts(
     tolerance: f64,
 ) -> Result<(), FemError> {
     stats.solves += 1;
-    if factor.age.is_some_and(|age| age < MAX_FACTOR_AGE)
-        && iterate(factor, stats, a, rhs, tolerance, MAX_PCG_ITERATIONS).1
-    {
-        factor.age = factor.age.map(|age| age + 1);
-        return Ok(());
+    if factor.age.is_some_and(|age| age < MAX_FACTOR_AGE) && !factor.renewal.due() {
+        let (k, converged) = iterate(factor, stats, a, rhs, tolerance, MAX_PCG_ITERATIONS);
+        if converged {
+            factor.renewal.record(k);
+            factor.age = factor.age.map(|age| age + 1);
+            return Ok(());
+        }
     }
     if factor.version != pattern.version {
         *factor = Factor::new(pattern, order, factor.parallel)?;
@@ -389,6 +398,8 @@ fn solve_parts(
     });
     stats.factorizations += 1;
     let (k, converged) = iterate(factor, stats, a, rhs, tolerance, MAX_FRESH_PCG_ITERATIONS);
+    factor.renewal.restart();
+    factor.renewal.record(k);
     if converged {
         Ok(())
     } else {
@@ -636,6 +647,7 @@ impl Factor {
         let symbolic = analyse(&pattern.csc, order)?;
         let n = pattern.csc.ncols();
         let subtree = SubtreeSolve::new(supernodal(&symbolic)?);
+        let renewal = Renewal::new(factorization_cost(supernodal(&symbolic)?));
         let Some(perm) = symbolic.perm() else {
             return Err(FemError::Factorization(
                 "the symbolic analysis has no fill-reducing order".into(),
@@ -661,6 +673,7 @@ impl Factor {
             symbolic,
             version: pattern.version,
             age: None,
+            renewal,
             factored_spring: None,
             update: None,
         })
@@ -989,6 +1002,63 @@ mod tests {
             (MAX_FACTOR_AGE + 2, 2)
         );
         assert!(stats.pcg_iterations >= MAX_FACTOR_AGE);
+    }
+
+    /// A factor whose solves grow dearer is renewed by the renewal rule
+    /// ([`crate::renewal`]) long before [`MAX_FACTOR_AGE`]: the matrix drifts further
+    /// from the factored one at every solve (its stiffness weighted 3 % more each
+    /// time), and the cycle ends once a solve costs more than the cycle's mean.
+    #[test]
+    fn a_factor_whose_solves_grow_dearer_is_renewed_early() {
+        use crate::{Material, Tissue};
+        let t = Tissue::paper_cube(3, Material::default()).unwrap();
+        let (tets, dof) = t.solver_parts();
+        let n = t.free_dofs();
+        let mut solver = Solver::new(&t.mesh().nodes, &tets, &dof, n, true).unwrap();
+        let b: Vec<f64> = (0..n).map(|i| ((i * 7919) % 13) as f64 - 6.0).collect();
+        // (age before the solve, whether the rule held the factor due) per renewal.
+        let mut renewals = Vec::new();
+        for k in 0..40 {
+            let weight = 4e-4 * 1.03f64.powi(k);
+            let vals = t.system_matrix(1.0, weight).unwrap().val().to_vec();
+            let (age, due) = (solver.factor.age, solver.factor.renewal.due());
+            solver
+                .solve(&vals, &mut b.clone(), STEP_PCG_TOLERANCE)
+                .unwrap();
+            if k > 0 && solver.factor.age == Some(0) {
+                renewals.push((age.unwrap(), due));
+            }
+        }
+        // Renewed by the rule (not by a solve that failed on the stale factor), and
+        // long before the age limit.
+        assert!(!renewals.is_empty());
+        assert!(
+            renewals
+                .iter()
+                .all(|(age, due)| *due && *age < MAX_FACTOR_AGE / 4),
+            "renewals {renewals:?}"
+        );
+        let renewed_at: Vec<usize> = renewals.iter().map(|(age, _)| *age).collect();
+        assert_eq!(solver.stats().factorizations, 1 + renewed_at.len());
+    }
+
+    /// The factorization's estimated cost ([`crate::renewal::factorization_cost`]) grows
+    /// with the mesh and, at 6 and 12 cells, is the fitted one.
+    #[test]
+    fn the_estimated_factorization_cost_grows_with_the_mesh() {
+        let costs: Vec<f64> = [6, 8, 12]
+            .iter()
+            .map(|&cells| {
+                let t = crate::Tissue::paper_cube(cells, crate::Material::default()).unwrap();
+                let (tets, dof) = t.solver_parts();
+                let n = t.free_dofs();
+                let solver = Solver::new(&t.mesh().nodes, &tets, &dof, n, true).unwrap();
+                factorization_cost(supernodal(&solver.factor.symbolic).unwrap())
+            })
+            .collect();
+        assert!(costs.windows(2).all(|w| w[0] < w[1]), "{costs:?}");
+        assert!((14.0..18.0).contains(&costs[0]), "{costs:?}");
+        assert!((28.0..34.0).contains(&costs[2]), "{costs:?}");
     }
 
     /// A matrix given by its values plus a spring `c u uᵀ`, named or not.
