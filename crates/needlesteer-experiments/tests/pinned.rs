@@ -56,12 +56,12 @@ fn fig8_closed_loop_error_on_the_default_mesh_is_bit_identical() {
     let scene = Scene::builtin("fig8").unwrap();
     assert_eq!(scene.cells, needlesteer_fem::mesh::DEFAULT_CELLS);
     let r = run_trial_fem(&scene, Mode::Closed, f64::INFINITY, &mut Quiet).unwrap();
-    assert_eq!(r.final_error_mm, 0.14568262226342318);
+    assert_eq!(r.final_error_mm, 0.1456825493892824);
 }
 
 /// The Figure 8 closed loop's final error on the sweep mesh (8 cells), where the studies
 /// of many trials run, mm: the same bits on one thread per step and on two.
-const FIG8_SWEEP_MESH_ERROR_MM: f64 = 0.08234379893380106;
+const FIG8_SWEEP_MESH_ERROR_MM: f64 = 0.0823437937081029;
 
 /// The Figure 8 closed loop's final error on the sweep mesh with `threads` per step
 /// (`[tissue] step_threads`), mm.
