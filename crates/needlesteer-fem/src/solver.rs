@@ -743,19 +743,23 @@ impl Factor {
         solved.is_some()
     }
 
-    /// `v ← M'⁻¹ v` with the stored factor (in half precision) and the present update
+    /// `z ← M'⁻¹ r` with the stored factor (in half precision) and the present update
     /// for the moving spring, if any ([`crate::rank_update`]): permuted into the
     /// analysis's order (the fill-reducing order with faer's postorder of the
     /// elimination tree), solved forward and backward on two subtrees at once
     /// ([`SubtreeSolve`]) with the update between, permuted back and scaled.
-    fn precondition(&mut self, v: &mut [f64]) {
-        // Factor::new accepts only supernodal analyses with an order.
+    /// Returns `r · z`, summed in index order from `−0` (as `Iterator::sum`), in the
+    /// pass that writes `z`.
+    fn precondition(&mut self, r: &[f64], z: &mut [f64]) -> f64 {
+        // Factor::new accepts only supernodal analyses with an order (else: no
+        // preconditioner).
         let (Ok(symbolic), Some(perm)) = (supernodal(&self.symbolic), self.symbolic.perm()) else {
-            return;
+            z.copy_from_slice(r);
+            return r.iter().map(|r| r * r).sum();
         };
         let (fwd, inv) = perm.arrays();
         for (w, f) in self.work.iter_mut().zip(fwd) {
-            *w = v[*f] as f32;
+            *w = r[*f] as f32;
         }
         self.subtree
             .forward(symbolic, &self.half, &mut self.work, self.parallel);
@@ -765,9 +769,12 @@ impl Factor {
         self.subtree
             .backward(symbolic, &self.half, &mut self.work, self.parallel);
         let scale = self.half.solve_scale();
-        for (x, i) in v.iter_mut().zip(inv) {
-            *x = f64::from(self.work[*i]) * scale;
+        let mut rz = -0.0;
+        for ((z, i), r) in z.iter_mut().zip(inv).zip(r) {
+            *z = f64::from(self.work[*i]) * scale;
+            rz += r * *z;
         }
+        rz
     }
 }
 
@@ -837,18 +844,23 @@ fn pcg(
         return (0, true);
     }
     let tol = tolerance * norm_b;
-    let mut x = b.clone();
-    factor.precondition(&mut x);
+    // The sums below are those of `dot`, in the passes that write their terms.
+    let mut x = vec![0.0; b.len()];
+    factor.precondition(&b, &mut x);
     let ax = a.times(&x);
-    let mut r: Vec<f64> = b.iter().zip(&ax).map(|(b, a)| b - a).collect();
-    if dot(&r, &r).sqrt() <= tol {
+    let mut r = vec![0.0; b.len()];
+    let mut rr = -0.0;
+    for ((r, b), ax) in r.iter_mut().zip(&b).zip(&ax) {
+        *r = b - ax;
+        rr += *r * *r;
+    }
+    if rr.sqrt() <= tol {
         // The first preconditioned guess is close enough: no direction to search.
         return finish(rhs, &x, 0);
     }
-    let mut z = r.clone();
-    factor.precondition(&mut z);
+    let mut z = vec![0.0; r.len()];
+    let mut rz = factor.precondition(&r, &mut z);
     let mut p = z.clone();
-    let mut rz = dot(&r, &z);
     let mut iterations = 0;
     while iterations < max_iterations {
         iterations += 1;
@@ -858,16 +870,16 @@ fn pcg(
             return (iterations, false);
         }
         let alpha = rz / pap;
+        let mut rr = -0.0;
         for i in 0..x.len() {
             x[i] += alpha * p[i];
             r[i] -= alpha * ap[i];
+            rr += r[i] * r[i];
         }
-        if dot(&r, &r).sqrt() <= tol {
+        if rr.sqrt() <= tol {
             return finish(rhs, &x, iterations);
         }
-        z.copy_from_slice(&r);
-        factor.precondition(&mut z);
-        let rz_next = dot(&r, &z);
+        let rz_next = factor.precondition(&r, &mut z);
         let beta = rz_next / rz;
         rz = rz_next;
         for i in 0..p.len() {
@@ -1205,12 +1217,12 @@ mod tests {
             let [a, bb, top] = solver.factor.subtree.group_sizes();
             assert!(a > 0 && bb > 0, "groups {a} / {bb} / {top}");
             assert!(a.min(bb) * 3 > a.max(bb), "balanced: {a} / {bb}");
-            let mut split = b.clone();
-            solver.factor.precondition(&mut split);
+            let mut split = vec![0.0; n];
+            solver.factor.precondition(&b, &mut split);
             // The two subtrees one after the other: the same, bit for bit.
             solver.factor.parallel = false;
-            let mut one_thread = b.clone();
-            solver.factor.precondition(&mut one_thread);
+            let mut one_thread = vec![0.0; n];
+            solver.factor.precondition(&b, &mut one_thread);
             solver.factor.parallel = true;
             assert_eq!(one_thread, split);
             let f = &mut solver.factor;
