@@ -870,13 +870,12 @@ fn pcg(
             return (iterations, false);
         }
         let alpha = rz / pap;
-        let mut rr = -0.0;
         for i in 0..x.len() {
             x[i] += alpha * p[i];
             r[i] -= alpha * ap[i];
-            rr += r[i] * r[i];
         }
-        if rr.sqrt() <= tol {
+        // Apart from the updates, which then run in vector instructions.
+        if dot(&r, &r).sqrt() <= tol {
             return finish(rhs, &x, iterations);
         }
         let rz_next = factor.precondition(&r, &mut z);
