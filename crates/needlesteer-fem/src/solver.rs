@@ -19,12 +19,12 @@
 //! last solve cost more iterations than the factor's mean per solve so far, its
 //! factorization's estimated cost included, [`crate::renewal`]), until it is
 //! [`MAX_FACTOR_AGE`] solves old, or until conjugate gradients do not converge within
-//! [`MAX_PCG_ITERATIONS`] iterations; then it is computed anew. Between factorizations the preconditioner follows
-//! the matrix's moving spring (the needle's tip contact) exactly, by a Woodbury update
-//! between its forward and backward solves ([`crate::rank_update`]). A solve sees the
-//! matrix as an [`Operator`]: its products, its values when a factorization needs them,
-//! and its moving spring. A time step's matrix is
-//! applied element by element and assembled only then ([`crate::system`]); a matrix
+//! [`MAX_PCG_ITERATIONS`] iterations; then it is computed anew. Between factorizations
+//! the preconditioner follows the matrix's moving spring (the needle's tip contact)
+//! exactly, by a Woodbury update between its forward and backward solves
+//! ([`crate::rank_update`]). A solve sees the matrix as an [`Operator`]: its products,
+//! its values when a factorization needs them, and its moving spring. A time step's
+//! matrix is applied element by element and assembled only then ([`crate::system`]); a matrix
 //! given by its values is multiplied on two halves of its columns. The factor's
 //! triangular solves run on the two subtrees below the top separator at once
 //! ([`crate::subtree_solve`]). A given matrix's halves run on two threads when the rayon
@@ -844,7 +844,8 @@ fn pcg(
         return (0, true);
     }
     let tol = tolerance * norm_b;
-    // The sums below are those of `dot`, in the passes that write their terms.
+    // `|r|²` here and `r · z` in the preconditioner are summed as `dot` sums (in index
+    // order, from −0), in the passes that write their terms.
     let mut x = vec![0.0; b.len()];
     factor.precondition(&b, &mut x);
     let ax = a.times(&x);
@@ -874,7 +875,8 @@ fn pcg(
             x[i] += alpha * p[i];
             r[i] -= alpha * ap[i];
         }
-        // Apart from the updates, which then run in vector instructions.
+        // `|r|²` in a pass of its own: summed in the update loop, it would keep the
+        // updates from vector instructions.
         if dot(&r, &r).sqrt() <= tol {
             return finish(rhs, &x, iterations);
         }
@@ -1049,8 +1051,7 @@ mod tests {
                 .all(|(age, due)| *due && *age < MAX_FACTOR_AGE / 4),
             "renewals {renewals:?}"
         );
-        let renewed_at: Vec<usize> = renewals.iter().map(|(age, _)| *age).collect();
-        assert_eq!(solver.stats().factorizations, 1 + renewed_at.len());
+        assert_eq!(solver.stats().factorizations, 1 + renewals.len());
     }
 
     /// The factorization's estimated cost ([`crate::renewal::factorization_cost`]) grows

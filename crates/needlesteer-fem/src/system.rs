@@ -14,8 +14,8 @@
 //! instructions per element (the element's share of a product with the assembled
 //! matrix took 265, but in about half the wall time), while computing and adding the
 //! element's 78 matrix entries at every step took about 2,470; the matrix is assembled
-//! only when the factor is computed anew ([`crate::renewal`]: every 30 to 40 steps in
-//! the Figure 8 bench). (Keeping the elements' matrix in 3 × 3 node blocks instead,
+//! only when the factor is computed anew ([`crate::renewal`]: every 31 to 39 steps on
+//! average in the Figure 8 bench). (Keeping the elements' matrix in 3 × 3 node blocks instead,
 //! filled at every step, made a product cheap, about 90 instructions per element, but
 //! the filling cost about 1,250: 9 % more instructions in all at 8 cells.)
 //!
