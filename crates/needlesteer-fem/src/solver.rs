@@ -24,8 +24,8 @@
 //! exactly, by a Woodbury update between its forward and backward solves
 //! ([`crate::rank_update`]). A solve sees the matrix as an [`Operator`]: its products,
 //! its values when a factorization needs them, and its moving spring. A time step's
-//! matrix is applied element by element and assembled only then ([`crate::system`]); a matrix
-//! given by its values is multiplied on two halves of its columns. The factor's
+//! matrix is applied element by element and assembled only then ([`crate::system`]);
+//! a matrix given by its values is multiplied on two halves of its columns. The factor's
 //! triangular solves run on the two subtrees below the top separator at once
 //! ([`crate::subtree_solve`]). A given matrix's halves run on two threads when the rayon
 //! pool has them, a time step's subtrees only on large meshes ([`crate::parallel`]),
