@@ -9,9 +9,10 @@
 //!
 //! The system is solved by conjugate gradients to a relative residual of `10⁻⁵`,
 //! preconditioned by a Cholesky factor of a recent step's matrix (computed in single
-//! precision every 20 steps, stored in half precision, and updated in between for the
-//! needle's moving tip contact; the crate's private `solver`, `subtree_solve`, `half`
-//! and `rank_update` modules); its products with the matrix are computed
+//! precision, stored in half precision, renewed once the solves on it cost more than
+//! their mean, its own cost included, and updated in between for the needle's moving
+//! tip contact; the crate's private `solver`, `subtree_solve`, `half`, `renewal` and
+//! `rank_update` modules); its products with the matrix are computed
 //! element by element, and the matrix is assembled only when a factorization needs it
 //! (the private `system` module). The sparsity pattern only grows when an
 //! external term couples two nodes that no element couples; the symbolic analysis is
