@@ -314,6 +314,12 @@ pub struct TissueBench {
     /// a fresh factor), per step.
     pub factorizations_per_step: f64,
     pub pcg_iterations_per_step: f64,
+    /// Why the factor was renewed, counts over the trial (the first factorization
+    /// aside): the renewal rule (a solve dearer than the factor's mean), the age limit,
+    /// or a stale solve that did not converge.
+    pub renewals_by_rule: usize,
+    pub renewals_at_age_limit: usize,
+    pub renewals_after_stale_failure: usize,
     /// Forward solves per step for the tip contact's moving spring, which the
     /// preconditioner follows between factorizations (each about half a preconditioner
     /// application).
@@ -370,6 +376,9 @@ fn bench_tissue(a: &BenchArgs) -> Result<()> {
         factorizations_per_step: r.timings.solver.factorizations as f64 / n,
         pcg_iterations_per_step: r.timings.solver.pcg_iterations as f64 / n,
         spring_solves_per_step: r.timings.solver.spring_solves as f64 / n,
+        renewals_by_rule: r.timings.solver.renewals_by_rule,
+        renewals_at_age_limit: r.timings.solver.renewals_at_age_limit,
+        renewals_after_stale_failure: r.timings.solver.renewals_after_stale_failure,
         parallel_step: scene.step_threads.parallel(r.tets),
     };
     if a.json {
@@ -406,6 +415,12 @@ fn bench_tissue(a: &BenchArgs) -> Result<()> {
             out.pcg_iterations_per_step,
             out.spring_solves_per_step,
             if out.parallel_step { "two threads" } else { "one thread" }
+        );
+        outln!(
+            "  the factor renewed {} times by the renewal rule, {} at the age limit, {} after a stale solve did not converge",
+            out.renewals_by_rule,
+            out.renewals_at_age_limit,
+            out.renewals_after_stale_failure
         );
     }
     Ok(())

@@ -77,8 +77,18 @@ pub(crate) struct Solver {
 pub struct SolveStats {
     /// Solves.
     pub solves: usize,
-    /// Numeric Cholesky factorizations.
+    /// Numeric Cholesky factorizations: the first, then one per renewal (the three
+    /// counts below add up to the rest).
     pub factorizations: usize,
+    /// Renewals because the last solve cost more than the factor's mean per solve, the
+    /// factorization's estimated cost included (the renewal rule of the private
+    /// `renewal` module).
+    pub renewals_by_rule: usize,
+    /// Renewals of a factor that had served [`MAX_FACTOR_AGE`] solves.
+    pub renewals_at_age_limit: usize,
+    /// Renewals after a solve on the stale factor did not converge within
+    /// [`MAX_PCG_ITERATIONS`] iterations (those iterations are in `pcg_iterations`).
+    pub renewals_after_stale_failure: usize,
     /// Conjugate-gradient iterations (each one product with the matrix and one solve
     /// with the factor), those of runs that did not converge included.
     pub pcg_iterations: usize,
@@ -379,12 +389,18 @@ fn solve_parts(
     tolerance: f64,
 ) -> Result<(), FemError> {
     stats.solves += 1;
-    if factor.age.is_some_and(|age| age < MAX_FACTOR_AGE) && !factor.renewal.due() {
-        let (k, converged) = iterate(factor, stats, a, rhs, tolerance, MAX_PCG_ITERATIONS);
-        if converged {
-            factor.renewal.record(k);
-            factor.age = factor.age.map(|age| age + 1);
-            return Ok(());
+    match factor.age {
+        None => {}
+        Some(age) if age >= MAX_FACTOR_AGE => stats.renewals_at_age_limit += 1,
+        Some(_) if factor.renewal.due() => stats.renewals_by_rule += 1,
+        Some(_) => {
+            let (k, converged) = iterate(factor, stats, a, rhs, tolerance, MAX_PCG_ITERATIONS);
+            if converged {
+                factor.renewal.record(k);
+                factor.age = factor.age.map(|age| age + 1);
+                return Ok(());
+            }
+            stats.renewals_after_stale_failure += 1;
         }
     }
     if factor.version != pattern.version {
@@ -1014,6 +1030,14 @@ mod tests {
             (stats.solves, stats.factorizations),
             (MAX_FACTOR_AGE + 2, 2)
         );
+        assert_eq!(
+            (
+                stats.renewals_at_age_limit,
+                stats.renewals_by_rule,
+                stats.renewals_after_stale_failure
+            ),
+            (1, 0, 0)
+        );
         assert!(stats.pcg_iterations >= MAX_FACTOR_AGE);
     }
 
@@ -1051,7 +1075,55 @@ mod tests {
                 .all(|(age, due)| *due && *age < MAX_FACTOR_AGE / 4),
             "renewals {renewals:?}"
         );
-        assert_eq!(solver.stats().factorizations, 1 + renewals.len());
+        let stats = solver.stats();
+        assert_eq!(stats.factorizations, 1 + renewals.len());
+        assert_eq!(
+            (
+                stats.renewals_by_rule,
+                stats.renewals_at_age_limit,
+                stats.renewals_after_stale_failure
+            ),
+            (renewals.len(), 0, 0)
+        );
+    }
+
+    /// A solve on a factor of a matrix far from the present one does not converge
+    /// within [`MAX_PCG_ITERATIONS`]; it is counted as such, and the factor renewed for
+    /// the same solve.
+    #[test]
+    fn a_stale_solve_that_does_not_converge_is_counted_and_renews_the_factor() {
+        use crate::{Material, Tissue};
+        let t = Tissue::paper_cube(3, Material::default()).unwrap();
+        let (tets, dof) = t.solver_parts();
+        let n = t.free_dofs();
+        let mut solver = Solver::new(&t.mesh().nodes, &tets, &dof, n, true).unwrap();
+        let b: Vec<f64> = (0..n).map(|i| ((i * 7919) % 13) as f64 - 6.0).collect();
+        let soft = t.system_matrix(1.0, 4e-4).unwrap().val().to_vec();
+        solver
+            .solve(&soft, &mut b.clone(), STEP_PCG_TOLERANCE)
+            .unwrap();
+        // The stiffness weighted a thousand times more: far from the factored matrix.
+        let stiff = t.system_matrix(1.0, 0.4).unwrap().val().to_vec();
+        let mut y = b.clone();
+        solver.solve(&stiff, &mut y, STEP_PCG_TOLERANCE).unwrap();
+        let stats = solver.stats();
+        assert_eq!(solver.factor.age, Some(0), "renewed");
+        assert_eq!(stats.factorizations, 2);
+        assert_eq!(
+            (
+                stats.renewals_after_stale_failure,
+                stats.renewals_by_rule,
+                stats.renewals_at_age_limit
+            ),
+            (1, 0, 0)
+        );
+        assert!(stats.pcg_iterations > MAX_PCG_ITERATIONS, "{stats:?}");
+        let mut fresh = Solver::new(&t.mesh().nodes, &tets, &dof, n, true).unwrap();
+        let mut direct = b.clone();
+        fresh
+            .solve(&stiff, &mut direct, STEP_PCG_TOLERANCE)
+            .unwrap();
+        assert_close(&y, &direct, 1e-4);
     }
 
     /// The factorization's estimated cost ([`crate::renewal::factorization_cost`]) grows
