@@ -84,10 +84,10 @@ pub struct SolveStats {
     /// factorization's estimated cost included (the renewal rule of the private
     /// `renewal` module).
     pub renewals_by_rule: usize,
-    /// Renewals of a factor that had served [`MAX_FACTOR_AGE`] solves.
+    /// Renewals of a factor that had served the most solves one may (100).
     pub renewals_at_age_limit: usize,
-    /// Renewals after a solve on the stale factor did not converge within
-    /// [`MAX_PCG_ITERATIONS`] iterations (those iterations are in `pcg_iterations`).
+    /// Renewals after a solve on the stale factor did not converge within the stale
+    /// solve's 6 iterations (those iterations are in `pcg_iterations`).
     pub renewals_after_stale_failure: usize,
     /// Conjugate-gradient iterations (each one product with the matrix and one solve
     /// with the factor), those of runs that did not converge included.
