@@ -1030,14 +1030,7 @@ mod tests {
             (stats.solves, stats.factorizations),
             (MAX_FACTOR_AGE + 2, 2)
         );
-        assert_eq!(
-            (
-                stats.renewals_at_age_limit,
-                stats.renewals_by_rule,
-                stats.renewals_after_stale_failure
-            ),
-            (1, 0, 0)
-        );
+        assert_eq!(renewals(&stats), (0, 1, 0));
         assert!(stats.pcg_iterations >= MAX_FACTOR_AGE);
     }
 
@@ -1077,14 +1070,7 @@ mod tests {
         );
         let stats = solver.stats();
         assert_eq!(stats.factorizations, 1 + renewals.len());
-        assert_eq!(
-            (
-                stats.renewals_by_rule,
-                stats.renewals_at_age_limit,
-                stats.renewals_after_stale_failure
-            ),
-            (renewals.len(), 0, 0)
-        );
+        assert_eq!(self::renewals(&stats), (renewals.len(), 0, 0));
     }
 
     /// A solve on a factor of a matrix far from the present one does not converge
@@ -1109,14 +1095,7 @@ mod tests {
         let stats = solver.stats();
         assert_eq!(solver.factor.age, Some(0), "renewed");
         assert_eq!(stats.factorizations, 2);
-        assert_eq!(
-            (
-                stats.renewals_after_stale_failure,
-                stats.renewals_by_rule,
-                stats.renewals_at_age_limit
-            ),
-            (1, 0, 0)
-        );
+        assert_eq!(renewals(&stats), (0, 0, 1));
         assert!(stats.pcg_iterations > MAX_PCG_ITERATIONS, "{stats:?}");
         let mut fresh = Solver::new(&t.mesh().nodes, &tets, &dof, n, true).unwrap();
         let mut direct = b.clone();
@@ -1442,6 +1421,16 @@ mod tests {
             vals[diagonal] = kept;
             check(&mut solver, &vals);
         }
+    }
+
+    /// The renewals counted in `stats`: by the rule, at the age limit, after a stale
+    /// solve that did not converge.
+    fn renewals(stats: &SolveStats) -> (usize, usize, usize) {
+        (
+            stats.renewals_by_rule,
+            stats.renewals_at_age_limit,
+            stats.renewals_after_stale_failure,
+        )
     }
 
     /// The 6-cell cube, its DOF numbering (global DOF → free index), its free DOF count
