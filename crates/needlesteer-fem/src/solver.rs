@@ -999,14 +999,8 @@ mod tests {
     /// computed anew.
     #[test]
     fn conjugate_gradients_on_a_stale_factor_match_a_fresh_factorization() {
-        use crate::{Material, Tissue};
-        let t = Tissue::paper_cube(3, Material::default()).unwrap();
-        let a = t.system_matrix(1.0, 4e-4).unwrap();
-        let vals0 = a.val().to_vec();
-        let n = a.ncols();
-        let (tets, dof) = t.solver_parts();
-        let mut solver = Solver::new(&t.mesh().nodes, &tets, &dof, n, true).unwrap();
-        let b: Vec<f64> = (0..n).map(|i| ((i * 7919) % 13) as f64 - 6.0).collect();
+        let (t, mut solver, b) = three_cell_solver();
+        let vals0 = t.system_matrix(1.0, 4e-4).unwrap().val().to_vec();
         let mut y = b.clone();
         solver.solve(&vals0, &mut y, PCG_TOLERANCE).unwrap();
         assert_eq!(solver.factor.age, Some(0));
@@ -1015,7 +1009,7 @@ mod tests {
         let mut pcg = b.clone();
         solver.solve(&vals1, &mut pcg, PCG_TOLERANCE).unwrap();
         assert_eq!(solver.factor.age, Some(1), "served by the stale factor");
-        let mut fresh = Solver::new(&t.mesh().nodes, &tets, &dof, n, true).unwrap();
+        let (_, mut fresh, _) = three_cell_solver();
         let mut direct = b.clone();
         fresh.solve(&vals1, &mut direct, PCG_TOLERANCE).unwrap();
         assert_close(&pcg, &direct, 1e-7);
@@ -1040,12 +1034,7 @@ mod tests {
     /// time), and the cycle ends once a solve costs more than the cycle's mean.
     #[test]
     fn a_factor_whose_solves_grow_dearer_is_renewed_early() {
-        use crate::{Material, Tissue};
-        let t = Tissue::paper_cube(3, Material::default()).unwrap();
-        let (tets, dof) = t.solver_parts();
-        let n = t.free_dofs();
-        let mut solver = Solver::new(&t.mesh().nodes, &tets, &dof, n, true).unwrap();
-        let b: Vec<f64> = (0..n).map(|i| ((i * 7919) % 13) as f64 - 6.0).collect();
+        let (t, mut solver, b) = three_cell_solver();
         // (age before the solve, whether the rule held the factor due) per renewal.
         let mut renewals = Vec::new();
         for k in 0..40 {
@@ -1078,12 +1067,7 @@ mod tests {
     /// the same solve.
     #[test]
     fn a_stale_solve_that_does_not_converge_is_counted_and_renews_the_factor() {
-        use crate::{Material, Tissue};
-        let t = Tissue::paper_cube(3, Material::default()).unwrap();
-        let (tets, dof) = t.solver_parts();
-        let n = t.free_dofs();
-        let mut solver = Solver::new(&t.mesh().nodes, &tets, &dof, n, true).unwrap();
-        let b: Vec<f64> = (0..n).map(|i| ((i * 7919) % 13) as f64 - 6.0).collect();
+        let (t, mut solver, b) = three_cell_solver();
         let soft = t.system_matrix(1.0, 4e-4).unwrap().val().to_vec();
         solver
             .solve(&soft, &mut b.clone(), STEP_PCG_TOLERANCE)
@@ -1097,7 +1081,7 @@ mod tests {
         assert_eq!(stats.factorizations, 2);
         assert_eq!(renewals(&stats), (0, 0, 1));
         assert!(stats.pcg_iterations > MAX_PCG_ITERATIONS, "{stats:?}");
-        let mut fresh = Solver::new(&t.mesh().nodes, &tets, &dof, n, true).unwrap();
+        let (_, mut fresh, _) = three_cell_solver();
         let mut direct = b.clone();
         fresh
             .solve(&stiff, &mut direct, STEP_PCG_TOLERANCE)
@@ -1421,6 +1405,17 @@ mod tests {
             vals[diagonal] = kept;
             check(&mut solver, &vals);
         }
+    }
+
+    /// The 3-cell cube, a solver of its free DOFs (subtrees on two threads) and a
+    /// right-hand side over them.
+    fn three_cell_solver() -> (crate::Tissue, Solver, Vec<f64>) {
+        let t = crate::Tissue::paper_cube(3, crate::Material::default()).unwrap();
+        let (tets, dof) = t.solver_parts();
+        let n = t.free_dofs();
+        let solver = Solver::new(&t.mesh().nodes, &tets, &dof, n, true).unwrap();
+        let b = (0..n).map(|i| ((i * 7919) % 13) as f64 - 6.0).collect();
+        (t, solver, b)
     }
 
     /// The renewals counted in `stats`: by the rule, at the age limit, after a stale
