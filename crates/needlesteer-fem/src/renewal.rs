@@ -91,6 +91,11 @@ impl Renewal {
         self.last = cost;
     }
 
+    /// The solves counted in the cycle.
+    pub(crate) fn solves(&self) -> usize {
+        self.solves
+    }
+
     /// Whether the factor is due to be computed anew: the last solve cost more than
     /// the cycle's mean cost per solve, `c_a > g(a)`.
     pub(crate) fn due(&self) -> bool {

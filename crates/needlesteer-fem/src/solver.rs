@@ -140,10 +140,8 @@ struct Factor {
     numeric: Numeric,
     /// The solves' split of the supernodes into two independent subtrees.
     subtree: SubtreeSolve,
-    /// Solves since `values` was computed, `None` before the first factorization.
-    age: Option<usize>,
     /// The costs of the factor's cycle, which say when it is due to be computed anew
-    /// ([`crate::renewal`]).
+    /// ([`crate::renewal`]), and its age ([`Factor::age`]).
     renewal: Renewal,
     /// Whether the two subtrees' solves run on two threads ([`crate::parallel`]).
     parallel: bool,
@@ -389,7 +387,7 @@ fn solve_parts(
     tolerance: f64,
 ) -> Result<(), FemError> {
     stats.solves += 1;
-    match factor.age {
+    match factor.age() {
         None => {}
         Some(age) if age >= MAX_FACTOR_AGE => stats.renewals_at_age_limit += 1,
         Some(_) if factor.renewal.due() => stats.renewals_by_rule += 1,
@@ -397,7 +395,6 @@ fn solve_parts(
             let (k, converged) = iterate(factor, stats, a, rhs, tolerance, MAX_PCG_ITERATIONS);
             if converged {
                 factor.renewal.record(k);
-                factor.age = factor.age.map(|age| age + 1);
                 return Ok(());
             }
             stats.renewals_after_stale_failure += 1;
@@ -688,7 +685,6 @@ impl Factor {
             parallel,
             symbolic,
             version: pattern.version,
-            age: None,
             renewal,
             factored_spring: None,
             update: None,
@@ -718,8 +714,15 @@ impl Factor {
             )?,
         }
         self.half.store(&self.values);
-        self.age = Some(0);
         Ok(())
+    }
+
+    /// Solves served since `values` was computed, the fresh solve after the
+    /// factorization excluded; `None` before the first factorization's solve. Every
+    /// solve on the factor is counted in its cycle ([`Renewal::solves`]): the fresh one
+    /// after [`Renewal::restart`], each converged stale one after it.
+    fn age(&self) -> Option<usize> {
+        self.renewal.solves().checked_sub(1)
     }
 
     /// The term `c u uᵀ` forward-solved with the stored factor ([`SolvedTerm`]).
@@ -1003,12 +1006,12 @@ mod tests {
         let vals0 = t.system_matrix(1.0, 4e-4).unwrap().val().to_vec();
         let mut y = b.clone();
         solver.solve(&vals0, &mut y, PCG_TOLERANCE).unwrap();
-        assert_eq!(solver.factor.age, Some(0));
+        assert_eq!(solver.factor.age(), Some(0));
         // A changed matrix: the stiffness weighted 30 % more.
         let vals1 = t.system_matrix(1.0, 5.2e-4).unwrap().val().to_vec();
         let mut pcg = b.clone();
         solver.solve(&vals1, &mut pcg, PCG_TOLERANCE).unwrap();
-        assert_eq!(solver.factor.age, Some(1), "served by the stale factor");
+        assert_eq!(solver.factor.age(), Some(1), "served by the stale factor");
         let (_, mut fresh, _) = three_cell_solver();
         let mut direct = b.clone();
         fresh.solve(&vals1, &mut direct, PCG_TOLERANCE).unwrap();
@@ -1016,9 +1019,9 @@ mod tests {
         for _ in 1..MAX_FACTOR_AGE {
             solver.solve(&vals1, &mut b.clone(), PCG_TOLERANCE).unwrap();
         }
-        assert_eq!(solver.factor.age, Some(MAX_FACTOR_AGE));
+        assert_eq!(solver.factor.age(), Some(MAX_FACTOR_AGE));
         solver.solve(&vals1, &mut b.clone(), PCG_TOLERANCE).unwrap();
-        assert_eq!(solver.factor.age, Some(0), "computed anew");
+        assert_eq!(solver.factor.age(), Some(0), "computed anew");
         let stats = solver.stats();
         assert_eq!(
             (stats.solves, stats.factorizations),
@@ -1040,11 +1043,11 @@ mod tests {
         for k in 0..40 {
             let weight = 4e-4 * 1.03f64.powi(k);
             let vals = t.system_matrix(1.0, weight).unwrap().val().to_vec();
-            let (age, due) = (solver.factor.age, solver.factor.renewal.due());
+            let (age, due) = (solver.factor.age(), solver.factor.renewal.due());
             solver
                 .solve(&vals, &mut b.clone(), STEP_PCG_TOLERANCE)
                 .unwrap();
-            if k > 0 && solver.factor.age == Some(0) {
+            if k > 0 && solver.factor.age() == Some(0) {
                 renewals.push((age.unwrap(), due));
             }
         }
@@ -1077,7 +1080,7 @@ mod tests {
         let mut y = b.clone();
         solver.solve(&stiff, &mut y, STEP_PCG_TOLERANCE).unwrap();
         let stats = solver.stats();
-        assert_eq!(solver.factor.age, Some(0), "renewed");
+        assert_eq!(solver.factor.age(), Some(0), "renewed");
         assert_eq!(stats.factorizations, 2);
         assert_eq!(renewals(&stats), (0, 0, 1));
         assert!(stats.pcg_iterations > MAX_PCG_ITERATIONS, "{stats:?}");
@@ -1554,7 +1557,7 @@ mod tests {
         let mut y = b.clone();
         solver.solve(&vals, &mut y, PCG_TOLERANCE).unwrap();
         assert_eq!(
-            solver.factor.age,
+            solver.factor.age(),
             Some(1),
             "served by the smaller pattern's factor"
         );
