@@ -2,13 +2,14 @@
 # The viewer's part of the test suite: install the locked npm packages, build the bundle,
 # check that it matches the committed one (which the needlesteer binary embeds), and run
 # the browser tests against the release binary. Needs node/npm and Chromium
-# (/usr/bin/chromium, or CHROMIUM=path).
+# (/usr/bin/chromium, or CHROMIUM=path); both are installed with apt when missing.
 set -euo pipefail
 cd "$(dirname "$0")"
-if [ -z "${CHROMIUM:-}" ] && ! command -v chromium >/dev/null 2>&1; then
-    echo "viewer: installing Chromium (Debian package chromium) for the browser tests" >&2
-    apt-get install -y -qq chromium >/dev/null
+. ../tools/ensure-package.sh
+if [ -z "${CHROMIUM:-}" ]; then
+    ensure_package chromium "headless Chromium for the viewer's browser tests" command -v chromium
 fi
+ensure_package npm "node and npm build the viewer's bundle" command -v npm
 npm ci --no-audit --no-fund --loglevel=error
 npm run build --silent
 if ! cmp -s dist/viewer.js ../crates/needlesteer-experiments/assets/viewer.js; then
