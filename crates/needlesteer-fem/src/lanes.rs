@@ -3,8 +3,8 @@
 //! [`Lanes`] holds one `f64` per element and rounds every operation as the `f64`
 //! operation of each lane, so the written-out formulas of [`crate::element`] (generic
 //! over [`Real`]) give each element the results of its own scalar pass, bit for bit,
-//! while the processor works on the four elements in the same instructions (AVX where
-//! the processor has it, SSE2 otherwise).
+//! while the processor works on the four elements in the same instructions (the vector
+//! instructions the build targets).
 //!
 //! [`corotated4`] is [`Tet::deformation_gradient`], [`Tet::rotation_from`] and
 //! [`Tet::corotated`] for four elements. The polar iteration runs in step on all four:
@@ -295,25 +295,12 @@ mod tests {
             )
     }
 
-    /// The processor's AVX form of the lanes, as the element pass compiles them.
-    #[cfg(target_arch = "x86_64")]
-    #[target_feature(enable = "avx")]
-    unsafe fn corotated4_avx(
-        tets: [&Tet; LANES],
-        x: &[[Point3<f64>; 4]; LANES],
-        v: &[[Vector3<f64>; 4]; LANES],
-        guesses: [&Matrix3<f64>; LANES],
-        sink: impl FnMut(usize, Matrix3<f64>, &Corotated),
-    ) {
-        corotated4(tets, x, v, guesses, sink)
-    }
-
     proptest! {
         /// Four elements at once give each element its scalar pass's rotation and
         /// corotated quantities, bit for bit (`==` on every `f64`, and NaN where the
         /// scalar pass has NaN), whichever way each element's polar iteration goes:
         /// the plain Newton steps, the scaled ones or the SVD of a nearly inverted
-        /// element, mixed within one call; in both compiled forms.
+        /// element, mixed within one call.
         #[test]
         fn four_elements_at_once_are_four_scalar_passes(cases in prop::array::uniform4(case())) {
             let mesh = Mesh::cube(0.01, 1).unwrap();
@@ -365,13 +352,6 @@ mod tests {
             };
             let mut got = Vec::new();
             corotated4(tets, &xs, &vs, guess_refs, |l, r, c| got.push((l, bits(&(r, *c)))));
-            #[cfg(target_arch = "x86_64")]
-            if std::arch::is_x86_feature_detected!("avx") {
-                let mut avx = Vec::new();
-                // SAFETY: the processor has AVX.
-                unsafe { corotated4_avx(tets, &xs, &vs, guess_refs, |l, r, c| avx.push((l, bits(&(r, *c))))) };
-                prop_assert_eq!(&avx, &got);
-            }
             let want: Vec<(usize, Vec<u64>)> = want.iter().enumerate().map(|(l, w)| (l, bits(w))).collect();
             prop_assert_eq!(got, want);
         }

@@ -36,23 +36,19 @@
 //! grown pattern is analysed when the factor is next computed.
 
 use crate::element::Tet;
-use crate::half::HalfValues;
 use crate::rank_update::{RankUpdate, SolvedTerm};
 use crate::renewal::{factorization_cost, Renewal};
-use crate::subtree_factor::SubtreeFactor;
-use crate::subtree_solve::SubtreeSolve;
 use crate::FemError;
 use faer::dyn_stack::{MemBuffer, MemStack};
-use faer::linalg::cholesky::llt::factor::LltError;
 use faer::perm::PermRef;
-use faer::sparse::linalg::cholesky::supernodal::SymbolicSupernodalCholesky;
+use faer::sparse::linalg::cholesky::supernodal::{SupernodalLltRef, SymbolicSupernodalCholesky};
 use faer::sparse::linalg::cholesky::{
     factorize_symbolic_cholesky, CholeskySymbolicParams, SymbolicCholesky, SymbolicCholeskyRaw,
     SymmetricOrdering,
 };
 use faer::sparse::linalg::SupernodalThreshold;
 use faer::sparse::{Pair, SparseColMatRef, SymbolicSparseColMat};
-use faer::{Par, Side};
+use faer::{Conj, Par, Side};
 use nalgebra::Point3;
 use rustc_hash::FxHashMap as HashMap;
 use std::borrow::Cow;
@@ -123,44 +119,32 @@ pub(crate) struct Pattern {
 
 /// A symbolic analysis, the numeric factor computed on it, and reusable storage.
 ///
-/// The factor is computed in single precision and stored for the solves in half
-/// precision ([`crate::half`]): it only preconditions conjugate gradients, which work
-/// in double precision and reach their tolerance whatever the factor's rounding; a
-/// triangular solve with it reads a quarter of the bytes of a double-precision one.
+/// The factor is faer's supernodal Cholesky factor, computed and stored in single
+/// precision: it only preconditions conjugate gradients, which work in double precision
+/// and reach their tolerance whatever the factor's rounding, and a triangular solve with
+/// it reads half the bytes of a double-precision one.
 struct Factor {
     symbolic: SymbolicCholesky<usize>,
     /// The [`Pattern::version`] analysed.
     version: usize,
+    /// The factor's values (faer's supernodal layout).
     values: Vec<f32>,
-    /// The factor's values in half precision, what the solves read ([`crate::half`]).
-    half: HalfValues,
+    /// The matrix's values rounded to single precision, what faer factors.
+    matrix: Vec<f32>,
+    /// faer's scratch for the factorization and the triangular solves.
+    scratch: MemBuffer,
     /// A right-hand side in the factor's order, rounded to single precision.
     work: Vec<f32>,
-    /// How the numeric factor is computed.
-    numeric: Numeric,
-    /// The solves' split of the supernodes into two independent subtrees.
-    subtree: SubtreeSolve,
     /// The costs of the factor's cycle, which say when it is due to be computed anew
     /// ([`crate::renewal`]), and its age ([`Factor::age`]).
     renewal: Renewal,
-    /// Whether the two subtrees' solves run on two threads ([`crate::parallel`]).
+    /// Whether faer's factorization runs on the rayon pool's threads
+    /// ([`crate::parallel`]).
     parallel: bool,
     /// The moving spring of the factored matrix, forward-solved.
     factored_spring: Option<SolvedTerm>,
     /// The present solve's update for the spring's move ([`crate::rank_update`]).
     update: Option<RankUpdate>,
-}
-
-/// How a [`Factor`]'s numeric factorization is computed.
-enum Numeric {
-    /// On parts of the elimination tree at once ([`crate::subtree_factor`]).
-    Parts(Box<SubtreeFactor>),
-    /// faer's serial factorization (where [`SubtreeFactor::new`] declines), with the
-    /// matrix values rounded to single precision and faer's scratch.
-    Faer {
-        matrix: Vec<f32>,
-        scratch: MemBuffer,
-    },
 }
 
 /// Most solves one numeric factorization serves as the preconditioner of conjugate
@@ -486,34 +470,6 @@ fn block_slots(
     result.map(|()| out)
 }
 
-/// faer's serial numeric factorization of the matrix with CSC values `vals` on
-/// `pattern` (analysed by `symbolic`), rounded into `matrix`, into `values`.
-fn faer_factorize(
-    symbolic: &SymbolicCholesky<usize>,
-    pattern: &Pattern,
-    vals: &[f64],
-    matrix: &mut [f32],
-    scratch: &mut MemBuffer,
-    values: &mut [f32],
-) -> Result<(), FemError> {
-    for (m, v) in matrix.iter_mut().zip(vals) {
-        *m = *v as f32;
-    }
-    let mat = SparseColMatRef::new(pattern.csc.as_ref(), &matrix[..]);
-    symbolic
-        .factorize_numeric_llt(
-            values,
-            mat,
-            Side::Lower,
-            Default::default(),
-            Par::Seq,
-            MemStack::new(scratch),
-            Default::default(),
-        )
-        .map(|_| ())
-        .map_err(factorization_error)
-}
-
 /// The supernodal part of an analysis (always there: [`analyse`] forces it).
 fn supernodal(
     symbolic: &SymbolicCholesky<usize>,
@@ -659,29 +615,21 @@ impl Factor {
     fn new(pattern: &Pattern, order: &Order, parallel: bool) -> Result<Self, FemError> {
         let symbolic = analyse(&pattern.csc, order)?;
         let n = pattern.csc.ncols();
-        let subtree = SubtreeSolve::new(supernodal(&symbolic)?);
         let renewal = Renewal::new(factorization_cost(supernodal(&symbolic)?));
-        let Some(perm) = symbolic.perm() else {
+        if symbolic.perm().is_none() {
             return Err(FemError::Factorization(
                 "the symbolic analysis has no fill-reducing order".into(),
             ));
-        };
-        let numeric =
-            match SubtreeFactor::new(&pattern.csc, supernodal(&symbolic)?, perm.arrays().1) {
-                Some(parts) => Numeric::Parts(Box::new(parts)),
-                None => Numeric::Faer {
-                    matrix: vec![0.0; pattern.csc.row_idx().len()],
-                    scratch: MemBuffer::new(
-                        symbolic.factorize_numeric_llt_scratch::<f32>(Par::Seq, Default::default()),
-                    ),
-                },
-            };
+        }
+        let scratch = faer::dyn_stack::StackReq::any_of(&[
+            symbolic.factorize_numeric_llt_scratch::<f32>(par(true), Default::default()),
+            supernodal(&symbolic)?.solve_in_place_scratch::<f32>(1, par(true)),
+        ]);
         Ok(Self {
             values: vec![0.0; symbolic.len_val()],
-            half: HalfValues::new(symbolic.len_val()),
+            matrix: vec![0.0; pattern.csc.row_idx().len()],
+            scratch: MemBuffer::new(scratch),
             work: vec![0.0; n],
-            numeric,
-            subtree,
             parallel,
             symbolic,
             version: pattern.version,
@@ -691,30 +639,26 @@ impl Factor {
         })
     }
 
-    /// The numeric factorization of the matrix with CSC values `vals` on `pattern`
-    /// (the one analysed), in single precision, stored in half precision.
+    /// The numeric factorization `A = L Lᵀ` of the matrix with CSC values `vals` on
+    /// `pattern` (the one analysed), by faer in single precision.
     fn factorize(&mut self, pattern: &Pattern, vals: &[f64]) -> Result<(), FemError> {
         debug_assert_eq!(self.version, pattern.version);
-        match &mut self.numeric {
-            Numeric::Parts(parts) => parts
-                .factorize(
-                    supernodal(&self.symbolic)?,
-                    vals,
-                    &mut self.values,
-                    self.parallel,
-                )
-                .map_err(|index| factorization_error(LltError::NonPositivePivot { index }))?,
-            Numeric::Faer { matrix, scratch } => faer_factorize(
-                &self.symbolic,
-                pattern,
-                vals,
-                matrix,
-                scratch,
-                &mut self.values,
-            )?,
+        for (m, v) in self.matrix.iter_mut().zip(vals) {
+            *m = *v as f32;
         }
-        self.half.store(&self.values);
-        Ok(())
+        let mat = SparseColMatRef::new(pattern.csc.as_ref(), &self.matrix[..]);
+        self.symbolic
+            .factorize_numeric_llt(
+                &mut self.values,
+                mat,
+                Side::Lower,
+                Default::default(),
+                par(self.parallel),
+                MemStack::new(&mut self.scratch),
+                Default::default(),
+            )
+            .map(|_| ())
+            .map_err(factorization_error)
     }
 
     /// Solves served since `values` was computed, the fresh solve after the
@@ -725,23 +669,31 @@ impl Factor {
         self.renewal.solves().checked_sub(1)
     }
 
+    /// `y ← L⁻¹ y` (`forward`) or `y ← L⁻ᵀ y`, `y` in the analysis's order.
+    fn triangular_solve(&mut self, y: &mut [f32], forward: bool) {
+        let Ok(symbolic) = supernodal(&self.symbolic) else {
+            return;
+        };
+        let llt = SupernodalLltRef::new(symbolic, &self.values);
+        let rhs = faer::MatMut::from_column_major_slice_mut(y, y.len(), 1);
+        let stack = MemStack::new(&mut self.scratch);
+        if forward {
+            llt.l_solve_with_conj(Conj::No, rhs, Par::Seq, stack);
+        } else {
+            llt.l_transpose_solve_with_conj(Conj::No, rhs, Par::Seq, stack);
+        }
+    }
+
     /// The term `c u uᵀ` forward-solved with the stored factor ([`SolvedTerm`]).
     fn solve_term(&mut self, u: Vec<f64>, c: f64) -> SolvedTerm {
         let mut v = vec![0.0; u.len()];
-        if let (Ok(symbolic), Some(perm)) = (supernodal(&self.symbolic), self.symbolic.perm()) {
+        if let Some(perm) = self.symbolic.perm() {
             for (w, f) in v.iter_mut().zip(perm.arrays().0) {
                 *w = u[*f] as f32;
             }
-            let nonzero: Vec<usize> = (0..v.len()).filter(|i| v[*i] != 0.0).collect();
-            self.subtree
-                .forward_sparse(symbolic, &self.half, &mut v, &nonzero);
+            self.triangular_solve(&mut v, true);
         }
-        SolvedTerm {
-            d: self.half.solve_scale() * c,
-            u,
-            c,
-            v,
-        }
+        SolvedTerm { d: c, u, c, v }
     }
 
     /// Sets the update of the next solves for the moving spring `spring` of their
@@ -762,38 +714,46 @@ impl Factor {
         solved.is_some()
     }
 
-    /// `z ← M'⁻¹ r` with the stored factor (in half precision) and the present update
-    /// for the moving spring, if any ([`crate::rank_update`]): permuted into the
-    /// analysis's order (the fill-reducing order with faer's postorder of the
-    /// elimination tree), solved forward and backward on two subtrees at once
-    /// ([`SubtreeSolve`]) with the update between, permuted back and scaled.
+    /// `z ← M'⁻¹ r` with the stored factor and the present update for the moving
+    /// spring, if any ([`crate::rank_update`]): permuted into the analysis's order (the
+    /// fill-reducing order with faer's postorder of the elimination tree), solved
+    /// forward and backward by faer with the update between, and permuted back.
     /// Returns `r · z`, summed in index order from `−0` (as `Iterator::sum`), in the
     /// pass that writes `z`.
     fn precondition(&mut self, r: &[f64], z: &mut [f64]) -> f64 {
-        // Factor::new accepts only supernodal analyses with an order (else: no
-        // preconditioner).
-        let (Ok(symbolic), Some(perm)) = (supernodal(&self.symbolic), self.symbolic.perm()) else {
+        // Factor::new accepts only analyses with an order.
+        let Some(perm) = self.symbolic.perm() else {
             z.copy_from_slice(r);
             return r.iter().map(|r| r * r).sum();
         };
-        let (fwd, inv) = perm.arrays();
-        for (w, f) in self.work.iter_mut().zip(fwd) {
+        let (fwd, _) = perm.arrays();
+        let mut work = std::mem::take(&mut self.work);
+        for (w, f) in work.iter_mut().zip(fwd) {
             *w = r[*f] as f32;
         }
-        self.subtree
-            .forward(symbolic, &self.half, &mut self.work, self.parallel);
+        self.triangular_solve(&mut work, true);
         if let Some(update) = &self.update {
-            update.apply(&mut self.work);
+            update.apply(&mut work);
         }
-        self.subtree
-            .backward(symbolic, &self.half, &mut self.work, self.parallel);
-        let scale = self.half.solve_scale();
+        self.triangular_solve(&mut work, false);
+        let inv = self.symbolic.perm().map(|p| p.arrays().1).unwrap_or(&[]);
         let mut rz = -0.0;
         for ((z, i), r) in z.iter_mut().zip(inv).zip(r) {
-            *z = f64::from(self.work[*i]) * scale;
+            *z = f64::from(work[*i]);
             rz += r * *z;
         }
+        self.work = work;
         rz
+    }
+}
+
+/// faer's parallelism for a factorization: the rayon pool's threads or the calling
+/// thread.
+fn par(parallel: bool) -> Par {
+    if parallel {
+        Par::rayon(0)
+    } else {
+        Par::Seq
     }
 }
 
@@ -1083,7 +1043,9 @@ mod tests {
         assert_eq!(solver.factor.age(), Some(0), "renewed");
         assert_eq!(stats.factorizations, 2);
         assert_eq!(renewals(&stats), (0, 0, 1));
-        assert!(stats.pcg_iterations > MAX_PCG_ITERATIONS, "{stats:?}");
+        // The stale run's iterations are counted; the fresh factor's first guess may
+        // already be within the tolerance.
+        assert!(stats.pcg_iterations >= MAX_PCG_ITERATIONS, "{stats:?}");
         let (_, mut fresh, _) = three_cell_solver();
         let mut direct = b.clone();
         fresh
@@ -1241,173 +1203,42 @@ mod tests {
         }
     }
 
-    /// The preconditioner's solve on two subtrees at once agrees with faer's serial
-    /// supernodal solve (the same factor, as stored in half precision) to
-    /// single-precision rounding, on a pattern that splits evenly and on one grown by a
-    /// coupling of two far nodes, and `A y = b` holds to the half-precision factor's
-    /// accuracy (a relative residual of 7.4·10⁻⁴ on the first).
+    /// The preconditioner is the inverse of the factored matrix to single precision:
+    /// `A M⁻¹ b = b` to a relative residual below 10⁻⁴, on the 6-cell cube's pattern and
+    /// on one grown by a coupling of two far nodes; the factorization on the rayon
+    /// pool's threads agrees with the one on the calling thread to single-precision
+    /// rounding; a matrix that is not positive definite is an error, and the next
+    /// factorization serves again.
     #[test]
-    fn subtree_solve_matches_the_serial_supernodal_solve() {
-        use faer::sparse::linalg::cholesky::LltRef;
+    fn the_preconditioner_inverts_the_factored_matrix() {
         let (t, dof, n, mut solver) = six_cell_solver();
         let b: Vec<f64> = (0..n).map(|i| ((i * 7919) % 13) as f64 - 6.0).collect();
         let check = |solver: &mut Solver, vals: &[f64]| {
-            let [a, bb, top] = solver.factor.subtree.group_sizes();
-            assert!(a > 0 && bb > 0, "groups {a} / {bb} / {top}");
-            assert!(a.min(bb) * 3 > a.max(bb), "balanced: {a} / {bb}");
-            let mut split = vec![0.0; n];
-            solver.factor.precondition(&b, &mut split);
-            // The two subtrees one after the other: the same, bit for bit.
-            solver.factor.parallel = false;
-            let mut one_thread = vec![0.0; n];
-            solver.factor.precondition(&b, &mut one_thread);
-            solver.factor.parallel = true;
-            assert_eq!(one_thread, split);
-            let f = &mut solver.factor;
-            // faer's serial solve with the factor as stored: rounded to half precision.
-            let unscale = (1.0 / f.half.solve_scale().sqrt()) as f32;
-            let stored: Vec<f32> = f
-                .half
-                .values()
-                .iter()
-                .map(|h| crate::half::from_half(*h) * unscale)
-                .collect();
-            let mut serial: Vec<f32> = b.iter().map(|v| *v as f32).collect();
-            let mut scratch = MemBuffer::new(f.symbolic.solve_in_place_scratch::<f32>(1, Par::Seq));
-            LltRef::new(&f.symbolic, &stored).solve_in_place_with_conj(
-                faer::Conj::No,
-                faer::MatMut::from_column_major_slice_mut(&mut serial, n, 1),
-                Par::Seq,
-                MemStack::new(&mut scratch),
-            );
-            let serial: Vec<f64> = serial.iter().map(|v| f64::from(*v)).collect();
-            assert_close(&split, &serial, 1e-5);
-            let ay = times(&solver.pattern.csc, vals, &split);
-            let res = ay.iter().zip(&b).map(|(x, y)| (x - y).powi(2)).sum::<f64>();
+            let pool = rayon::ThreadPoolBuilder::new().num_threads(2).build().unwrap();
+            let mut z = vec![0.0; n];
+            let mut z_seq = vec![0.0; n];
+            for (parallel, z) in [(true, &mut z), (false, &mut z_seq)] {
+                solver.factor.parallel = parallel;
+                pool.install(|| solver.factor.factorize(&solver.pattern, vals))
+                    .unwrap();
+                solver.factor.precondition(&b, z);
+            }
+            assert_close(&z, &z_seq, 1e-5);
+            let az = times(&solver.pattern.csc, vals, &z);
+            let res = az.iter().zip(&b).map(|(x, y)| (x - y).powi(2)).sum::<f64>();
             let norm = b.iter().map(|y| y * y).sum::<f64>();
-            assert!(
-                (res / norm).sqrt() < 2e-3,
-                "residual {}",
-                (res / norm).sqrt()
-            );
-            // A right-hand side nonzero in four columns (in both subtrees and the top):
-            // the forward solve on their supernodes and those supernodes' ancestors
-            // alone agrees with the whole forward solve, which leaves the other columns
-            // zero.
-            let f = &mut solver.factor;
-            let symbolic = supernodal(&f.symbolic).unwrap();
-            let (col_b, col_top) = f.subtree.group_columns();
-            let cols = [1, col_b + 2, col_top + 1, n - 1];
-            let mut full = vec![0.0f32; n];
-            for (k, c) in cols.iter().enumerate() {
-                full[*c] = 1.0 + k as f32;
-            }
-            let mut sparse = full.clone();
-            f.subtree.forward(symbolic, &f.half, &mut full, true);
-            f.subtree
-                .forward_sparse(symbolic, &f.half, &mut sparse, &cols);
-            let support = |x: &[f32]| x.iter().filter(|v| **v != 0.0).count();
-            assert_eq!(support(&sparse), support(&full));
-            assert!(support(&full) < n / 2, "{} of {n}", support(&full));
-            let wide = |x: &[f32]| x.iter().map(|v| f64::from(*v)).collect::<Vec<_>>();
-            assert_close(&wide(&sparse), &wide(&full), 1e-6);
-        };
-        let a = t.system_matrix(1.0, 4e-4).unwrap();
-        solver.factor.factorize(&solver.pattern, a.val()).unwrap();
-        check(&mut solver, a.val());
-        let (pair, vals) = grow_across_the_top(&t, &dof, &mut solver, &a);
-        solver.factor.factorize(&solver.pattern, &vals).unwrap();
-        check(&mut solver, &vals);
-        // The node on the far side became an ancestor of the near one: it joined the
-        // top, and the near one stayed in the first group.
-        let inv = solver.factor.symbolic.perm().unwrap().arrays().1;
-        let column = |node: usize| inv[dof[3 * node].unwrap()];
-        let (col_b, col_top) = solver.factor.subtree.group_columns();
-        assert!(column(pair.0) >= col_top, "{} < {col_top}", column(pair.0));
-        assert!(column(pair.1) < col_b);
-    }
-
-    /// The factorization in parts ([`crate::subtree_factor`]) computes faer's serial
-    /// supernodal factor bit for bit: on two threads and on one, with the tree cut into
-    /// parts and the top separator's updates in two column ranges, also on a grown
-    /// pattern; a matrix that is not positive definite fails at faer's pivot, and the
-    /// next factorization is faer's factor again.
-    #[test]
-    fn factorization_in_parts_is_faers_serial_factor_bit_for_bit() {
-        let (t, dof, n, mut solver) = six_cell_solver();
-        let faer_factor = |f: &mut Factor, pattern: &Pattern, vals: &[f64]| {
-            let mut matrix = vec![0.0f32; vals.len()];
-            let mut scratch = MemBuffer::new(
-                f.symbolic
-                    .factorize_numeric_llt_scratch::<f32>(Par::Seq, Default::default()),
-            );
-            let mut want = vec![0.0f32; f.values.len()];
-            let result = faer_factorize(
-                &f.symbolic,
-                pattern,
-                vals,
-                &mut matrix,
-                &mut scratch,
-                &mut want,
-            );
-            (want, result)
-        };
-        let bits = |v: &[f32]| v.iter().map(|x| x.to_bits()).collect::<Vec<_>>();
-        let pool = rayon::ThreadPoolBuilder::new()
-            .num_threads(2)
-            .build()
-            .unwrap();
-        let check = |solver: &mut Solver, vals: &[f64]| {
-            let f = &mut solver.factor;
-            let parts = match &f.numeric {
-                Numeric::Parts(p) => Some(p.parts()),
-                Numeric::Faer { .. } => None,
-            };
-            let indexed = std::arch::is_x86_feature_detected!("avx2")
-                && std::arch::is_x86_feature_detected!("fma");
-            assert_eq!(parts.is_some(), indexed, "{parts:?}");
-            let Some(parts) = parts else { return };
-            assert!(parts >= 5, "{parts} parts");
-            let (want, result) = faer_factor(f, &solver.pattern, vals);
-            result.unwrap();
-            for parallel in [true, false] {
-                f.parallel = parallel;
-                f.values.fill(f32::NAN);
-                pool.install(|| f.factorize(&solver.pattern, vals)).unwrap();
-                assert!(bits(&f.values) == bits(&want), "parallel {parallel}");
-            }
+            assert!((res / norm).sqrt() < 1e-4, "residual {}", (res / norm).sqrt());
         };
         let a = t.system_matrix(1.0, 4e-4).unwrap();
         check(&mut solver, a.val());
-        // The widest supernode (the top separator) takes the split updates.
-        let symbolic = supernodal(&solver.factor.symbolic).unwrap();
-        let widest = (0..symbolic.n_supernodes())
-            .map(|s| symbolic.supernode_end()[s] - symbolic.supernode_begin()[s])
-            .max()
-            .unwrap();
-        assert!(
-            widest >= crate::subtree_factor::SPLIT_MIN_COLUMNS,
-            "{widest}"
-        );
-        // A grown pattern (a coupling across the top separator).
         let (_, mut vals) = grow_across_the_top(&t, &dof, &mut solver, &a);
         check(&mut solver, &vals);
-        // Not positive definite at the first or the last column of the factor's order
-        // (a leaf part's first supernode, the top's): the same error as faer's, and
-        // the positive definite matrix factorized after it is faer's factor again.
-        for at in [0, n - 1] {
-            let col = solver.factor.symbolic.perm().unwrap().arrays().0[at];
-            let diagonal = slot(&solver.pattern.csc, col, col).unwrap();
-            let kept = vals[diagonal];
-            vals[diagonal] = -1e12;
-            let f = &mut solver.factor;
-            let (_, want) = faer_factor(f, &solver.pattern, &vals);
-            let got = pool.install(|| f.factorize(&solver.pattern, &vals));
-            assert_eq!(format!("{got:?}"), format!("{want:?}"));
-            assert!(got.is_err());
-            vals[diagonal] = kept;
-            check(&mut solver, &vals);
-        }
+        let diagonal = solver.pattern.csc.col_ptr()[n / 2];
+        let kept = vals[diagonal];
+        vals[diagonal] = -1.0;
+        assert!(solver.factor.factorize(&solver.pattern, &vals).is_err());
+        vals[diagonal] = kept;
+        check(&mut solver, &vals);
     }
 
     /// The 3-cell cube, a solver of its free DOFs (subtrees on two threads) and a

@@ -403,11 +403,10 @@ impl Tissue {
     /// (see the module documentation). Fixed DOFs keep their positions. The inputs are
     /// checked before anything changes.
     pub fn step_coupled(&mut self, h: f64, ext: &External) -> Result<(), FemError> {
-        // A two-thread step runs inside the rayon pool, where a join hands its half to
-        // the other thread far faster than from outside, and keeps the other worker
-        // awake for its duration ([`crate::parallel`]).
+        // A parallel step runs inside the rayon pool, where a join hands its half to
+        // another thread far faster than from outside ([`crate::parallel`]).
         if self.parallel_step() && rayon::current_thread_index().is_none() {
-            return crate::parallel::in_pool_kept_awake(|| self.step_coupled(h, ext));
+            return crate::parallel::in_pool(|| self.step_coupled(h, ext));
         }
         positive("time step", h)?;
         ext.validate(self.x.len())?;
@@ -536,37 +535,6 @@ impl Tissue {
     /// product data into `out` (one entry per element of `range`), their node sums
     /// returned.
     fn element_range(
-        &self,
-        range: std::ops::Range<usize>,
-        out: (&mut [Matrix3<f64>], &mut [RotatedElement]),
-        a_m: f64,
-        a_k: f64,
-    ) -> NodeSums {
-        #[cfg(target_arch = "x86_64")]
-        if std::arch::is_x86_feature_detected!("avx") {
-            // SAFETY: the processor has AVX.
-            return unsafe { self.element_range_avx(range, out, a_m, a_k) };
-        }
-        self.element_range_body(range, out, a_m, a_k)
-    }
-
-    /// [`Tissue::element_range`] compiled for AVX (four elements' `f64` lanes in one
-    /// instruction; the same results).
-    #[cfg(target_arch = "x86_64")]
-    #[target_feature(enable = "avx")]
-    unsafe fn element_range_avx(
-        &self,
-        range: std::ops::Range<usize>,
-        out: (&mut [Matrix3<f64>], &mut [RotatedElement]),
-        a_m: f64,
-        a_k: f64,
-    ) -> NodeSums {
-        self.element_range_body(range, out, a_m, a_k)
-    }
-
-    /// The body of [`Tissue::element_range`].
-    #[inline(always)]
-    fn element_range_body(
         &self,
         range: std::ops::Range<usize>,
         out: (&mut [Matrix3<f64>], &mut [RotatedElement]),
