@@ -23,7 +23,7 @@ use crate::coupling::External;
 use crate::element::{Corotated, Tet};
 use crate::lanes::{corotated4, LANES};
 use crate::solver::Solver;
-use crate::system::{element_values, ElementSlots, RotatedElement, StepSystem};
+use crate::solver::{element_values, ElementSlots, RotatedElement, StepSystem};
 use crate::{FemError, Material, Mesh};
 use faer::sparse::SparseColMat;
 use nalgebra::{Matrix3, Point3, Vector3};

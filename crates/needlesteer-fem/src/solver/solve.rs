@@ -1,155 +1,31 @@
-//! The sparse solver of the tissue step.
-//!
-//! The system matrix `A` of a step is symmetric positive definite over the free degrees
-//! of freedom; its lower triangle is stored in compressed sparse columns (CSC). The
-//! pattern holds every entry that an element couples (in the fixed order of
-//! [`visit_entries`]), the whole diagonal, and the entries of node pairs that only
-//! external terms couple. Assembly adds into the CSC values through precomputed *slots*
-//! (an entry's position in the values), so a step never searches the pattern.
-//!
-//! The fill-reducing order is a nested dissection of the nodes
-//! ([`crate::mesh::nested_dissection`]), each node's free DOFs kept together. The
-//! supernodal symbolic Cholesky analysis of a pattern is done once and reused, with the
-//! factor's storage and the scratch buffers, by every numeric factorization `A = L Lᵀ`,
-//! which runs on parts of the elimination tree at once ([`crate::subtree_factor`]) and
-//! computes faer's serial factor, bit for bit.
-//! A numeric factor serves the next solves as the preconditioner of conjugate gradients
-//! (to a relative residual of [`PCG_TOLERANCE`] in a static solve, of
-//! [`STEP_PCG_TOLERANCE`] in a time step) until the renewal rule holds it due (the
-//! last solve cost more iterations than the factor's mean per solve so far, its
-//! factorization's estimated cost included, [`crate::renewal`]), until it is
-//! [`MAX_FACTOR_AGE`] solves old, or until conjugate gradients do not converge within
-//! [`MAX_PCG_ITERATIONS`] iterations; then it is computed anew. Between factorizations
-//! the preconditioner follows the matrix's moving spring (the needle's tip contact)
-//! exactly, by a Woodbury update between its forward and backward solves
-//! ([`crate::rank_update`]). A solve sees the matrix as an [`Operator`]: its products,
-//! its values when a factorization needs them, and its moving spring. A time step's
-//! matrix is applied element by element and assembled only then ([`crate::system`]);
-//! a matrix given by its values is multiplied on two halves of its columns. The factor's
-//! triangular solves run on the two subtrees below the top separator at once
-//! ([`crate::subtree_solve`]). A given matrix's halves run on two threads when the rayon
-//! pool has them, a time step's subtrees only on large meshes ([`crate::parallel`]),
-//! with the same arithmetic whatever the number of threads. When an external term
-//! couples a node pair for the first time, the pattern grows in place: the new entries
-//! are merged into their columns and every slot moves along. The factor of the smaller
-//! pattern stays the preconditioner (it is a factor of the same order and size); the
-//! grown pattern is analysed when the factor is next computed.
+//! The tissue's sparse solver: when the factor serves, when it is renewed, and the
+//! system matrix as an operator.
 
+use super::factor::{fill_reducing_order, Factor, Order};
+use super::pattern::{block_slots, Pattern};
+use super::pcg::pcg;
+use super::stats::SolveStats;
 use crate::element::Tet;
-use crate::rank_update::{RankUpdate, SolvedTerm};
-use crate::renewal::{factorization_cost, Renewal};
 use crate::FemError;
-use faer::dyn_stack::{MemBuffer, MemStack};
-use faer::perm::PermRef;
-use faer::sparse::linalg::cholesky::supernodal::{SupernodalLltRef, SymbolicSupernodalCholesky};
-use faer::sparse::linalg::cholesky::{
-    factorize_symbolic_cholesky, CholeskySymbolicParams, SymbolicCholesky, SymbolicCholeskyRaw,
-    SymmetricOrdering,
-};
-use faer::sparse::linalg::SupernodalThreshold;
-use faer::sparse::{Pair, SparseColMatRef, SymbolicSparseColMat};
-use faer::{Conj, Par, Side};
+use faer::sparse::SymbolicSparseColMat;
 use nalgebra::Point3;
-use rustc_hash::FxHashMap as HashMap;
 use std::borrow::Cow;
-
-/// A permutation of the free DOFs: (forward, inverse).
-type Order = (Vec<usize>, Vec<usize>);
 
 /// The tissue's sparse system: the fill-reducing order, the pattern and the factor.
 pub(crate) struct Solver {
     /// The fill-reducing DOF order.
-    order: Order,
+    pub(super) order: Order,
     /// The current pattern and its slots.
-    pattern: Pattern,
+    pub(super) pattern: Pattern,
     /// The last numeric factor, with the analysis of the pattern it was computed on.
-    factor: Factor,
+    pub(super) factor: Factor,
     /// What the solves so far took.
-    stats: SolveStats,
-}
-
-/// What the solves of a [`crate::Tissue`] took, counted over all solves.
-#[derive(Debug, Clone, Copy, Default, PartialEq, Eq)]
-pub struct SolveStats {
-    /// Solves.
-    pub solves: usize,
-    /// Numeric Cholesky factorizations: the first, then one per renewal (the three
-    /// counts below add up to the rest).
-    pub factorizations: usize,
-    /// Renewals because the last solve cost more than the factor's mean per solve, the
-    /// factorization's estimated cost included (the renewal rule of the private
-    /// `renewal` module).
-    pub renewals_by_rule: usize,
-    /// Renewals of a factor that had served the most solves one may (100).
-    pub renewals_at_age_limit: usize,
-    /// Renewals after a solve on the stale factor did not converge within the stale
-    /// solve's 6 iterations (those iterations are in `pcg_iterations`).
-    pub renewals_after_stale_failure: usize,
-    /// Conjugate-gradient iterations (each one product with the matrix and one solve
-    /// with the factor), those of runs that did not converge included.
-    pub pcg_iterations: usize,
-    /// Symbolic analyses (1 after construction; one more at each factorization after
-    /// the pattern grew).
-    pub analyses: usize,
-    /// Times the pattern grew (an external term coupled a node pair for the first
-    /// time).
-    pub pattern_growths: usize,
-    /// Forward solves for the moving spring ([`crate::External::moving_spring`]; each
-    /// less than half a preconditioner application): one at each factorization, and one
-    /// at each solve whose spring differs from the factored one.
-    pub spring_solves: usize,
-}
-
-/// A pattern with its slots.
-pub(crate) struct Pattern {
-    csc: SymbolicSparseColMat<usize>,
-    /// For each element entry in assembly order (the order of [`visit_entries`]), its
-    /// position in the CSC values. Four bytes: every assembly reads them all (at 12
-    /// cells 0.8 million of them), and the finest mesh's pattern
-    /// ([`crate::mesh::MAX_CELLS`]: about 4.3 million entries) is far below `u32::MAX`.
-    slots: Vec<u32>,
-    /// CSC slots of the lower-triangle entries of each externally coupled node block
-    /// (row-major 3×3, or `usize::MAX` for entries on fixed DOFs or above the diagonal).
-    extra_slots: HashMap<(usize, usize), [usize; 9]>,
-    /// How many node pairs `(a ≥ b)` only external terms couple.
-    extra_pairs: usize,
-    /// Growths so far: which pattern a factor's analysis belongs to.
-    version: usize,
-}
-
-/// A symbolic analysis, the numeric factor computed on it, and reusable storage.
-///
-/// The factor is faer's supernodal Cholesky factor, computed and stored in single
-/// precision: it only preconditions conjugate gradients, which work in double precision
-/// and reach their tolerance whatever the factor's rounding, and a triangular solve with
-/// it reads half the bytes of a double-precision one.
-struct Factor {
-    symbolic: SymbolicCholesky<usize>,
-    /// The [`Pattern::version`] analysed.
-    version: usize,
-    /// The factor's values (faer's supernodal layout).
-    values: Vec<f32>,
-    /// The matrix's values rounded to single precision, what faer factors.
-    matrix: Vec<f32>,
-    /// faer's scratch for the factorization and the triangular solves.
-    scratch: MemBuffer,
-    /// A right-hand side in the factor's order, rounded to single precision.
-    work: Vec<f32>,
-    /// The costs of the factor's cycle, which say when it is due to be computed anew
-    /// ([`crate::renewal`]), and its age ([`Factor::age`]).
-    renewal: Renewal,
-    /// Whether faer's factorization runs on the rayon pool's threads
-    /// ([`crate::parallel`]).
-    parallel: bool,
-    /// The moving spring of the factored matrix, forward-solved.
-    factored_spring: Option<SolvedTerm>,
-    /// The present solve's update for the spring's move ([`crate::rank_update`]).
-    update: Option<RankUpdate>,
+    pub(super) stats: SolveStats,
 }
 
 /// Most solves one numeric factorization serves as the preconditioner of conjugate
 /// gradients before it is computed anew; it is renewed sooner when the solves on it
-/// cost more than their mean, the factorization's cost included ([`crate::renewal`]).
+/// cost more than their mean, the factorization's cost included ([`crate::solver::renewal`]).
 /// In the Figure 8 bench a factor serves 39 solves on average at 8 cells and 31 at 16.
 pub const MAX_FACTOR_AGE: usize = 100;
 
@@ -188,17 +64,6 @@ impl std::fmt::Debug for Solver {
             .field("stats", &self.stats)
             .finish()
     }
-}
-
-/// A pattern whose entry `slot` does not fit the four-byte tissue slots.
-fn too_many_entries(slot: usize) -> FemError {
-    FemError::Factorization(format!(
-        "pattern entry {slot} past the 2^32 entries of the tissue slots"
-    ))
-}
-
-fn factorization_error(e: impl std::fmt::Debug) -> FemError {
-    FemError::Factorization(format!("{e:?}"))
 }
 
 impl Solver {
@@ -338,16 +203,16 @@ pub(crate) trait Operator {
     /// The CSC values of `A`'s lower triangle on `pattern`.
     fn values(&self, pattern: &Pattern) -> Cow<'_, [f64]>;
     /// The moving spring `c u uᵀ` that `A` holds, if any (`u` over the free DOFs, `c` in
-    /// `A`'s units), which the preconditioner follows ([`crate::rank_update`]).
+    /// `A`'s units), which the preconditioner follows ([`crate::solver::rank_update`]).
     fn moving_spring(&self) -> Option<(Vec<f64>, f64)> {
         None
     }
 }
 
 /// A matrix given by its CSC values.
-struct Assembled<'a> {
-    csc: &'a SymbolicSparseColMat<usize>,
-    vals: &'a [f64],
+pub(super) struct Assembled<'a> {
+    pub(super) csc: &'a SymbolicSparseColMat<usize>,
+    pub(super) vals: &'a [f64],
 }
 
 impl Operator for Assembled<'_> {
@@ -423,340 +288,6 @@ fn iterate(
     (k, converged)
 }
 
-/// The fill-reducing order of the free DOFs: nested dissection of the nodes, each
-/// node's free DOFs in axis order.
-fn fill_reducing_order(nodes: &[Point3<f64>], dof: &[Option<usize>], free: usize) -> Order {
-    let mut fwd = Vec::with_capacity(free);
-    for node in crate::mesh::nested_dissection(nodes) {
-        fwd.extend((0..3).filter_map(|axis| dof[3 * node + axis]));
-    }
-    let mut inv = vec![0; free];
-    for (i, d) in fwd.iter().enumerate() {
-        inv[*d] = i;
-    }
-    (fwd, inv)
-}
-
-/// The position of entry `(r, c)` in the CSC values of `pattern`.
-///
-/// The pattern is built from every entry that is later written, so a miss is a broken
-/// invariant: it is an error, never a write into some other entry.
-fn slot(pattern: &SymbolicSparseColMat<usize>, r: usize, c: usize) -> Result<usize, FemError> {
-    let range = pattern.col_range(c);
-    let rows = &pattern.row_idx()[range.clone()];
-    rows.binary_search(&r)
-        .map(|i| range.start + i)
-        .map_err(|_| FemError::MissingPatternEntry { row: r, col: c })
-}
-
-/// The CSC slots of node block `(a, b)` in `pattern` (row-major, `usize::MAX` for
-/// entries not stored), or the first of its entries that the pattern does not hold.
-fn block_slots(
-    pattern: &SymbolicSparseColMat<usize>,
-    dof: &[Option<usize>],
-    a: usize,
-    b: usize,
-) -> Result<[usize; 9], FemError> {
-    let mut out = [usize::MAX; 9];
-    let mut result = Ok(());
-    for_block_entries(dof, a, b, |k, r, c| {
-        if result.is_ok() {
-            match slot(pattern, r, c) {
-                Ok(s) => out[k] = s,
-                Err(e) => result = Err(e),
-            }
-        }
-    });
-    result.map(|()| out)
-}
-
-/// The supernodal part of an analysis (always there: [`analyse`] forces it).
-fn supernodal(
-    symbolic: &SymbolicCholesky<usize>,
-) -> Result<&SymbolicSupernodalCholesky<usize>, FemError> {
-    match symbolic.raw() {
-        SymbolicCholeskyRaw::Supernodal(s) => Ok(s),
-        SymbolicCholeskyRaw::Simplicial(_) => Err(FemError::Factorization(
-            "the symbolic analysis is simplicial, not supernodal".into(),
-        )),
-    }
-}
-
-/// The supernodal symbolic Cholesky analysis of `pattern` in the order `order`.
-fn analyse(
-    pattern: &SymbolicSparseColMat<usize>,
-    order: &Order,
-) -> Result<SymbolicCholesky<usize>, FemError> {
-    let perm = PermRef::new_checked(&order.0, &order.1, pattern.ncols());
-    factorize_symbolic_cholesky(
-        pattern.as_ref(),
-        Side::Lower,
-        SymmetricOrdering::Custom(perm),
-        CholeskySymbolicParams {
-            supernodal_flop_ratio_threshold: SupernodalThreshold::FORCE_SUPERNODAL,
-            ..Default::default()
-        },
-    )
-    .map_err(factorization_error)
-}
-
-impl Pattern {
-    /// Zeroed CSC values for the pattern.
-    pub(crate) fn zero_values(&self) -> Vec<f64> {
-        vec![0.0; self.csc.row_idx().len()]
-    }
-
-    /// The slots of the tissue entries, in assembly order: element entries in the
-    /// order of [`visit_entries`].
-    pub(crate) fn tissue_slots(&self) -> &[u32] {
-        &self.slots
-    }
-
-    /// The slots of node block `(a, b)`, `a ≥ b`, of an external term (see
-    /// [`Solver::ensure_blocks`]); `usize::MAX` marks entries not stored.
-    ///
-    /// # Panics
-    /// If the block was never passed to [`Solver::ensure_blocks`].
-    pub(crate) fn extra_slots(&self, a: usize, b: usize) -> [usize; 9] {
-        self.extra_slots[&(a, b)]
-    }
-
-    /// The pattern of the tissue entries, with their slots.
-    fn new(tets: &[Tet], dof: &[Option<usize>], free: usize) -> Result<Self, FemError> {
-        let mut pairs = Vec::new();
-        visit_entries(tets, dof, |_, r, c| pairs.push(Pair::new(r, c)));
-        let elements = pairs.len();
-        pairs.extend((0..free).map(|d| Pair::new(d, d)));
-        let (csc, _) = SymbolicSparseColMat::try_new_from_indices(free, free, &pairs)
-            .map_err(factorization_error)?;
-        let slots = pairs[..elements]
-            .iter()
-            .map(|p| {
-                let s = slot(&csc, p.row, p.col)?;
-                u32::try_from(s).map_err(|_| too_many_entries(s))
-            })
-            .collect::<Result<Vec<_>, _>>()?;
-        Ok(Self {
-            csc,
-            slots,
-            extra_slots: HashMap::default(),
-            extra_pairs: 0,
-            version: 0,
-        })
-    }
-
-    /// Adds the entries of node blocks `blocks` (`a ≥ b`, not all held) to the pattern:
-    /// merged into their columns in row order, every slot moved to its entry's new
-    /// position; then gives the blocks their slots.
-    fn grow(&mut self, dof: &[Option<usize>], blocks: &[(usize, usize)]) -> Result<(), FemError> {
-        let mut add = Vec::new();
-        for &(a, b) in blocks {
-            for_block_entries(dof, a, b, |_, r, c| {
-                if slot(&self.csc, r, c).is_err() {
-                    add.push((c, r));
-                }
-            });
-        }
-        add.sort_unstable();
-        add.dedup();
-        let n = self.csc.ncols();
-        let (old_ptr, old_rows) = (self.csc.col_ptr(), self.csc.row_idx());
-        let mut col_ptr = Vec::with_capacity(n + 1);
-        let mut rows = Vec::with_capacity(old_rows.len() + add.len());
-        let mut moved = vec![0; old_rows.len()];
-        let mut new = add.iter().peekable();
-        col_ptr.push(0);
-        for c in 0..n {
-            let mut old = old_ptr[c]..old_ptr[c + 1];
-            loop {
-                let next_new = new.peek().filter(|(col, _)| *col == c).map(|(_, r)| *r);
-                match (old.clone().next(), next_new) {
-                    (Some(p), Some(r)) if r < old_rows[p] => {
-                        rows.push(r);
-                        new.next();
-                    }
-                    (None, Some(r)) => {
-                        rows.push(r);
-                        new.next();
-                    }
-                    (Some(p), _) => {
-                        moved[p] = rows.len();
-                        rows.push(old_rows[p]);
-                        old.next();
-                    }
-                    (None, None) => break,
-                }
-            }
-            col_ptr.push(rows.len());
-        }
-        self.csc = SymbolicSparseColMat::new_checked(n, n, col_ptr, None, rows);
-        for s in &mut self.slots {
-            let m = moved[*s as usize];
-            *s = u32::try_from(m).map_err(|_| too_many_entries(m))?;
-        }
-        for block in self.extra_slots.values_mut() {
-            for s in block.iter_mut().filter(|s| **s != usize::MAX) {
-                *s = moved[*s];
-            }
-        }
-        for &(a, b) in blocks {
-            let s = block_slots(&self.csc, dof, a, b)?;
-            self.extra_slots.insert((a, b), s);
-        }
-        self.extra_pairs += blocks.len();
-        self.version += 1;
-        Ok(())
-    }
-}
-
-impl Factor {
-    /// The symbolic analysis of `pattern` in the order `order`, with storage for its
-    /// factor.
-    fn new(pattern: &Pattern, order: &Order, parallel: bool) -> Result<Self, FemError> {
-        let symbolic = analyse(&pattern.csc, order)?;
-        let n = pattern.csc.ncols();
-        let renewal = Renewal::new(factorization_cost(supernodal(&symbolic)?));
-        if symbolic.perm().is_none() {
-            return Err(FemError::Factorization(
-                "the symbolic analysis has no fill-reducing order".into(),
-            ));
-        }
-        let scratch = faer::dyn_stack::StackReq::any_of(&[
-            symbolic.factorize_numeric_llt_scratch::<f32>(par(true), Default::default()),
-            supernodal(&symbolic)?.solve_in_place_scratch::<f32>(1, par(true)),
-        ]);
-        Ok(Self {
-            values: vec![0.0; symbolic.len_val()],
-            matrix: vec![0.0; pattern.csc.row_idx().len()],
-            scratch: MemBuffer::new(scratch),
-            work: vec![0.0; n],
-            parallel,
-            symbolic,
-            version: pattern.version,
-            renewal,
-            factored_spring: None,
-            update: None,
-        })
-    }
-
-    /// The numeric factorization `A = L Lᵀ` of the matrix with CSC values `vals` on
-    /// `pattern` (the one analysed), by faer in single precision.
-    fn factorize(&mut self, pattern: &Pattern, vals: &[f64]) -> Result<(), FemError> {
-        debug_assert_eq!(self.version, pattern.version);
-        for (m, v) in self.matrix.iter_mut().zip(vals) {
-            *m = *v as f32;
-        }
-        let mat = SparseColMatRef::new(pattern.csc.as_ref(), &self.matrix[..]);
-        self.symbolic
-            .factorize_numeric_llt(
-                &mut self.values,
-                mat,
-                Side::Lower,
-                Default::default(),
-                par(self.parallel),
-                MemStack::new(&mut self.scratch),
-                Default::default(),
-            )
-            .map(|_| ())
-            .map_err(factorization_error)
-    }
-
-    /// Solves served since `values` was computed, the fresh solve after the
-    /// factorization excluded; `None` before the first factorization's solve. Every
-    /// solve on the factor is counted in its cycle ([`Renewal::solves`]): the fresh one
-    /// after [`Renewal::restart`], each converged stale one after it.
-    fn age(&self) -> Option<usize> {
-        self.renewal.solves().checked_sub(1)
-    }
-
-    /// `y ← L⁻¹ y` (`forward`) or `y ← L⁻ᵀ y`, `y` in the analysis's order.
-    fn triangular_solve(&mut self, y: &mut [f32], forward: bool) {
-        let Ok(symbolic) = supernodal(&self.symbolic) else {
-            return;
-        };
-        let llt = SupernodalLltRef::new(symbolic, &self.values);
-        let rhs = faer::MatMut::from_column_major_slice_mut(y, y.len(), 1);
-        let stack = MemStack::new(&mut self.scratch);
-        if forward {
-            llt.l_solve_with_conj(Conj::No, rhs, Par::Seq, stack);
-        } else {
-            llt.l_transpose_solve_with_conj(Conj::No, rhs, Par::Seq, stack);
-        }
-    }
-
-    /// The term `c u uᵀ` forward-solved with the stored factor ([`SolvedTerm`]).
-    fn solve_term(&mut self, u: Vec<f64>, c: f64) -> SolvedTerm {
-        let mut v = vec![0.0; u.len()];
-        if let Some(perm) = self.symbolic.perm() {
-            for (w, f) in v.iter_mut().zip(perm.arrays().0) {
-                *w = u[*f] as f32;
-            }
-            self.triangular_solve(&mut v, true);
-        }
-        SolvedTerm { d: c, u, c, v }
-    }
-
-    /// Sets the update of the next solves for the moving spring `spring` of their
-    /// matrix (see [`crate::rank_update`]); returns whether that took a forward solve
-    /// (the spring differs from the factored one).
-    fn follow(&mut self, spring: Option<(Vec<f64>, f64)>) -> bool {
-        let unchanged = match (&spring, &self.factored_spring) {
-            (Some((u, c)), Some(f)) => *u == f.u && *c == f.c,
-            (None, None) => true,
-            _ => false,
-        };
-        if unchanged {
-            self.update = None;
-            return false;
-        }
-        let solved = spring.map(|(u, c)| self.solve_term(u, c));
-        self.update = RankUpdate::new(solved.as_ref(), self.factored_spring.as_ref());
-        solved.is_some()
-    }
-
-    /// `z ← M'⁻¹ r` with the stored factor and the present update for the moving
-    /// spring, if any ([`crate::rank_update`]): permuted into the analysis's order (the
-    /// fill-reducing order with faer's postorder of the elimination tree), solved
-    /// forward and backward by faer with the update between, and permuted back.
-    /// Returns `r · z`, summed in index order from `−0` (as `Iterator::sum`), in the
-    /// pass that writes `z`.
-    fn precondition(&mut self, r: &[f64], z: &mut [f64]) -> f64 {
-        // Factor::new accepts only analyses with an order.
-        let Some(perm) = self.symbolic.perm() else {
-            z.copy_from_slice(r);
-            return r.iter().map(|r| r * r).sum();
-        };
-        let (fwd, _) = perm.arrays();
-        let mut work = std::mem::take(&mut self.work);
-        for (w, f) in work.iter_mut().zip(fwd) {
-            *w = r[*f] as f32;
-        }
-        self.triangular_solve(&mut work, true);
-        if let Some(update) = &self.update {
-            update.apply(&mut work);
-        }
-        self.triangular_solve(&mut work, false);
-        let inv = self.symbolic.perm().map(|p| p.arrays().1).unwrap_or(&[]);
-        let mut rz = -0.0;
-        for ((z, i), r) in z.iter_mut().zip(inv).zip(r) {
-            *z = f64::from(work[*i]);
-            rz += r * *z;
-        }
-        self.work = work;
-        rz
-    }
-}
-
-/// faer's parallelism for a factorization: the rayon pool's threads or the calling
-/// thread.
-fn par(parallel: bool) -> Par {
-    if parallel {
-        Par::rayon(0)
-    } else {
-        Par::Seq
-    }
-}
-
 /// `A x` for the symmetric matrix whose lower triangle has CSC values `vals` on
 /// `pattern` (each column's first entry is its diagonal: the pattern holds the whole
 /// diagonal and its rows are sorted).
@@ -804,125 +335,13 @@ fn times_columns(
     y
 }
 
-/// Preconditioned conjugate gradients for `A y = rhs` from the factor's solution,
-/// preconditioned by the factor, for at most `max_iterations`. Returns the iterations
-/// and whether they reached the relative residual `tolerance`; only then does `rhs`
-/// hold `y` (else it is unchanged).
-fn pcg(
-    factor: &mut Factor,
-    a: &dyn Operator,
-    rhs: &mut [f64],
-    tolerance: f64,
-    max_iterations: usize,
-) -> (usize, bool) {
-    let dot = |a: &[f64], b: &[f64]| a.iter().zip(b).map(|(x, y)| x * y).sum::<f64>();
-    let b = rhs.to_vec();
-    let norm_b = dot(&b, &b).sqrt();
-    if norm_b == 0.0 {
-        rhs.iter_mut().for_each(|v| *v = 0.0);
-        return (0, true);
-    }
-    let tol = tolerance * norm_b;
-    // `|r|²` here and `r · z` in the preconditioner are summed as `dot` sums (in index
-    // order, from −0), in the passes that write their terms.
-    let mut x = vec![0.0; b.len()];
-    factor.precondition(&b, &mut x);
-    let ax = a.times(&x);
-    let mut r = vec![0.0; b.len()];
-    let mut rr = -0.0;
-    for ((r, b), ax) in r.iter_mut().zip(&b).zip(&ax) {
-        *r = b - ax;
-        rr += *r * *r;
-    }
-    if rr.sqrt() <= tol {
-        // The first preconditioned guess is close enough: no direction to search.
-        return finish(rhs, &x, 0);
-    }
-    let mut z = vec![0.0; r.len()];
-    let mut rz = factor.precondition(&r, &mut z);
-    let mut p = z.clone();
-    let mut iterations = 0;
-    while iterations < max_iterations {
-        iterations += 1;
-        let ap = a.times(&p);
-        let pap = dot(&p, &ap);
-        if !(pap > 0.0 && pap.is_finite()) {
-            return (iterations, false);
-        }
-        let alpha = rz / pap;
-        for i in 0..x.len() {
-            x[i] += alpha * p[i];
-            r[i] -= alpha * ap[i];
-        }
-        // `|r|²` in a pass of its own: summed in the update loop, it would keep the
-        // updates from vector instructions.
-        if dot(&r, &r).sqrt() <= tol {
-            return finish(rhs, &x, iterations);
-        }
-        let rz_next = factor.precondition(&r, &mut z);
-        let beta = rz_next / rz;
-        rz = rz_next;
-        for i in 0..p.len() {
-            p[i] = z[i] + beta * p[i];
-        }
-    }
-    (iterations, false)
-}
-
-/// The end of a converged [`pcg`] run after `iterations`: `rhs ← x` if `x` is finite.
-fn finish(rhs: &mut [f64], x: &[f64], iterations: usize) -> (usize, bool) {
-    let finite = x.iter().all(|v| v.is_finite());
-    if finite {
-        rhs.copy_from_slice(x);
-    }
-    (iterations, finite)
-}
-
-/// Calls `f(k, row, col)` for the lower-triangle free entries of node block `(a, b)`,
-/// `k = 3 i + j` being the entry's index in the row-major 3×3 block.
-pub(crate) fn for_block_entries(
-    dof: &[Option<usize>],
-    a: usize,
-    b: usize,
-    mut f: impl FnMut(usize, usize, usize),
-) {
-    for i in 0..3 {
-        for j in 0..3 {
-            if let (Some(r), Some(c)) = (dof[3 * a + i], dof[3 * b + j]) {
-                if r >= c {
-                    f(3 * i + j, r, c);
-                }
-            }
-        }
-    }
-}
-
-/// Calls `f(local, row, col)` for every lower-triangle stiffness entry between free
-/// DOFs, in the fixed order in which the tissue fills the matrix: element by element,
-/// node blocks `(a, b)` with `a ≥ b` in element order, entries as in
-/// [`for_block_entries`]; `local = 12 (3 a' + i) + 3 b' + j` is the entry's index in the
-/// element's row-major 12 × 12 matrix (`a'`, `b'` the nodes' places in the element).
-pub(crate) fn visit_entries(
-    tets: &[Tet],
-    dof: &[Option<usize>],
-    mut f: impl FnMut(usize, usize, usize),
-) {
-    for t in tets {
-        for (la, &a) in t.nodes.iter().enumerate() {
-            for (lb, &b) in t.nodes.iter().enumerate() {
-                if a >= b {
-                    for_block_entries(dof, a, b, |k, r, c| {
-                        f(12 * (3 * la + k / 3) + 3 * lb + k % 3, r, c)
-                    });
-                }
-            }
-        }
-    }
-}
-
 #[cfg(test)]
 mod tests {
+    use super::super::factor::supernodal;
+    use super::super::pattern::{for_block_entries, slot, visit_entries};
+    use super::super::renewal::factorization_cost;
     use super::*;
+    use faer::sparse::Pair;
     use nalgebra::Vector3;
 
     /// Looking up an entry that the pattern does not hold is an error naming it; it
@@ -992,7 +411,7 @@ mod tests {
     }
 
     /// A factor whose solves grow dearer is renewed by the renewal rule
-    /// ([`crate::renewal`]) long before [`MAX_FACTOR_AGE`]: the matrix drifts further
+    /// ([`crate::solver::renewal`]) long before [`MAX_FACTOR_AGE`]: the matrix drifts further
     /// from the factored one at every solve (its stiffness weighted 3 % more each
     /// time), and the cycle ends once a solve costs more than the cycle's mean.
     #[test]
@@ -1054,7 +473,7 @@ mod tests {
         assert_close(&y, &direct, 1e-4);
     }
 
-    /// The factorization's estimated cost ([`crate::renewal::factorization_cost`]) grows
+    /// The factorization's estimated cost ([`super::renewal::factorization_cost`]) grows
     /// with the mesh and, at 6 and 12 cells, is the fitted one.
     #[test]
     fn the_estimated_factorization_cost_grows_with_the_mesh() {
@@ -1214,7 +633,10 @@ mod tests {
         let (t, dof, n, mut solver) = six_cell_solver();
         let b: Vec<f64> = (0..n).map(|i| ((i * 7919) % 13) as f64 - 6.0).collect();
         let check = |solver: &mut Solver, vals: &[f64]| {
-            let pool = rayon::ThreadPoolBuilder::new().num_threads(2).build().unwrap();
+            let pool = rayon::ThreadPoolBuilder::new()
+                .num_threads(2)
+                .build()
+                .unwrap();
             let mut z = vec![0.0; n];
             let mut z_seq = vec![0.0; n];
             for (parallel, z) in [(true, &mut z), (false, &mut z_seq)] {
@@ -1227,7 +649,11 @@ mod tests {
             let az = times(&solver.pattern.csc, vals, &z);
             let res = az.iter().zip(&b).map(|(x, y)| (x - y).powi(2)).sum::<f64>();
             let norm = b.iter().map(|y| y * y).sum::<f64>();
-            assert!((res / norm).sqrt() < 1e-4, "residual {}", (res / norm).sqrt());
+            assert!(
+                (res / norm).sqrt() < 1e-4,
+                "residual {}",
+                (res / norm).sqrt()
+            );
         };
         let a = t.system_matrix(1.0, 4e-4).unwrap();
         check(&mut solver, a.val());
