@@ -91,13 +91,13 @@ impl Solver {
         })
     }
 
-    /// Whether the time steps run their halves on two threads ([`crate::parallel`]):
-    /// the factor's two subtrees, and the caller's element pass and products.
+    /// Whether the time steps run on the rayon pool's threads ([`crate::parallel`]):
+    /// faer's factorization, and the caller's element pass and products.
     pub(crate) fn parallel(&self) -> bool {
         self.factor.parallel
     }
 
-    /// Runs the time steps' halves on two threads or not, from now on.
+    /// Runs the time steps on the pool's threads or not, from now on.
     pub(crate) fn set_parallel(&mut self, parallel: bool) {
         self.factor.parallel = parallel;
     }
@@ -667,7 +667,7 @@ mod tests {
         check(&mut solver, &vals);
     }
 
-    /// The 3-cell cube, a solver of its free DOFs (subtrees on two threads) and a
+    /// The 3-cell cube, a solver of its free DOFs (parallel) and a
     /// right-hand side over them.
     fn three_cell_solver() -> (crate::Tissue, Solver, Vec<f64>) {
         let t = crate::Tissue::paper_cube(3, crate::Material::default()).unwrap();
@@ -689,7 +689,7 @@ mod tests {
     }
 
     /// The 6-cell cube, its DOF numbering (global DOF → free index), its free DOF count
-    /// and its solver (subtrees on two threads).
+    /// and its solver (parallel).
     fn six_cell_solver() -> (crate::Tissue, Vec<Option<usize>>, usize, Solver) {
         let t = crate::Tissue::paper_cube(6, crate::Material::default()).unwrap();
         let (tets, dof) = t.solver_parts();
