@@ -1,26 +1,79 @@
 //! Results pinned to the last bit: a dozen rigid-tissue trials across the shipped
 //! scenarios (every perturbation model), the Table I reference row at grid 10, and the
-//! Figure 8 closed-loop error in the FEM tissue. A change to any of them is a change of
+//! Figure 8 closed-loop error in the FEM tissue. The pins are the same binary's
+//! results for the same inputs and thread count; a change to any of them is a change of
 //! behaviour, made on purpose in a commit of its own that re-pins them.
+//!
+//! The pinned values live in `tests/pins.toml`. To regenerate them after a deliberate
+//! change of behaviour, run
+//!
+//! ```text
+//! NEEDLESTEER_REPIN=1 cargo test --release -p needlesteer-experiments --test pinned
+//! ```
+//!
+//! which writes every pin's present value into the file instead of comparing it, and
+//! review the change with `git diff`. The physics itself is carried by tolerance tests
+//! against independent truth (CalculiX, analytic solutions, mesh convergence), not by
+//! these pins.
 
 use needlesteer_experiments::deformable::{run_trial_fem, Mode, Quiet, Scene};
 use needlesteer_experiments::{sweep, Scenario};
+use std::collections::BTreeMap;
+use std::sync::Mutex;
 
-/// (scenario file, trial index at grid 5, final error's bits).
-const RIGID: [(&str, usize, u64); 13] = [
-    ("table1-reference", 3, 0x3efd72178215dbe5),
-    ("table1-reference-discrete", 7, 0x3f73510ebcc8113b),
-    ("table1-reduced-twist", 11, 0x3f7eb0de09e75af7),
-    ("table1-no-maneuver", 16, 0x3f8b124c6bdc0597),
-    ("table1-bounded", 20, 0x3f2df829da023ad0),
-    ("table2-target-noise-2", 2, 0x3f8f38ad9f6aa5c4),
-    ("table2-target-noise-4", 8, 0x3fb3b047ac8e15ab),
-    ("table2-pose-noise", 13, 0x3fa3882b5d199689),
-    ("table2-deflections", 18, 0x3f99c570c60c5013),
-    ("table2-deflections-axes", 18, 0x3faa13608502c348),
-    ("table2-curvature-08", 6, 0x3f81c013e6f957b9),
-    ("table2-curvature-12", 22, 0x3f70418495cc974d),
-    ("table2-twist-lag", 12, 0x3f32950cf6ed7fe7),
+/// The pins file, beside this test.
+const PINS: &str = concat!(env!("CARGO_MANIFEST_DIR"), "/tests/pins.toml");
+
+/// Serialises the read-modify-write of the pins file when re-pinning.
+static REPIN: Mutex<()> = Mutex::new(());
+
+/// Compares `got` with the pin `name` of `tests/pins.toml` to the last bit, or writes it
+/// there when `NEEDLESTEER_REPIN` is set.
+fn pin(name: &str, got: f64) {
+    let read = || -> BTreeMap<String, f64> {
+        let text = std::fs::read_to_string(PINS).unwrap_or_default();
+        toml::from_str(&text).unwrap_or_else(|e| panic!("{PINS}: {e}"))
+    };
+    if std::env::var_os("NEEDLESTEER_REPIN").is_some() {
+        let _lock = REPIN.lock().unwrap_or_else(|e| e.into_inner());
+        let mut pins = read();
+        pins.insert(name.to_string(), got);
+        let mut text = String::from(
+            "# Pinned results of tests/pinned.rs (the same binary, inputs and thread count).\n\
+             # Regenerate: NEEDLESTEER_REPIN=1 cargo test --release -p needlesteer-experiments --test pinned\n",
+        );
+        for (k, v) in &pins {
+            text.push_str(&format!("\"{k}\" = {v:?}\n"));
+        }
+        std::fs::write(PINS, text).unwrap();
+        return;
+    }
+    let want = read()
+        .get(name)
+        .copied()
+        .unwrap_or_else(|| panic!("no pin {name:?} in {PINS}"));
+    assert_eq!(
+        got.to_bits(),
+        want.to_bits(),
+        "{name}: got {got:?}, pinned {want:?}"
+    );
+}
+
+/// (scenario file, trial index at grid 5).
+const RIGID: [(&str, usize); 13] = [
+    ("table1-reference", 3),
+    ("table1-reference-discrete", 7),
+    ("table1-reduced-twist", 11),
+    ("table1-no-maneuver", 16),
+    ("table1-bounded", 20),
+    ("table2-target-noise-2", 2),
+    ("table2-target-noise-4", 8),
+    ("table2-pose-noise", 13),
+    ("table2-deflections", 18),
+    ("table2-deflections-axes", 18),
+    ("table2-curvature-08", 6),
+    ("table2-curvature-12", 22),
+    ("table2-twist-lag", 12),
 ];
 
 fn scenario(name: &str, grid: usize) -> Scenario {
@@ -31,13 +84,10 @@ fn scenario(name: &str, grid: usize) -> Scenario {
 
 #[test]
 fn a_dozen_rigid_trials_are_bit_identical() {
-    let mut got = Vec::new();
-    for (name, index, _) in RIGID {
+    for (name, index) in RIGID {
         let r = sweep::run_one(&scenario(name, 5), index).unwrap();
-        got.push(r.final_error.to_bits());
+        pin(&format!("rigid {name} trial {index}"), r.final_error);
     }
-    let want: Vec<u64> = RIGID.iter().map(|r| r.2).collect();
-    assert_eq!(got, want);
 }
 
 #[test]
@@ -46,8 +96,8 @@ fn table1_reference_row_at_grid_10_is_bit_identical() {
     let records = sweep::run_scenario(&s, None, &|| {}).unwrap();
     let summary = sweep::Summary::of(&records, s.controller.radius);
     assert_eq!(summary.trials, 100);
-    assert_eq!(summary.mean_pct_r.to_bits(), 0x3fb7af8ae9a0e59d); // 0.09252231792279138 % r
-    assert_eq!(summary.std_pct_r.to_bits(), 0x3fc928d70317d1f1); // 0.19655883456256576 % r
+    pin("table1 reference grid 10 mean % r", summary.mean_pct_r);
+    pin("table1 reference grid 10 std % r", summary.std_pct_r);
 }
 
 /// The Figure 8 closed loop on the default mesh (12 cells).
@@ -56,12 +106,8 @@ fn fig8_closed_loop_error_on_the_default_mesh_is_bit_identical() {
     let scene = Scene::builtin("fig8").unwrap();
     assert_eq!(scene.cells, needlesteer_fem::mesh::DEFAULT_CELLS);
     let r = run_trial_fem(&scene, Mode::Closed, f64::INFINITY, &mut Quiet).unwrap();
-    assert_eq!(r.final_error_mm, 0.1456825493892824);
+    pin("fig8 closed default mesh mm", r.final_error_mm);
 }
-
-/// The Figure 8 closed loop's final error on the sweep mesh (8 cells), where the studies
-/// of many trials run, mm: the same bits on one thread per step and on two.
-const FIG8_SWEEP_MESH_ERROR_MM: f64 = 0.0823437937081029;
 
 /// The Figure 8 closed loop's final error on the sweep mesh with `threads` per step
 /// (`[tissue] step_threads`), mm.
@@ -76,16 +122,21 @@ fn fig8_on_the_sweep_mesh(threads: needlesteer_fem::StepThreads) -> f64 {
         .final_error_mm
 }
 
-/// On one thread per step (`step_threads = "one"`; the default there is two).
+/// On the sweep mesh (8 cells), where the studies of many trials run, on one thread
+/// per step (`step_threads = "one"`; the default there is the pool's threads).
 #[test]
 fn fig8_closed_loop_error_is_bit_identical() {
     let got = fig8_on_the_sweep_mesh(needlesteer_fem::StepThreads::One);
-    assert_eq!(got, FIG8_SWEEP_MESH_ERROR_MM);
+    pin("fig8 closed sweep mesh one thread mm", got);
 }
 
-/// On two threads per step (`step_threads = "two"`): the same bits as on one.
+/// Across thread counts a trial agrees within a tolerance, not bit for bit (faer's
+/// factorization may round differently on more threads): the Figure 8 closed loop on
+/// the pool's threads per step (`step_threads = "two"`) ends within 10⁻⁶ mm of the one
+/// on one thread.
 #[test]
-fn fig8_closed_loop_error_on_two_threads_per_step_is_bit_identical() {
-    let got = fig8_on_the_sweep_mesh(needlesteer_fem::StepThreads::Two);
-    assert_eq!(got, FIG8_SWEEP_MESH_ERROR_MM);
+fn fig8_closed_loop_error_on_the_pools_threads_agrees_with_one_thread() {
+    let two = fig8_on_the_sweep_mesh(needlesteer_fem::StepThreads::Two);
+    let one = fig8_on_the_sweep_mesh(needlesteer_fem::StepThreads::One);
+    assert!((two - one).abs() <= 1e-6, "{two} mm against {one} mm");
 }
