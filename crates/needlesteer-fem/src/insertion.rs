@@ -11,7 +11,7 @@
 //! `κ_i = 2/(l_a + l_b) · ((q_{i+1} − q_i)/l_b − (q_i − q_{i−1})/l_a)` at every path
 //! vertex with rest neighbour spacings `l_a`, `l_b` (for uniform spacing
 //! `E_b = EI/(2 l³) Σ |q_{i+1} − 2 q_i + q_{i−1}|²`, the same energy as
-//! [`crate::needle::Rod`] to second order in the turning angle). The points `q_i` of
+//! discrete elastic rod to second order in the turning angle, `tests/elastic_rod.rs`). The points `q_i` of
 //! this energy are tissue points: the mean positions of balls of tissue of radius `R_b`
 //! about the path points' rest positions ([`crate::spread`], default 1.25 cm, the
 //! tip load's radius), so `E_b` is a function of the tissue's node positions and its
