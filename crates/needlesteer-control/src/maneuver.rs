@@ -20,9 +20,9 @@ use needlesteer_math::{ClosestPoint, Helix, HelixQuery, Pose, SearchStats};
 
 /// Safety cap on the number of maneuver segments examined in one search: with the
 /// default twist bound a segment is `0.2 r` long, so this is about 800 r of maneuver,
-/// and far targets skip whole cycles before it counts. It bounds one step's time (a
-/// step at a twist bound of 1e9 / r, whose segments are 6e-9 r long, once examined
-/// 100 000 segments, 1.5 ms, in every iteration).
+/// and far targets skip whole cycles before it counts. It bounds one step's time
+/// whatever the twist bound: at 1e9 / r a segment is 6e-9 r long, and only the cap
+/// keeps the segments examined per iteration from growing with the twist bound.
 const MAX_SEGMENTS: usize = 4_096;
 
 /// What a maneuver closest-point search looks for (lengths in the controller's unit).
@@ -40,6 +40,31 @@ pub struct ManeuverSearch {
     /// whole cycles that provably cannot beat `upper` are skipped at once, so a far
     /// target costs no more than a near one.
     pub bounded: bool,
+}
+
+/// The best point of one maneuver search so far, the bound it sets, and the
+/// instrumentation.
+struct Found<'s> {
+    upper: f64,
+    best: Option<ClosestPoint>,
+    stats: &'s mut SearchStats,
+}
+
+/// The full turns after the first segment (`first` over `len0`), starting with
+/// `second`, and the target `p1` in the frame at the end of the first segment.
+struct Turns<'m> {
+    first: &'m Helix,
+    len0: f64,
+    second: &'m Helix,
+    p1: Point3<f64>,
+}
+
+/// Where a full turn after the first segment starts: its offset in the frame at the end
+/// of the first segment, and its insertion along the whole maneuver.
+#[derive(Debug, Clone, Copy)]
+struct TurnStart {
+    offset: Vector3<f64>,
+    start: f64,
 }
 
 /// The alternating-twist maneuver at twist rate `±φ` (Section IV-D).
@@ -198,26 +223,29 @@ impl Maneuver {
         } = *search;
         let (first, second) = self.helix_at(phase);
         let (_, len0) = self.segment_at(phase);
-        let mut best: Option<ClosestPoint> = None;
-        let mut upper = upper;
+        let mut found = Found {
+            upper,
+            best: None,
+            stats,
+        };
         let want0 = len0.min(horizon);
         let l0 = if bounded {
             limit(&Pose::identity(), first, want0)
         } else {
             want0
         };
-        if segment_gap(first, p, l0) < upper - tol {
-            if let Some(c) = HelixQuery::within(first, p, upper - tol)
-                .and_then(|q| q.closest(0.0, l0, upper, tol, stats))
+        if segment_gap(first, p, l0) < found.upper - tol {
+            if let Some(c) = HelixQuery::within(first, p, found.upper - tol)
+                .and_then(|q| q.closest(0.0, l0, found.upper, tol, found.stats))
             {
-                upper = c.distance;
-                best = Some(c);
+                found.upper = c.distance;
+                found.best = Some(c);
             }
         } else {
-            stats.pruned += 1;
+            found.stats.pruned += 1;
         }
         if l0 < want0 {
-            return best;
+            return found.best;
         }
         // Later segments are full turns: pure translations in the frame at the end of
         // the first segment (itself a full turn, a translation, at the cycle's start).
@@ -226,89 +254,110 @@ impl Maneuver {
         } else {
             first.frame(len0).inverse_transform_point(p)
         };
-        let f1 = || -> Pose {
-            if len0 == self.turn {
-                Pose::from_parts(
-                    self.turn_of(first).into(),
-                    nalgebra::UnitQuaternion::identity(),
-                )
-            } else {
-                first.frame(len0)
-            }
-        };
-        // Every later point is within the lateral reach of f1's z axis.
-        if p1.coords.xy().norm() - self.lateral_reach >= upper - tol {
-            stats.pruned += 1;
-            return best;
+        // Every later point is within the lateral reach of that frame's z axis.
+        if p1.coords.xy().norm() - self.lateral_reach >= found.upper - tol {
+            found.stats.pruned += 1;
+            return found.best;
         }
-        let mut offset = Vector3::zeros();
-        let mut start = len0;
-        let mut helix = second;
+        let turns = Turns {
+            first,
+            len0,
+            second,
+            p1,
+        };
+        self.later_turns(&turns, search, &mut found, limit);
+        found.best
+    }
+
+    /// The frame at the end of the first segment, `first` over `len0` (a translation
+    /// when that segment is a full turn).
+    fn first_end(&self, first: &Helix, len0: f64) -> Pose {
+        if len0 == self.turn {
+            Pose::from_parts(
+                self.turn_of(first).into(),
+                nalgebra::UnitQuaternion::identity(),
+            )
+        } else {
+            first.frame(len0)
+        }
+    }
+
+    /// The full turns after the first segment, each searched if its gap can still beat
+    /// the bound of `found`, until the horizon, a truncated turn, or the target's reach
+    /// in `z` ends them.
+    fn later_turns(
+        &self,
+        turns: &Turns,
+        search: &ManeuverSearch,
+        found: &mut Found,
+        limit: &mut dyn FnMut(&Pose, &Helix, f64) -> f64,
+    ) {
+        let (horizon, tol, bounded) = (search.horizon, search.tolerance, search.bounded);
+        let p1 = turns.p1;
+        let mut at = TurnStart {
+            offset: Vector3::zeros(),
+            start: turns.len0,
+        };
+        let mut helix = turns.second;
         for _ in 0..MAX_SEGMENTS {
-            if start >= horizon {
+            if at.start >= horizon {
                 break;
             }
             if !bounded {
-                self.skip_cycles(&p1, upper - tol, &mut offset, &mut start, horizon, stats);
+                found.stats.pruned += self.skip_cycles(&p1, found.upper - tol, horizon, &mut at);
             }
+            let TurnStart { offset, start } = at;
             let local = p1 - offset;
             // Every point of this and all later segments has z ≥ offset.z − turn, and
             // offset.z only grows: stop once that is beyond the target's reach.
-            if offset.z - self.turn > p1.z + upper {
+            if offset.z - self.turn > p1.z + found.upper {
                 break;
             }
             let want = self.turn.min(horizon - start);
             let len = if bounded {
-                limit(&(f1() * nalgebra::Translation3::from(offset)), helix, want)
+                let f1 = self.first_end(turns.first, turns.len0);
+                limit(&(f1 * nalgebra::Translation3::from(offset)), helix, want)
             } else {
                 want
             };
-            if segment_gap(helix, &local, len) < upper - tol {
+            if segment_gap(helix, &local, len) < found.upper - tol {
                 let q = HelixQuery::new(helix, &local);
-                if let Some(c) = q.closest(0.0, len, upper, tol, stats) {
-                    upper = c.distance;
-                    best = Some(ClosestPoint {
+                if let Some(c) = q.closest(0.0, len, found.upper, tol, found.stats) {
+                    found.upper = c.distance;
+                    found.best = Some(ClosestPoint {
                         distance: c.distance,
                         insertion: start + c.insertion,
                     });
                 }
             } else {
-                stats.pruned += 1;
+                found.stats.pruned += 1;
             }
             if len < want {
                 break;
             }
-            offset += self.turn_of(helix);
-            start += self.turn;
+            at.offset += self.turn_of(helix);
+            at.start += self.turn;
             helix = if std::ptr::eq(helix, &self.plus) {
                 &self.minus
             } else {
                 &self.plus
             };
         }
-        best
     }
 
     /// Skips the whole cycles (two segments each, so the helix order is kept) from the
-    /// segment starting at `offset` (frame `f1`, insertion `start`) that cannot beat
+    /// segment starting at `at` (in the frame `f1` at the end of the first segment) that cannot beat
     /// the best point to come. A segment lies in the ball of radius `turn` about its
     /// start, whose `z` grows by `Δz = cycle_displacement().z / 2` per segment. The start
     /// of the cycle nearest the target in `z`, a point of the trajectory, is at a
     /// distance `U` from `p1`, so the best point is within `min(bound, U)`, and a segment
     /// starting at `z ≤ p1.z − min(bound, U) − turn` cannot come closer. Stays before
-    /// `horizon`. The skipped segments count as pruned.
-    fn skip_cycles(
-        &self,
-        p1: &Point3<f64>,
-        bound: f64,
-        offset: &mut Vector3<f64>,
-        start: &mut f64,
-        horizon: f64,
-        stats: &mut SearchStats,
-    ) {
+    /// `horizon`. Returns the number of segments skipped (they count as pruned).
+    fn skip_cycles(&self, p1: &Point3<f64>, bound: f64, horizon: f64, at: &mut TurnStart) -> u64 {
+        let TurnStart { offset, start } = at;
         let cycle = self.cycle_displacement();
         if !(cycle.z > 0.0 && bound.is_finite()) {
-            return;
+            return 0;
         }
         let by_length = ((horizon - *start) / self.cycle_length() - 1.0).max(0.0);
         let nearest = ((p1.z - offset.z) / cycle.z).floor().clamp(0.0, by_length);
@@ -320,8 +369,9 @@ impl Maneuver {
         if n >= 1.0 {
             *offset += cycle * n;
             *start += self.cycle_length() * n;
-            stats.pruned += 2 * n as u64;
+            return 2 * n as u64;
         }
+        0
     }
 
     /// The admissible length of the maneuver from `phase` (Section V-D), up to
