@@ -313,94 +313,11 @@ mod serde_form {
                 if std::mem::replace(&mut seen[k], true) {
                     return Err(de::Error::duplicate_field(FIELDS[k]));
                 }
-                let f64_of =
-                    |map: &mut A, check| map.next_value_seed(Checked::<f64>(FIELDS[k], check));
                 match FIELDS[k] {
-                    "radius" => radius = Some(f64_of(&mut map, positive)?),
-                    "max_twist" => {
-                        let v = f64_of(&mut map, non_negative)?;
-                        set.push(Box::new(move |c| c.max_twist = v));
+                    "radius" => {
+                        radius = Some(map.next_value_seed(Checked::<f64>("radius", positive))?)
                     }
-                    "helices" => {
-                        let v = map.next_value_seed(Checked::<usize>("helices", helix_count))?;
-                        set.push(Box::new(move |c| c.helices = v));
-                    }
-                    "refresh" => {
-                        let v = f64_of(&mut map, positive)?;
-                        set.push(Box::new(move |c| c.refresh = v));
-                    }
-                    "epsilon" => {
-                        let v = f64_of(&mut map, positive)?;
-                        set.push(Box::new(move |c| c.epsilon = v));
-                    }
-                    "tolerance" => {
-                        let v = f64_of(&mut map, positive)?;
-                        set.push(Box::new(move |c| c.tolerance = v));
-                    }
-                    "horizon" => {
-                        let v: Option<f64> = map.next_value()?;
-                        if let Some(h) = v {
-                            positive("horizon", h).map_err(de::Error::custom)?;
-                        }
-                        set.push(Box::new(move |c| c.horizon = v));
-                    }
-                    "lead" => {
-                        let v = f64_of(&mut map, positive)?;
-                        set.push(Box::new(move |c| c.lead = Some(v)));
-                    }
-                    "stall_length" => {
-                        let v = f64_of(&mut map, positive)?;
-                        set.push(Box::new(move |c| c.stall_length = v));
-                    }
-                    "stall_budget" => {
-                        let v = f64_of(&mut map, positive)?;
-                        set.push(Box::new(move |c| c.stall_budget = v));
-                    }
-                    "recovery_lead" => {
-                        let v = f64_of(&mut map, positive)?;
-                        set.push(Box::new(move |c| c.recovery_lead = v));
-                    }
-                    "recovery_progress" => {
-                        let v = f64_of(&mut map, non_negative)?;
-                        set.push(Box::new(move |c| c.recovery_progress = v));
-                    }
-                    "deadline_us" => {
-                        let v = f64_of(&mut map, positive)?;
-                        set.push(Box::new(move |c| c.deadline_us = Some(v)));
-                    }
-                    "node_budget" => {
-                        let v: u64 = map.next_value()?;
-                        if v == 0 {
-                            return Err(de::Error::custom(
-                                "invalid node_budget = 0: expected at least 1 node",
-                            ));
-                        }
-                        set.push(Box::new(move |c| c.node_budget = Some(v)));
-                    }
-                    "lag_compensation" => {
-                        let v: bool = map.next_value()?;
-                        set.push(Box::new(move |c| c.lag_compensation = v));
-                    }
-                    "lag_eta_deg_per_r" => {
-                        let v = f64_of(&mut map, non_negative)?;
-                        set.push(Box::new(move |c| c.lag_eta_deg_per_r = Some(v)));
-                    }
-                    "margin" => {
-                        let v = f64_of(&mut map, non_negative)?;
-                        set.push(Box::new(move |c| c.margin = v));
-                    }
-                    "maneuver" => {
-                        let v: bool = map.next_value()?;
-                        set.push(Box::new(move |c| c.maneuver = v));
-                    }
-                    "refine" => {
-                        let v: bool = map.next_value()?;
-                        set.push(Box::new(move |c| c.refine = v));
-                    }
-                    _ => {
-                        let v: StepPolicy = map.next_value()?;
-                        set.push(Box::new(move |c| c.step_policy = v));
-                    }
+                    key => set.push(setter(key, &mut map)?),
                 }
             }
             let mut config = ControllerConfig::for_radius(radius.unwrap_or(1.0));
@@ -411,6 +328,77 @@ mod serde_form {
             config.validate().map_err(de::Error::custom)?;
             Ok(config)
         }
+    }
+
+    /// The value of `key` (any key but `radius`), read from `map` and checked, as the
+    /// setter that applies it.
+    fn setter<'de, A: MapAccess<'de>>(key: &'static str, map: &mut A) -> Result<Setter, A::Error> {
+        Ok(match key {
+            "max_twist" => checked(map, key, non_negative, |c, v| c.max_twist = v)?,
+            "helices" => checked(map, key, helix_count, |c, v| c.helices = v)?,
+            "refresh" => checked(map, key, positive, |c, v| c.refresh = v)?,
+            "epsilon" => checked(map, key, positive, |c, v| c.epsilon = v)?,
+            "tolerance" => checked(map, key, positive, |c, v| c.tolerance = v)?,
+            "horizon" => {
+                let v: Option<f64> = map.next_value()?;
+                if let Some(h) = v {
+                    positive("horizon", h).map_err(de::Error::custom)?;
+                }
+                Box::new(move |c| c.horizon = v)
+            }
+            "lead" => checked(map, key, positive, |c, v| c.lead = Some(v))?,
+            "stall_length" => checked(map, key, positive, |c, v| c.stall_length = v)?,
+            "stall_budget" => checked(map, key, positive, |c, v| c.stall_budget = v)?,
+            "recovery_lead" => checked(map, key, positive, |c, v| c.recovery_lead = v)?,
+            "recovery_progress" => checked(map, key, non_negative, |c, v| c.recovery_progress = v)?,
+            "deadline_us" => checked(map, key, positive, |c, v| c.deadline_us = Some(v))?,
+            "node_budget" => {
+                let v: u64 = map.next_value()?;
+                if v == 0 {
+                    return Err(de::Error::custom(
+                        "invalid node_budget = 0: expected at least 1 node",
+                    ));
+                }
+                Box::new(move |c| c.node_budget = Some(v))
+            }
+            "lag_compensation" => value(map, |c, v| c.lag_compensation = v)?,
+            "lag_eta_deg_per_r" => {
+                checked(map, key, non_negative, |c, v| c.lag_eta_deg_per_r = Some(v))?
+            }
+            "margin" => checked(map, key, non_negative, |c, v| c.margin = v)?,
+            "maneuver" => value(map, |c, v| c.maneuver = v)?,
+            "refine" => value(map, |c, v| c.refine = v)?,
+            _ => value(map, |c, v: StepPolicy| c.step_policy = v)?,
+        })
+    }
+
+    /// The next value of `map`, range-checked by `check` as the value of `key`, as the
+    /// setter `apply`.
+    fn checked<'de, T, A>(
+        map: &mut A,
+        key: &'static str,
+        check: fn(&'static str, T) -> Result<T, InvalidValue>,
+        apply: fn(&mut ControllerConfig, T),
+    ) -> Result<Setter, A::Error>
+    where
+        T: Deserialize<'de> + 'static,
+        A: MapAccess<'de>,
+    {
+        let v = map.next_value_seed(Checked::<T>(key, check))?;
+        Ok(Box::new(move |c| apply(c, v)))
+    }
+
+    /// The next value of `map` as the setter `apply`.
+    fn value<'de, T, A>(
+        map: &mut A,
+        apply: fn(&mut ControllerConfig, T),
+    ) -> Result<Setter, A::Error>
+    where
+        T: Deserialize<'de> + 'static,
+        A: MapAccess<'de>,
+    {
+        let v: T = map.next_value()?;
+        Ok(Box::new(move |c| apply(c, v)))
     }
 
     impl<'de> Deserialize<'de> for ControllerConfig {
