@@ -1,7 +1,13 @@
-//! Soak of the controller: 10⁶ iterations over random targets, workspaces and
-//! perturbations with no error at all (every input here is valid) and no non-finite
-//! output. Run once with `cargo test --release -p needlesteer-sim --test soak --
-//! --ignored --nocapture`; it prints the iteration count and the terminations.
+//! Soak of the controller: random targets, workspaces and perturbations, every trial
+//! without an error (every input here is valid) and with finite outputs. The short form
+//! runs with the other tests: the first [`SHORT`] controller iterations. The full soak,
+//! [`FULL`] iterations over the same sequence of trials, runs with
+//!
+//! ```text
+//! NEEDLESTEER_SOAK=full cargo test --release -p needlesteer-sim --test soak -- --nocapture
+//! ```
+//!
+//! Both print the iteration count and the terminations.
 
 use needlesteer_sim::prelude::*;
 use rand::Rng;
@@ -55,13 +61,27 @@ fn random_trial(rng: &mut impl Rng) -> (Trial, Point3<f64>) {
     (trial, target)
 }
 
+/// Controller iterations of the short form.
+const SHORT: usize = 100_000;
+/// Controller iterations of the full soak.
+const FULL: usize = 1_000_000;
+
+/// The iteration count `NEEDLESTEER_SOAK` asks for: `full`, or unset for the short form.
+fn soak_iterations() -> usize {
+    match std::env::var_os("NEEDLESTEER_SOAK") {
+        None => SHORT,
+        Some(v) if v == "full" => FULL,
+        Some(v) => panic!("NEEDLESTEER_SOAK = {v:?}: expected `full` or unset"),
+    }
+}
+
 #[test]
-#[ignore = "a minute or more: run once for the record"]
-fn a_million_controller_iterations_without_an_error() {
+fn controller_iterations_without_an_error() {
+    let goal = soak_iterations();
     let mut rng = trial_rng(2026, 0);
     let (mut iterations, mut trials) = (0usize, 0u64);
     let mut terminations: BTreeMap<String, usize> = BTreeMap::new();
-    while iterations < 1_000_000 {
+    while iterations < goal {
         let (trial, target) = random_trial(&mut rng);
         let r = trial
             .seed(2026, trials)
