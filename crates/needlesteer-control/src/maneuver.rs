@@ -495,8 +495,8 @@ mod tests {
     }
 
     /// Skipping the cycles that cannot win finds the same closest point as visiting
-    /// every segment: a far target once cost a search of up to 100 000 segments per
-    /// iteration (6.5 ms at 10⁶ r, 36 s for a trial toward 10¹² r).
+    /// every segment (which would cost a far target every segment up to the cap, in
+    /// every iteration, and miss one beyond the cap's reach).
     #[test]
     fn skipping_cycles_finds_the_exhaustive_closest_point() {
         let m = Maneuver::new(1.0, 10.0 * std::f64::consts::PI).unwrap();

@@ -89,7 +89,7 @@ impl ProposalSet {
         } else {
             let t = -theta_max + 2.0 * theta_max * i as f64 / (n - 1) as f64;
             // Held to the bound: with a subnormal bound, r φ_max and its arctangent round
-            // up to the smallest subnormal, and tan(θ)/r came out above φ_max.
+            // up to the smallest subnormal, and tan(θ)/r would come out above φ_max.
             let phi = (t.tan() / radius).max(-max_twist).min(max_twist);
             Helix::new(radius, phi)?
         })

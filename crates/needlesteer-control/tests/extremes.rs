@@ -101,7 +101,7 @@ fn at_the_limits() {
 
 /// Found by fuzzing: a twist bound of 6e-308 rad per length unit makes every helix
 /// near-planar, and one controller step searched for minutes (branch and bound could not
-/// tell the turns apart over an interval of 1e306). The search now has a work cap; the
+/// tell the turns apart over an interval of 1e306). The search has a work cap; the
 /// step ends, with a finite command or the end of the trial.
 #[test]
 fn near_planar_helices_do_not_hang_the_search() {

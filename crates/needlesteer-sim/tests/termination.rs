@@ -124,7 +124,7 @@ fn pose_filter_learns_the_imaging_noise() {
 /// near-planar helix (φ ≈ 0.016 / r) that reaches the target after 14 precessing circles
 /// (a plan 144 r long). The controller followed it, each circle a new closest approach by
 /// more than ε, so the stall rule never fired and the trial ran into the 100 r length
-/// limit. Plans are now cut at the insertion the stall budget has left, and the budget
+/// limit. Plans are cut at the insertion the stall budget has left, and the budget
 /// (6 (d₀ + 2πr)) is below the length limit in region R.
 #[test]
 fn a_plan_longer_than_the_stall_budget_is_not_followed() {

@@ -138,7 +138,7 @@ impl Controller {
         }
         self.estimator.reset();
         if self.radius != self.config.radius {
-            // The configured radius built these proposals once already.
+            // The configured radius is valid: it built the first proposals.
             let _ = self.rebuild(self.config.radius);
         }
     }
