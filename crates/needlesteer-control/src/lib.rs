@@ -54,6 +54,6 @@ pub use estimator::{EstimatorConfig, EstimatorKind};
 pub use lag::LagTracker;
 pub use maneuver::{Maneuver, ManeuverSearch};
 pub use proposal::ProposalSet;
-pub use stall::{StallState, StallWatch};
+pub use stall::{StallRule, StallState, StallWatch};
 pub use step::{Command, Estimate, Selected, Step, StepReport, Termination};
 pub use workspace::{Shape, Truncation, Workspace};

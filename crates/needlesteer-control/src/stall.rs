@@ -33,6 +33,19 @@
 //! argument uses only the controller's own observations, so it holds for every plant,
 //! every perturbation and every noise sequence.
 
+/// The stall rule's parameters (lengths in the controller's unit).
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct StallRule {
+    /// The record margin `ε`: a record beats the best distance so far by more.
+    pub epsilon: f64,
+    /// The window length `W`, insertion.
+    pub window: f64,
+    /// The window's iteration count `K`.
+    pub max_steps: usize,
+    /// The factor `B` of the insertion budget `B (d₀ + W)`.
+    pub budget: f64,
+}
+
 /// The stall rule's state over one trial.
 #[derive(Debug, Clone, Copy, PartialEq)]
 pub struct StallWatch {
@@ -79,17 +92,14 @@ impl StallWatch {
         }
     }
 
-    /// Takes the observed distance `current` of this iteration; `epsilon` is the record
-    /// margin, `window` the window length `W`, `max_steps` its iteration count `K` and
-    /// `budget` the factor `B` of the insertion budget `B (d₀ + W)`.
-    pub fn observe(
-        &mut self,
-        current: f64,
-        epsilon: f64,
-        window: f64,
-        max_steps: usize,
-        budget: f64,
-    ) -> StallState {
+    /// Takes the observed distance `current` of this iteration, under `rule`.
+    pub fn observe(&mut self, current: f64, rule: &StallRule) -> StallState {
+        let StallRule {
+            epsilon,
+            window,
+            max_steps,
+            budget,
+        } = *rule;
         let d0 = *self.first.get_or_insert(current);
         if self.total >= budget * (d0 + window) {
             return StallState::Stalled;
@@ -120,11 +130,11 @@ impl StallWatch {
         self.steps += 1;
     }
 
-    /// The insertion left before the budget `B (d₀ + W)` stops the trial (`+∞` before
-    /// the first observation; `window` is `W`, `budget` is `B`).
-    pub fn remaining(&self, window: f64, budget: f64) -> f64 {
+    /// The insertion left before the budget `B (d₀ + W)` of `rule` stops the trial
+    /// (`+∞` before the first observation).
+    pub fn remaining(&self, rule: &StallRule) -> f64 {
         match self.first {
-            Some(d0) => (budget * (d0 + window) - self.total).max(0.0),
+            Some(d0) => (rule.budget * (d0 + rule.window) - self.total).max(0.0),
             None => f64::INFINITY,
         }
     }
@@ -151,6 +161,12 @@ mod tests {
             let (eps, window) = (0.002, 2.0 * std::f64::consts::PI);
             let k = (4.0 * window / 0.02).ceil() as usize;
             let bound = 2 * k * ((d0 / eps).floor() as usize + 1);
+            let rule = StallRule {
+                epsilon: eps,
+                window,
+                max_steps: k,
+                budget: f64::INFINITY,
+            };
             let mut w = StallWatch::new();
             let mut stopped = None;
             for i in 0..=bound + 1 {
@@ -158,7 +174,7 @@ mod tests {
                 // plant can do.
                 let (f, ins) = seq[i % seq.len()];
                 let current = if i == 0 { d0 } else { d0 * f };
-                if w.observe(current, eps, window, k, f64::INFINITY) == StallState::Stalled {
+                if w.observe(current, &rule) == StallState::Stalled {
                     stopped = Some(i);
                     break;
                 }
@@ -173,10 +189,16 @@ mod tests {
     #[test]
     fn the_budget_caps_slow_progress() {
         let (eps, window, budget) = (0.002, std::f64::consts::TAU, 6.0);
+        let rule = StallRule {
+            epsilon: eps,
+            window,
+            max_steps: usize::MAX,
+            budget,
+        };
         let mut w = StallWatch::new();
         let (mut d, mut inserted) = (3.0, 0.0);
         loop {
-            match w.observe(d, eps, window, usize::MAX, budget) {
+            match w.observe(d, &rule) {
                 StallState::Stalled => break,
                 _ => {
                     w.inserted(0.02);
@@ -197,13 +219,16 @@ mod tests {
 
     #[test]
     fn steady_progress_never_stalls() {
+        let rule = StallRule {
+            epsilon: 0.002,
+            window: std::f64::consts::TAU,
+            max_steps: 1000,
+            budget: f64::INFINITY,
+        };
         let mut w = StallWatch::new();
         for i in 0..100_000 {
             let d = 1000.0 - 0.003 * i as f64;
-            assert_eq!(
-                w.observe(d, 0.002, std::f64::consts::TAU, 1000, f64::INFINITY),
-                StallState::Progressing
-            );
+            assert_eq!(w.observe(d, &rule), StallState::Progressing);
             w.inserted(0.02);
         }
     }

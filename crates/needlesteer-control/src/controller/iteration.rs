@@ -6,7 +6,7 @@ use super::search::{Query, Search};
 use super::Controller;
 use crate::budget::Budget;
 use crate::config::{StepPolicy, MAX_COORDINATE};
-use crate::stall::StallState;
+use crate::stall::{StallRule, StallState};
 use crate::step::{Command, Estimate, Selected, Step, StepReport, Termination};
 use crate::ControlError;
 use nalgebra::Point3;
@@ -107,15 +107,9 @@ impl Controller {
     /// The stall watch's verdict on distance `current`: the iteration's lookahead, or
     /// `None` when the trial has stalled.
     fn lookahead(&mut self, current: f64) -> Option<Lookahead> {
+        let rule = self.stall_rule();
         let cfg = &self.config;
-        let window_steps = (4.0 * cfg.stall_length / cfg.refresh).ceil().min(1e15) as usize;
-        match self.stall.observe(
-            current,
-            cfg.epsilon,
-            cfg.stall_length,
-            window_steps,
-            cfg.stall_budget,
-        ) {
+        match self.stall.observe(current, &rule) {
             StallState::Stalled => None,
             StallState::Recovering => Some(Lookahead {
                 lead: Some(cfg.recovery_lead),
@@ -128,6 +122,18 @@ impl Controller {
         }
     }
 
+    /// The stall rule of the configuration: windows of `stall_length` or
+    /// `⌈4 stall_length / refresh⌉` iterations, the budget `stall_budget`.
+    fn stall_rule(&self) -> StallRule {
+        let cfg = &self.config;
+        StallRule {
+            epsilon: cfg.epsilon,
+            window: cfg.stall_length,
+            max_steps: (4.0 * cfg.stall_length / cfg.refresh).ceil().min(1e15) as usize,
+            budget: cfg.stall_budget,
+        }
+    }
+
     /// The search within an adaptive horizon: the shortest of lead, 2 lead, 4 lead, …
     /// (then the full horizon) within which some proposal improves on the current
     /// distance by more than ε (in recovery: by more than max(ε, gain · min(horizon,
@@ -137,9 +143,7 @@ impl Controller {
     fn adaptive_search(&self, it: &mut Iteration, look: &Lookahead) -> (Selected, ClosestPoint) {
         let cfg = &self.config;
         let current = it.report.current_distance;
-        let full = self
-            .horizon()
-            .min(self.stall.remaining(cfg.stall_length, cfg.stall_budget));
+        let full = self.horizon().min(self.stall.remaining(&self.stall_rule()));
         let mut horizon = look.lead.map_or(full, |l| l.min(full));
         let mut budget = Budget::new(
             it.start,

@@ -31,8 +31,9 @@ pub(super) struct Query {
 
 /// The state every proposal's search shares within one selection: the query, the lag
 /// frame, the best closest point so far with the proposal that has it, and the
-/// instrumentation. The best distance only decreases, and the selection always names
-/// the proposal of the best point (`Selected::None` while the tip itself is best).
+/// instrumentation. The best distance only decreases (every new best goes through
+/// [`Search::improve`]), and after each proposal's search the selection names the
+/// proposal of the best point (`Selected::None` while the tip itself is best).
 pub(super) struct Search<'a> {
     controller: &'a Controller,
     query: Query,
