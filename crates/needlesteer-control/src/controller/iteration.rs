@@ -41,6 +41,7 @@ impl Controller {
         let start = Instant::now();
         check_estimate(estimate, self.config.radius)?;
         let mut it = self.observe(estimate, start)?;
+        // A tip outside the workspace stops rather than collide (Section V-D).
         if !self
             .workspace
             .admits(&Point3::from(it.tip.translation.vector))
