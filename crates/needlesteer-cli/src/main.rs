@@ -26,6 +26,17 @@ impl std::fmt::Display for InputError {
 
 impl std::error::Error for InputError {}
 
+/// `v` for a message: plain decimals for ordinary magnitudes, scientific notation
+/// (`1e300`) for huge and tiny ones, so that an error line stays one short line.
+pub fn show(v: f64) -> String {
+    let m = v.abs();
+    if m != 0.0 && m.is_finite() && !(1e-4..1e15).contains(&m) {
+        format!("{v:e}")
+    } else {
+        format!("{v}")
+    }
+}
+
 /// Shorthand for an [`InputError`] wrapped in `anyhow`.
 #[macro_export]
 macro_rules! input_error {

@@ -7,6 +7,7 @@ use anyhow::Result;
 use nalgebra::Point3;
 use needlesteer_control::{
     Controller, ControllerConfig, EstimatorConfig, StepPolicy, Termination, Workspace,
+    MAX_COORDINATE,
 };
 use needlesteer_experiments::targets::parse_targets;
 use needlesteer_experiments::view::{write_dataset, Dataset, RigidRecorder};
@@ -71,9 +72,34 @@ fn parse_values(s: &str, shown: &str, n: usize, what: &str, form: &str) -> Resul
         .collect()
 }
 
+/// Parses the shape `s` of `--workspace` or `--obstacle` (the part after its prefix of
+/// the whole value `shown`): `n` finite numbers, each of magnitude at most `limit`.
+fn parse_shape(
+    s: &str,
+    shown: &str,
+    n: usize,
+    (what, form): (&str, &str),
+    limit: f64,
+) -> Result<Vec<f64>> {
+    let v = parse_values(s, shown, n, what, form)?;
+    if let Some(x) = v.iter().find(|x| x.abs() > limit) {
+        return Err(input_error!(
+            "invalid {what} '{shown}': {} exceeds the limit of {} length units (MAX_COORDINATE = 1e12 r)",
+            crate::show(*x),
+            crate::show(limit)
+        ));
+    }
+    Ok(v)
+}
+
 /// Parses `--workspace` and `--obstacle` into a workspace, and checks that the start
-/// (the origin) is admissible.
+/// (the origin) is admissible. Every coordinate and radius is at most
+/// [`MAX_COORDINATE`] `r` in magnitude, as the controller's coordinates are.
 pub fn workspace(a: &ControllerArgs) -> Result<Workspace> {
+    let limit = MAX_COORDINATE * a.radius;
+    let parse_values = |s: &str, shown: &str, n: usize, what: &str, form: &str| {
+        parse_shape(s, shown, n, (what, form), limit)
+    };
     let box_form = "box:XMIN,XMAX,YMIN,YMAX,ZMIN,ZMAX";
     let corners = |v: &[f64]| (Point3::new(v[0], v[2], v[4]), Point3::new(v[1], v[3], v[5]));
     let mut ws = match &a.workspace {
@@ -238,19 +264,28 @@ pub fn helix(a: &HelixArgs) -> Result<()> {
     if a.radius <= 0.0 {
         return Err(input_error!(
             "invalid --radius {}: expected a number > 0",
-            a.radius
+            crate::show(a.radius)
         ));
     }
     if a.distance < 0.0 {
         return Err(input_error!(
             "invalid --distance {}: expected a length >= 0",
-            a.distance
+            crate::show(a.distance)
         ));
     }
     let h = Helix::new(a.radius, a.twist)?;
     let f = h.frame(a.distance);
     let p = f.translation.vector;
     let m = f.rotation.to_rotation_matrix().into_inner();
+    let shape = [h.slope(), h.helix_radius(), h.pitch()];
+    if !(p.iter().chain(m.iter()).chain(shape.iter())).all(|v| v.is_finite()) {
+        return Err(input_error!(
+            "invalid --twist {}, --distance {} and --radius {}: the tip frame overflows a 64-bit float (expected smaller twist times distance, or a larger radius)",
+            crate::show(a.twist),
+            crate::show(a.distance),
+            crate::show(a.radius)
+        ));
+    }
     let rows: Vec<[f64; 3]> = (0..3).map(|i| [m[(i, 0)], m[(i, 1)], m[(i, 2)]]).collect();
     if a.json {
         let v = serde_json::json!({ "position": [p.x, p.y, p.z], "rotation": rows });
@@ -258,15 +293,15 @@ pub fn helix(a: &HelixArgs) -> Result<()> {
     } else {
         outln!(
             "helix r = {} , phi = {} rad/unit: slope theta = {:.6} rad, helix radius a = {:.6}, pitch b = {:.6} per rad",
-            a.radius,
-            a.twist,
+            crate::show(a.radius),
+            crate::show(a.twist),
             h.slope(),
             h.helix_radius(),
             h.pitch()
         );
         outln!(
             "tip after d = {}: position [{:.9}, {:.9}, {:.9}]",
-            a.distance,
+            crate::show(a.distance),
             p.x,
             p.y,
             p.z

@@ -70,10 +70,12 @@ pub fn tissue(a: &TissueArgs) -> Result<()> {
     if let Some(h) = a.time_step {
         if !(h > 0.0 && h <= 1.0) {
             return Err(input_error!(
-                "invalid --time-step {h}: expected a step in (0, 1] s"
+                "invalid --time-step {}: expected a step in (0, 1] s",
+                crate::show(h)
             ));
         }
         scene.time_step = h;
+        scene.check_step_count("--time-step")?;
     }
     let mode = match a.mode {
         ModeName::Closed => Mode::Closed,

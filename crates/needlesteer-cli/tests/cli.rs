@@ -934,6 +934,135 @@ fn extreme_inputs_get_a_result_or_a_named_limit() {
     assert!(t0.elapsed().as_secs() < 20, "{:?}", t0.elapsed());
 }
 
+/// `helix --twist 1e300 --distance 1e300 --json` printed a tip frame of `null`s and
+/// exited 0; a radius of 5e-324 did the same; a capsule with an endpoint at 1e300 made
+/// the clearance NaN (printed `null`); `tissue --time-step 1e-300` ran without end.
+/// Each now gives a one-line error naming the value with exit 2, and the inputs
+/// beside them a finite answer.
+#[test]
+fn overflowing_inputs_are_named_not_printed_as_null() {
+    let slow = tmp("slow-scene.toml");
+    let text = std::fs::read_to_string(concat!(
+        env!("CARGO_MANIFEST_DIR"),
+        "/../../scenarios/tissue-fig8.toml"
+    ))
+    .unwrap()
+    .replace("speed_cm_s = 1.0", "speed_cm_s = 1e-300");
+    std::fs::write(&slow, text).unwrap();
+    let errors: Vec<(Vec<&str>, &str)> = vec![
+        (
+            vec!["helix", "--twist", "1e300", "--distance", "1e300", "--json"],
+            "--twist 1e300, --distance 1e300",
+        ),
+        (
+            vec!["helix", "--twist", "1e300", "--distance", "1e300"],
+            "overflows",
+        ),
+        (
+            vec![
+                "helix",
+                "--twist",
+                "1",
+                "--distance",
+                "1",
+                "--radius",
+                "5e-324",
+            ],
+            "--radius 5e-324",
+        ),
+        (
+            vec!["helix", "--twist", "1", "--distance", "-1e300"],
+            "--distance -1e300",
+        ),
+        (
+            vec![
+                "steer",
+                "--target",
+                "0,-1.5,4",
+                "--obstacle",
+                "capsule:1e300,0,0,-1e300,0,0,1",
+            ],
+            "1e300 exceeds",
+        ),
+        (
+            vec![
+                "steer",
+                "--target",
+                "0,-1.5,4",
+                "--workspace",
+                "box:-inf,1,-1,1,0,6",
+            ],
+            "'-inf' is not a finite number",
+        ),
+        (vec!["tissue", "--time-step", "1e-300"], "1e-300"),
+        (vec!["tissue", "--time-step", "1e300"], "1e300"),
+        (
+            vec!["tissue", "--scenario", slow.to_str().unwrap()],
+            "steps",
+        ),
+    ];
+    for (args, needle) in errors {
+        let t0 = std::time::Instant::now();
+        let o = run(&args);
+        let err = String::from_utf8_lossy(&o.stderr);
+        assert_eq!(o.status.code(), Some(2), "{args:?}: {err}");
+        assert_eq!(err.trim().lines().count(), 1, "{args:?}: {err}");
+        assert!(err.contains(needle) && err.len() < 300, "{args:?}: {err}");
+        assert!(stdout(&o).is_empty(), "{args:?} printed output");
+        assert!(t0.elapsed().as_secs() < 20, "{args:?}: {:?}", t0.elapsed());
+    }
+    for args in [
+        vec!["helix", "--twist", "1", "--distance", "1e300", "--json"],
+        vec!["helix", "--twist", "1e300", "--distance", "1", "--json"],
+        vec![
+            "helix",
+            "--twist",
+            "1",
+            "--distance",
+            "1",
+            "--radius",
+            "1e300",
+            "--json",
+        ],
+        vec![
+            "helix",
+            "--twist",
+            "5e-324",
+            "--distance",
+            "5e-324",
+            "--json",
+        ],
+    ] {
+        let o = run(&args);
+        assert!(
+            o.status.success(),
+            "{args:?}: {}",
+            String::from_utf8_lossy(&o.stderr)
+        );
+        let text = stdout(&o);
+        assert!(
+            !text.contains("null") && !text.contains("NaN"),
+            "{args:?}: {text}"
+        );
+        let v = json(&o);
+        let numbers: Vec<f64> = v["position"]
+            .as_array()
+            .unwrap()
+            .iter()
+            .chain(
+                v["rotation"]
+                    .as_array()
+                    .unwrap()
+                    .iter()
+                    .flat_map(|r| r.as_array().unwrap()),
+            )
+            .map(|x| x.as_f64().unwrap())
+            .collect();
+        assert_eq!(numbers.len(), 12, "{args:?}");
+        assert!(numbers.iter().all(|x| x.is_finite()), "{args:?}: {text}");
+    }
+}
+
 /// Ctrl-C (SIGINT) ends a long sweep cleanly: exit code 130, one line on stderr, and no
 /// result file for the unfinished sweep (none that looks complete, none half-written).
 #[test]

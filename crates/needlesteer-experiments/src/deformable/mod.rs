@@ -37,7 +37,8 @@ pub use fig9::{fig9, fig9_targets, Fig9Row};
 pub use observer::{boundary_grid, Frame, Observer, Quiet, TissueTraceRow, VtkFrames};
 pub use plan::{plan_rigid, rigid_trial, Plan};
 pub use scene::{
-    cube_workspace, Mode, Scene, ENTRY_FACE_SLACK, FIG1, FIG8, MAX_CELLS, NEARBY_TARGET_SHIFTS,
+    cube_workspace, Mode, Scene, ENTRY_FACE_SLACK, FIG1, FIG8, MAX_CELLS, MAX_STEPS,
+    NEARBY_TARGET_SHIFTS,
 };
 pub use section::{reproduce_section, write_fig9, write_trial, Fig9Summary};
 pub use trial::{run_policy_fem, run_trial_fem, TrialOutcome};

@@ -255,6 +255,10 @@ pub const FIG8_ULTRASOUND: &str = include_str!("../../../../scenarios/tissue-fig
 /// Figure 8 with shaft torsion.
 pub const FIG8_TORSION: &str = include_str!("../../../../scenarios/tissue-fig8-torsion.toml");
 
+/// The most simulation steps a scene's insertion may take (see
+/// [`Scene::step_count`]): about an hour of simulation on the default mesh.
+pub const MAX_STEPS: f64 = 1e6;
+
 /// Target offsets `(Δy, Δz)` of [`Scene::nearby_targets`], m.
 pub const NEARBY_TARGET_SHIFTS: [(f64, f64); 6] = [
     (0.0, 0.0),
@@ -317,7 +321,7 @@ impl Scene {
         let up = Vector3::new(pitch.sin(), pitch.cos(), 0.0);
         let roll = i.bevel_roll_deg.to_radians();
         let bevel = up * roll.cos() + heading.cross(&up) * roll.sin();
-        Ok(Self {
+        let scene = Self {
             name: file.name,
             description: file.description,
             paper_mm: file.paper.map(|p| (p.closed_mm, p.open_mm)),
@@ -349,6 +353,38 @@ impl Scene {
                 ..ControllerConfig::for_radius(file.radius_cm / 100.0)
             },
             estimator: file.estimator,
+        };
+        scene.check_step_count(source)?;
+        Ok(scene)
+    }
+
+    /// The simulation steps of an insertion to the limit: `max_insertion / (speed ·
+    /// time_step)`.
+    pub fn step_count(&self) -> f64 {
+        self.max_insertion / (self.speed * self.time_step)
+    }
+
+    /// Checks that an insertion to the limit takes at most [`MAX_STEPS`] steps;
+    /// `origin` names the scene (or the flag that set its time step) in the error.
+    pub fn check_step_count(&self, origin: &str) -> Result<(), ExperimentError> {
+        let n = self.step_count();
+        if n <= MAX_STEPS {
+            return Ok(());
+        }
+        Err(ExperimentError::Scenario {
+            origin: origin.into(),
+            line: None,
+            message: format!(
+                "time step {:?} s at {:?} cm/s up to {:?} cm takes {} steps: expected at most {MAX_STEPS:e}",
+                self.time_step,
+                self.speed * 100.0,
+                self.max_insertion * 100.0,
+                if n.is_finite() {
+                    format!("{n:.3e}")
+                } else {
+                    "too many".into()
+                }
+            ),
         })
     }
 
