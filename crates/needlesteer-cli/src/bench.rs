@@ -22,27 +22,18 @@ pub struct Latency {
     pub max_us: f64,
 }
 
-/// Statistics of `times` (seconds); sorts it.
+/// Statistics of `times` (seconds); sorts it. The quantiles are the nearest-rank ones
+/// of [`needlesteer_experiments::stats::quantile`]; no times give zeros.
 pub fn latency(times: &mut [f64]) -> Latency {
+    use needlesteer_experiments::stats::{mean, quantile};
     times.sort_by(f64::total_cmp);
-    let n = times.len();
-    let q = |f: f64| -> f64 {
-        if n == 0 {
-            0.0
-        } else {
-            1e6 * times[((n as f64 * f).ceil() as usize).clamp(1, n) - 1]
-        }
-    };
+    let us = |v: f64| if times.is_empty() { 0.0 } else { 1e6 * v };
     Latency {
-        iterations: n,
-        mean_us: if n == 0 {
-            0.0
-        } else {
-            1e6 * times.iter().sum::<f64>() / n as f64
-        },
-        p50_us: q(0.5),
-        p99_us: q(0.99),
-        max_us: q(1.0),
+        iterations: times.len(),
+        mean_us: us(mean(times)),
+        p50_us: us(quantile(times, 0.5)),
+        p99_us: us(quantile(times, 0.99)),
+        max_us: us(quantile(times, 1.0)),
     }
 }
 

@@ -458,8 +458,8 @@ pub fn demo(a: &DemoArgs) -> Result<()> {
         errors.push(100.0 * r.final_error);
         times.extend(r.step_times_s);
     }
-    let mean = errors.iter().sum::<f64>() / errors.len() as f64;
-    let sd = (errors.iter().map(|e| (e - mean).powi(2)).sum::<f64>() / errors.len() as f64).sqrt();
+    let mean = needlesteer_experiments::stats::mean(&errors);
+    let sd = needlesteer_experiments::stats::std_dev(&errors, mean);
     let max = errors.iter().cloned().fold(0.0, f64::max);
     let stats = crate::bench::latency(&mut times);
     outln!(
