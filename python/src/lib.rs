@@ -741,8 +741,7 @@ fn tissue_trial<'py>(
         s.step_threads = variant::<StepThreads>("step_threads", t)?;
     }
     let mode = variant::<Mode>("mode", mode)?;
-    let out =
-        interruptible(py, || run_trial_fem(&s, mode, f64::INFINITY, &mut Quiet))?.map_err(err)?;
+    let out = interruptible(py, || run_trial_fem(&s, mode, None, &mut Quiet))?.map_err(err)?;
     let d = to_py(py, &out)?;
     let trace = PyDict::new(py);
     macro_rules! column {

@@ -333,11 +333,11 @@ fn bench_tissue(a: &BenchArgs) -> Result<()> {
         max_insertion: 0.02,
         ..scene.clone()
     };
-    run_trial_fem(&warm, Mode::Closed, f64::INFINITY, &mut Quiet)?;
+    run_trial_fem(&warm, Mode::Closed, None, &mut Quiet)?;
     let mut best: Option<needlesteer_experiments::deformable::TrialOutcome> = None;
     let mut times = Vec::new();
     for _ in 0..a.repeat {
-        let r = run_trial_fem(&scene, Mode::Closed, f64::INFINITY, &mut Quiet)?;
+        let r = run_trial_fem(&scene, Mode::Closed, None, &mut Quiet)?;
         times.extend_from_slice(&r.step_times_s);
         if best.as_ref().is_none_or(|b| r.wall_time_s < b.wall_time_s) {
             best = Some(r);

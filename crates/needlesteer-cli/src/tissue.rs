@@ -95,7 +95,7 @@ pub fn tissue(a: &TissueArgs) -> Result<()> {
         }
         None => {
             let mut watch = Watch::new(&label, None, true);
-            let r = deformable::run_trial_fem(&scene, mode, 0.02, &mut watch);
+            let r = deformable::run_trial_fem(&scene, mode, Some(0.02), &mut watch);
             watch.done();
             r?
         }

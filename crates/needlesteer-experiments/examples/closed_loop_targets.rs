@@ -52,7 +52,7 @@ fn main() -> Result<(), Box<dyn std::error::Error>> {
         .collect();
     let errors: Vec<f64> = jobs
         .par_iter()
-        .map(|s| Ok(run_trial_fem(s, Mode::Closed, f64::INFINITY, &mut Quiet)?.final_error_mm))
+        .map(|s| Ok(run_trial_fem(s, Mode::Closed, None, &mut Quiet)?.final_error_mm))
         .collect::<Result<_, ExperimentError>>()?;
     let per = NEARBY_TARGET_SHIFTS.len() + if grid { GRID_DIAGONALS.len() } else { 0 };
     for (k, c) in cells.iter().enumerate() {

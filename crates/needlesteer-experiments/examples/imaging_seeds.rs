@@ -30,7 +30,7 @@ fn main() -> Result<(), Box<dyn std::error::Error>> {
         let mut s = scene.clone();
         s.seed = scene.seed + seed;
         s.estimator.kind = kind;
-        run_trial_fem(&s, Mode::Closed, f64::INFINITY, &mut Quiet).map(|t| t.final_error_mm)
+        run_trial_fem(&s, Mode::Closed, None, &mut Quiet).map(|t| t.final_error_mm)
     };
     let pairs: Vec<(f64, f64)> = (0..seeds)
         .into_par_iter()

@@ -493,7 +493,7 @@ fn rigid_row(
 /// The FEM trial of `controller` in `scene` (on the scene's mesh).
 fn tissue_trial(controller: ControllerKind, scene: &Scene) -> Result<Counted, ExperimentError> {
     let mut policy = controller.policy(&scene.controller, scene.estimator, &cube_workspace())?;
-    let t = run_policy_fem(scene, policy.as_mut(), f64::INFINITY, &mut Quiet)?;
+    let t = run_policy_fem(scene, policy.as_mut(), None, &mut Quiet)?;
     let straight_mm = (scene.target - scene.entry).norm() * 1e3;
     let r_mm = scene.radius * 1e3;
     Ok(Counted {

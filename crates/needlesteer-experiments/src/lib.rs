@@ -23,6 +23,7 @@ pub mod progress;
 pub mod report;
 pub mod reproduce;
 pub mod scenario;
+pub mod stamp;
 pub mod stats;
 pub mod sweep;
 pub mod targets;

@@ -2,6 +2,7 @@
 
 use crate::deformable::TrialOutcome;
 use crate::paper::Row;
+use crate::stamp::{self, Stamp};
 use needlesteer_fem::mesh::SWEEP_CELLS;
 
 /// How far above the paper's mean a reproduced row may lie, % r.
@@ -84,32 +85,6 @@ fn limits(row: &Row) -> String {
         (0, 0) => "0".into(),
         _ => format!("{} (length {l}, iterations {i})", l + i),
     }
-}
-
-/// The machine's CPU model (from `/proc/cpuinfo`) and logical core count.
-pub fn cpu_description() -> String {
-    let model = std::fs::read_to_string("/proc/cpuinfo")
-        .ok()
-        .and_then(|t| {
-            t.lines()
-                .find(|l| l.starts_with("model name"))
-                .and_then(|l| l.split(':').nth(1))
-                .map(|s| s.trim().to_string())
-        })
-        .unwrap_or_else(|| "unknown CPU".into());
-    let cores = std::thread::available_parallelism().map_or(1, |n| n.get());
-    format!("{model}, {cores} logical cores")
-}
-
-/// The commit of the working tree, if `git` can tell.
-pub fn git_commit() -> String {
-    std::process::Command::new("git")
-        .args(["rev-parse", "--short=12", "HEAD"])
-        .output()
-        .ok()
-        .filter(|o| o.status.success())
-        .map(|o| String::from_utf8_lossy(&o.stdout).trim().to_string())
-        .unwrap_or_else(|| "unknown".into())
 }
 
 /// Everything the report states.
@@ -330,34 +305,33 @@ pub fn deformable_markdown(d: &DeformableReport) -> String {
 
 /// The text of `REPORT.md`.
 pub fn report_markdown(r: &ReportInput) -> String {
-    let mut s = String::new();
-    s.push_str(if r.deformable.is_some() {
-        "# needlesteer: reproduction of Hauser et al., RSS 2009 (rigid and deformable tissue)\n\n"
+    let title = if r.deformable.is_some() {
+        "needlesteer: reproduction of Hauser et al., RSS 2009 (rigid and deformable tissue)"
     } else {
-        "# needlesteer: reproduction of Hauser et al., RSS 2009 (rigid tissue)\n\n"
-    });
-    s.push_str(&format!(
-        "- needlesteer {} (commit {})\n- machine: {}; {} worker threads\n- mode: {}; grid {} x {} cell centres{}; master seed {} (trial i draws from trial_rng(seed, i))\n- wall time: {:.1} s ({})\n\n",
-        env!("CARGO_PKG_VERSION"),
-        git_commit(),
-        cpu_description(),
-        r.threads,
-        if r.quick { "quick (coarse grids)" } else { "full" },
-        r.grid,
-        r.grid,
-        if r.quick {
-            ""
-        } else {
-            " (the extension rows of Table II 25 x 25: see each row's trial count)"
-        },
-        r.seed,
-        r.wall_s,
-        r.timings
-            .iter()
-            .map(|(n, t)| format!("{n} {t:.1} s"))
-            .collect::<Vec<_>>()
-            .join(", "),
-    ));
+        "needlesteer: reproduction of Hauser et al., RSS 2009 (rigid tissue)"
+    };
+    let stamp = Stamp {
+        title: title.into(),
+        commit: stamp::COMMIT.into(),
+        machine: stamp::cpu_description(),
+        threads: r.threads,
+        date: stamp::utc_now(),
+        mode: format!(
+            "{}; grid {} x {} cell centres{}; master seed {} (trial i draws from trial_rng(seed, i))",
+            if r.quick { "quick (coarse grids)" } else { "full" },
+            r.grid,
+            r.grid,
+            if r.quick {
+                ""
+            } else {
+                " (the extension rows of Table II 25 x 25: see each row's trial count)"
+            },
+            r.seed,
+        ),
+        wall_s: r.wall_s,
+        timings: r.timings.clone(),
+    };
+    let mut s = stamp.markdown();
     s.push_str(
         "Units: lengths in units of the curvature radius r; errors are final tip-target \
          distances in % r over region R (x = 0, y in [-3r, 3r], z in [1.5r, 6r]). The \

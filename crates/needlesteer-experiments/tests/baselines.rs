@@ -121,7 +121,7 @@ fn sliding_mode_steers_in_deformable_tissue() {
         ..Scene::builtin("fig8").unwrap()
     };
     let mut sm = SlidingMode::new(&scene.controller).unwrap();
-    let t = run_policy_fem(&scene, &mut sm, f64::INFINITY, &mut Quiet).unwrap();
+    let t = run_policy_fem(&scene, &mut sm, None, &mut Quiet).unwrap();
     assert_eq!(t.termination, Termination::Passed);
     assert!(t.final_error_mm < 1.0, "{} mm", t.final_error_mm);
     let expected = scene.controller.max_twist * t.inserted_length_mm * 1e-3;

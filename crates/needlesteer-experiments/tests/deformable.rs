@@ -12,8 +12,8 @@ fn closed_loop_beats_open_loop(name: &str) {
             cells: SWEEP_CELLS,
             ..Scene::builtin(name).unwrap()
         };
-        let closed = run_trial_fem(&scene, Mode::Closed, 0.05, &mut Quiet).unwrap();
-        let open = run_trial_fem(&scene, Mode::Open, 0.05, &mut Quiet).unwrap();
+        let closed = run_trial_fem(&scene, Mode::Closed, Some(0.05), &mut Quiet).unwrap();
+        let open = run_trial_fem(&scene, Mode::Open, Some(0.05), &mut Quiet).unwrap();
         for r in [&closed, &open] {
             assert!(
                 r.min_volume_ratio > 0.5,
@@ -133,14 +133,14 @@ fn mesh_study_closed_loop_over_targets_is_the_mean_of_the_single_trials() {
         let errors: Vec<f64> = scene.nearby_targets()[..2]
             .iter()
             .map(|s| {
-                run_trial_fem(s, Mode::Closed, f64::INFINITY, &mut Quiet)
+                run_trial_fem(s, Mode::Closed, None, &mut Quiet)
                     .unwrap()
                     .final_error_mm
             })
             .collect();
         assert_eq!(closed[k], (errors[0] + errors[1]) / 2.0, "{cells} cells");
         assert_ne!(errors[0], errors[1], "two different trials");
-        let own = run_trial_fem(&scene, Mode::Open, f64::INFINITY, &mut Quiet).unwrap();
+        let own = run_trial_fem(&scene, Mode::Open, None, &mut Quiet).unwrap();
         assert_eq!(open[k], own.final_error_mm, "{cells} cells");
     }
 }

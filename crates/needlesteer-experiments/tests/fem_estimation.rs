@@ -19,7 +19,7 @@ fn run(kind: EstimatorKind, lag: bool, seed: u64) -> (f64, Termination) {
     scene.estimator.kind = kind;
     scene.controller.lag_compensation = lag;
     scene.seed += seed;
-    let r = run_trial_fem(&scene, Mode::Closed, f64::INFINITY, &mut Quiet).unwrap();
+    let r = run_trial_fem(&scene, Mode::Closed, None, &mut Quiet).unwrap();
     (r.final_error_mm, r.termination)
 }
 

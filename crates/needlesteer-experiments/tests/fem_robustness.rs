@@ -1,8 +1,14 @@
 //! The FEM trial at 10× and 0.1× every scene parameter: it completes, or stops with a
-//! named error, with finite results and the smallest element volume ratio reported. CI
-//! runs one short case per parameter; the full sweep and the soak tests are ignored
-//! (run them with `cargo test --release -p needlesteer-experiments --test fem_robustness
-//! -- --ignored`).
+//! named error, with finite results and the smallest element volume ratio reported;
+//! and two soaks, a long trial at high friction and a slow insertion.
+//!
+//! The sweep and the soaks run in a short form by default (coarse meshes, a centimetre
+//! or two of insertion: seconds in release), so CI runs them; in full (the built-in
+//! scenes' meshes, to each trial's end: minutes) with
+//!
+//! ```text
+//! NEEDLESTEER_SOAK=full cargo test --release -p needlesteer-experiments --test fem_robustness
+//! ```
 
 use needlesteer_experiments::deformable::{run_trial_fem, Mode, Quiet, Scene, TrialOutcome};
 use needlesteer_experiments::ExperimentError;
@@ -84,34 +90,53 @@ fn every_parameter_scaled_gives_a_result_or_a_named_error() {
         let s = scaled(&base, p, factor);
         check(
             &format!("{p} x {factor}"),
-            run_trial_fem(&s, Mode::Closed, f64::INFINITY, &mut Quiet),
+            run_trial_fem(&s, Mode::Closed, None, &mut Quiet),
         );
     }
 }
 
-/// The full sweep: both factors, every parameter, both modes, both scenes, full length.
+/// Whether `NEEDLESTEER_SOAK=full` asks for the full sweep and soaks.
+fn full() -> bool {
+    std::env::var("NEEDLESTEER_SOAK").is_ok_and(|v| v == "full")
+}
+
+/// `scene` as the short form runs it: `cells` hexes per side and at most `insertion`
+/// (m); as it is in full.
+fn sized(scene: Scene, cells: usize, insertion: f64) -> Scene {
+    if full() {
+        scene
+    } else {
+        Scene {
+            cells,
+            max_insertion: scene.max_insertion.min(insertion),
+            ..scene
+        }
+    }
+}
+
+/// The sweep: both factors, every parameter, both modes, both scenes (short form: a
+/// 4-cell mesh and 1 cm of insertion; in full, each scene to its trial's end).
 #[test]
-#[ignore = "minutes: the full parameter sweep"]
-fn full_parameter_sweep() {
+fn parameter_sweep() {
     for scene in ["fig8", "fig1"] {
-        let base = Scene::builtin(scene).unwrap();
+        let base = sized(Scene::builtin(scene).unwrap(), 4, 0.01);
         for p in PARAMETERS {
             for factor in [10.0, 0.1] {
                 for mode in [Mode::Closed, Mode::Open] {
                     let s = scaled(&base, p, factor);
                     let label = format!("{scene} {p} x {factor} {mode:?}");
-                    check(&label, run_trial_fem(&s, mode, f64::INFINITY, &mut Quiet));
+                    check(&label, run_trial_fem(&s, mode, None, &mut Quiet));
                 }
             }
         }
     }
 }
 
-/// Soak: the Figure 1 scene at 10× friction, to the trial's end.
+/// Soak: the Figure 1 scene at 10× friction, to the trial's end (short form: a 6-cell
+/// mesh and 3 cm of insertion).
 #[test]
-#[ignore = "minutes: soak"]
 fn soak_figure_1_at_ten_times_friction() {
-    let base = Scene::builtin("fig1").unwrap();
+    let base = sized(Scene::builtin("fig1").unwrap(), 6, 0.03);
     let s = scaled(
         &scaled(&base, "friction_coefficient", 10.0),
         "viscous_friction",
@@ -119,22 +144,27 @@ fn soak_figure_1_at_ten_times_friction() {
     );
     check(
         "fig1 friction x 10",
-        run_trial_fem(&s, Mode::Closed, f64::INFINITY, &mut Quiet),
+        run_trial_fem(&s, Mode::Closed, None, &mut Quiet),
     );
 }
 
 /// Soak: a slow insertion at 0.1 cm/s for 60 s of simulated time (6 cm), with the
-/// tissue's displacement bounded (the target moves less than 1 cm).
+/// tissue's displacement bounded (the target moves less than 1 cm). Short form: a
+/// 6-cell mesh and 6 mm (6 s simulated).
 #[test]
-#[ignore = "minutes: soak"]
 fn soak_slow_insertion() {
-    let s = Scene {
-        speed: 0.001,
-        max_insertion: 0.06,
-        ..Scene::builtin("fig8").unwrap()
-    };
-    let r = run_trial_fem(&s, Mode::Open, f64::INFINITY, &mut Quiet).unwrap();
-    assert!(r.sim_time_s <= 60.0 + 1e-6, "{}", r.sim_time_s);
+    let s = sized(
+        Scene {
+            speed: 0.001,
+            max_insertion: 0.06,
+            ..Scene::builtin("fig8").unwrap()
+        },
+        6,
+        0.006,
+    );
+    let r = run_trial_fem(&s, Mode::Open, None, &mut Quiet).unwrap();
+    let limit = s.max_insertion / s.speed;
+    assert!(r.sim_time_s <= limit + 1e-6, "{} > {limit}", r.sim_time_s);
     assert!(
         r.target_displacement_mm < 10.0,
         "{}",

@@ -21,7 +21,7 @@ fn ultrasound_closed_loop_beats_open_loop() {
     assert!(!scene.roll_imaged);
     assert!((scene.controller.refresh - 0.001).abs() < 1e-15);
     assert!(scene.imaging.is_some());
-    let open = run_trial_fem(&scene, Mode::Open, f64::INFINITY, &mut Quiet).unwrap();
+    let open = run_trial_fem(&scene, Mode::Open, None, &mut Quiet).unwrap();
     assert_eq!(open.termination, Termination::PlanComplete);
     assert_eq!(open.max_lag_deg, 0.0);
     let closed = |kind: EstimatorKind| -> f64 {
@@ -31,7 +31,7 @@ fn ultrasound_closed_loop_beats_open_loop() {
                 let mut s = scene.clone();
                 s.seed = scene.seed + i;
                 s.estimator.kind = kind;
-                let t = run_trial_fem(&s, Mode::Closed, f64::INFINITY, &mut Quiet).unwrap();
+                let t = run_trial_fem(&s, Mode::Closed, None, &mut Quiet).unwrap();
                 assert_eq!(t.termination, Termination::Converged, "seed {}", s.seed);
                 t.final_error_mm
             })
@@ -64,7 +64,7 @@ fn shaft_torsion_lags_and_compensation_helps() {
         .nearby_targets()
         .par_iter()
         .map(|s| {
-            let plain = run_trial_fem(s, Mode::Closed, f64::INFINITY, &mut Quiet).unwrap();
+            let plain = run_trial_fem(s, Mode::Closed, None, &mut Quiet).unwrap();
             let band = torsion.band(plain.inserted_length_mm * 1e-3).to_degrees();
             assert!(
                 plain.max_lag_deg > 0.5 * band && plain.max_lag_deg <= band + 1e-9,
@@ -74,7 +74,7 @@ fn shaft_torsion_lags_and_compensation_helps() {
             let mut s = s.clone();
             s.controller.lag_compensation = true;
             s.controller.lag_eta_deg_per_r = Some(6.0);
-            let comp = run_trial_fem(&s, Mode::Closed, f64::INFINITY, &mut Quiet).unwrap();
+            let comp = run_trial_fem(&s, Mode::Closed, None, &mut Quiet).unwrap();
             assert_eq!(plain.termination, Termination::Converged);
             assert_eq!(comp.termination, Termination::Converged);
             (plain.final_error_mm, comp.final_error_mm)

@@ -55,7 +55,7 @@ fn table1_reference_row_at_grid_10_is_bit_identical() {
 fn fig8_closed_loop_error_on_the_default_mesh_is_bit_identical() {
     let scene = Scene::builtin("fig8").unwrap();
     assert_eq!(scene.cells, needlesteer_fem::mesh::DEFAULT_CELLS);
-    let r = run_trial_fem(&scene, Mode::Closed, f64::INFINITY, &mut Quiet).unwrap();
+    let r = run_trial_fem(&scene, Mode::Closed, None, &mut Quiet).unwrap();
     assert_eq!(r.final_error_mm, 0.1456825493892824);
 }
 
@@ -71,7 +71,7 @@ fn fig8_on_the_sweep_mesh(threads: needlesteer_fem::StepThreads) -> f64 {
         step_threads: threads,
         ..Scene::builtin("fig8").unwrap()
     };
-    run_trial_fem(&scene, Mode::Closed, f64::INFINITY, &mut Quiet)
+    run_trial_fem(&scene, Mode::Closed, None, &mut Quiet)
         .unwrap()
         .final_error_mm
 }

@@ -183,7 +183,7 @@ pub fn mesh_convergence(
                 cells: c,
                 ..scenes[s][target].clone()
             };
-            let t = run_trial_fem(&scene, mode, f64::INFINITY, &mut Quiet);
+            let t = run_trial_fem(&scene, mode, None, &mut Quiet);
             progress.tick();
             t
         })

@@ -62,7 +62,7 @@ pub fn fig9(
                 cells,
                 ..base.clone()
             };
-            let fem = run_trial_fem(&scene, Mode::Closed, f64::INFINITY, &mut Quiet)?;
+            let fem = run_trial_fem(&scene, Mode::Closed, None, &mut Quiet)?;
             let r = rigid_trial(&scene, false)?;
             tick();
             Ok(Fig9Row {

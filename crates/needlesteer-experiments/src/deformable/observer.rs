@@ -28,7 +28,8 @@ pub struct Frame<'a> {
 pub trait Observer {
     /// `inserted` of about `expected` metres are done.
     fn progress(&mut self, _inserted: f64, _expected: f64) {}
-    /// A snapshot at the start, every `frame_spacing` of insertion, and at the end.
+    /// A snapshot at the start, every `frame_spacing` of insertion (if one is given),
+    /// and at the end.
     fn frame(&mut self, _frame: &Frame<'_>) -> Result<(), ExperimentError> {
         Ok(())
     }
@@ -142,7 +143,7 @@ impl Observer for VtkFrames {
 pub(crate) struct Recorder<'a> {
     pub(crate) user: &'a mut dyn Observer,
     pub(crate) radius: f64,
-    pub(crate) frame_spacing: f64,
+    pub(crate) frame_spacing: Option<f64>,
     pub(crate) expected: f64,
     /// The predicted path: the selected helix (closed loop) or the plan (open loop).
     pub(crate) predicted: Vec<Point3<f64>>,
@@ -161,7 +162,7 @@ impl<'a> Recorder<'a> {
     pub(crate) fn new(
         user: &'a mut dyn Observer,
         radius: f64,
-        frame_spacing: f64,
+        frame_spacing: Option<f64>,
         expected: f64,
         predicted: Vec<Point3<f64>>,
         follow_selection: bool,
@@ -242,7 +243,7 @@ impl needlesteer_sim::Observer<FemPlant> for Recorder<'_> {
         let inserted = plant.insertion().inserted_length();
         if self.frames == 0 || inserted >= self.next_frame {
             self.snapshot(plant, false);
-            self.next_frame = inserted + self.frame_spacing;
+            self.next_frame = self.frame_spacing.map_or(f64::INFINITY, |s| inserted + s);
         }
     }
 

@@ -31,7 +31,7 @@ pub fn write_trial(
     let _ = std::fs::remove_file(dir.join("result.json"));
     let tissue = needlesteer_fem::Tissue::paper_cube(scene.cells, scene.material)?;
     let mut recorder = crate::view::FemRecorder::new(&tissue, observer, 0.02)?;
-    let r = run_trial_fem(scene, mode, VIEW_FRAME_SPACING, &mut recorder)?;
+    let r = run_trial_fem(scene, mode, Some(VIEW_FRAME_SPACING), &mut recorder)?;
     let summary = format!(
         "{} {}: {} after {:.1} mm, final error {:.2} mm",
         scene.name,
@@ -213,7 +213,7 @@ pub fn sensing_trials() -> Result<Vec<(String, TrialOutcome)>, ExperimentError> 
     ];
     jobs.par_iter()
         .map(|(label, scene, mode)| {
-            let t = run_trial_fem(scene, *mode, f64::INFINITY, &mut Quiet)?;
+            let t = run_trial_fem(scene, *mode, None, &mut Quiet)?;
             Ok((label.to_string(), t))
         })
         .collect()
@@ -253,7 +253,7 @@ fn imaging_pair(
                 };
                 write_trial(&scene, Mode::Closed, &dir.join(file), &mut Quiet)?
             } else {
-                run_trial_fem(&scene, Mode::Closed, f64::INFINITY, &mut Quiet)?
+                run_trial_fem(&scene, Mode::Closed, None, &mut Quiet)?
             };
             Ok(r)
         })

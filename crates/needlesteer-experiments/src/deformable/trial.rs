@@ -138,7 +138,7 @@ fn policy(scene: &Scene, mode: Mode) -> Result<PolicyOf, ExperimentError> {
 }
 
 /// Runs one trial of `scene` in `mode`; `frame_spacing` (m) spaces the snapshots handed
-/// to `observer`.
+/// to `observer` between the start and the end (`None`: the start and the end only).
 ///
 /// Closed loop: the controller (Section IV, `r` = the scene's radius, workspace = the
 /// tissue cube) is imaged at every refresh. Open loop: the rigid plan's commands are
@@ -147,7 +147,7 @@ fn policy(scene: &Scene, mode: Mode) -> Result<PolicyOf, ExperimentError> {
 pub fn run_trial_fem(
     scene: &Scene,
     mode: Mode,
-    frame_spacing: f64,
+    frame_spacing: Option<f64>,
     observer: &mut dyn Observer,
 ) -> Result<TrialOutcome, ExperimentError> {
     let (mut policy, plan, expected) = policy(scene, mode)?;
@@ -166,7 +166,7 @@ pub fn run_trial_fem(
 pub fn run_policy_fem(
     scene: &Scene,
     policy: &mut dyn Policy,
-    frame_spacing: f64,
+    frame_spacing: Option<f64>,
     observer: &mut dyn Observer,
 ) -> Result<TrialOutcome, ExperimentError> {
     let expected = (scene.target - scene.entry).norm() * 1.15;
@@ -185,7 +185,7 @@ fn run(
     scene: &Scene,
     mode: Mode,
     (policy, plan, expected): (&mut dyn Policy, Option<Plan>, f64),
-    frame_spacing: f64,
+    frame_spacing: Option<f64>,
     observer: &mut dyn Observer,
 ) -> Result<TrialOutcome, ExperimentError> {
     let wall = Instant::now();
