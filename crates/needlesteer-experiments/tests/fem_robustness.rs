@@ -2,8 +2,8 @@
 //! named error, with finite results and the smallest element volume ratio reported;
 //! and two soaks, a long trial at high friction and a slow insertion.
 //!
-//! The sweep and the soaks run in a short form by default (coarse meshes, a centimetre
-//! or two of insertion: seconds in release), so CI runs them; in full (the built-in
+//! The sweep and the soaks run in a short form by default (coarse meshes, a few
+//! centimetres of insertion: seconds in release), so CI runs them; in full (the built-in
 //! scenes' meshes, to each trial's end: minutes) with
 //!
 //! ```text
@@ -115,11 +115,11 @@ fn sized(scene: Scene, cells: usize, insertion: f64) -> Scene {
 }
 
 /// The sweep: both factors, every parameter, both modes, both scenes (short form: a
-/// 4-cell mesh and 1 cm of insertion; in full, each scene to its trial's end).
+/// 6-cell mesh and 2 cm of insertion; in full, each scene to its trial's end).
 #[test]
 fn parameter_sweep() {
     for scene in ["fig8", "fig1"] {
-        let base = sized(Scene::builtin(scene).unwrap(), 4, 0.01);
+        let base = sized(Scene::builtin(scene).unwrap(), 6, 0.02);
         for p in PARAMETERS {
             for factor in [10.0, 0.1] {
                 for mode in [Mode::Closed, Mode::Open] {
@@ -132,11 +132,11 @@ fn parameter_sweep() {
     }
 }
 
-/// Soak: the Figure 1 scene at 10× friction, to the trial's end (short form: a 6-cell
-/// mesh and 3 cm of insertion).
+/// Soak: the Figure 1 scene at 10× friction, to the trial's end (short form: an 8-cell
+/// mesh and 10 cm of insertion).
 #[test]
 fn soak_figure_1_at_ten_times_friction() {
-    let base = sized(Scene::builtin("fig1").unwrap(), 6, 0.03);
+    let base = sized(Scene::builtin("fig1").unwrap(), 8, 0.1);
     let s = scaled(
         &scaled(&base, "friction_coefficient", 10.0),
         "viscous_friction",
@@ -149,8 +149,8 @@ fn soak_figure_1_at_ten_times_friction() {
 }
 
 /// Soak: a slow insertion at 0.1 cm/s for 60 s of simulated time (6 cm), with the
-/// tissue's displacement bounded (the target moves less than 1 cm). Short form: a
-/// 6-cell mesh and 6 mm (6 s simulated).
+/// tissue's displacement bounded (the target moves less than 1 cm). Short form: an
+/// 8-cell mesh and 2 cm (20 s simulated).
 #[test]
 fn soak_slow_insertion() {
     let s = sized(
@@ -159,8 +159,8 @@ fn soak_slow_insertion() {
             max_insertion: 0.06,
             ..Scene::builtin("fig8").unwrap()
         },
-        6,
-        0.006,
+        8,
+        0.02,
     );
     let r = run_trial_fem(&s, Mode::Open, None, &mut Quiet).unwrap();
     let limit = s.max_insertion / s.speed;
