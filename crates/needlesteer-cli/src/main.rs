@@ -5,6 +5,7 @@
 
 mod args;
 mod bench;
+mod experiment;
 mod progress;
 mod steer;
 mod study;
@@ -80,6 +81,19 @@ fn exit_code(e: &anyhow::Error) -> u8 {
     }
 }
 
+/// The command of clap's usage line in `text` (`Usage: needlesteer experiment fig9
+/// [OPTIONS]` gives `needlesteer experiment fig9`).
+fn usage_command(text: &str) -> Option<String> {
+    let usage = text
+        .lines()
+        .find_map(|l| l.trim().strip_prefix("Usage: "))?;
+    let words: Vec<&str> = usage
+        .split_whitespace()
+        .take_while(|w| !w.starts_with(['[', '<', '-']))
+        .collect();
+    (!words.is_empty()).then(|| words.join(" "))
+}
+
 fn main() -> ExitCode {
     let cli = match Cli::try_parse() {
         Ok(cli) => cli,
@@ -98,10 +112,16 @@ fn main() -> ExitCode {
                     ExitCode::SUCCESS
                 };
             }
-            // One line: clap's first line, without the usage block.
+            // One line: clap's first line, without the usage block; a flag the command
+            // does not take also names the command.
             let text = e.render().to_string();
             let line = text.lines().next().unwrap_or("error: invalid arguments");
-            eprintln!("{line}");
+            match usage_command(&text) {
+                Some(cmd) if e.kind() == ErrorKind::UnknownArgument => {
+                    eprintln!("{line} for `{cmd}` (see `{cmd} --help`)")
+                }
+                _ => eprintln!("{line}"),
+            }
             return ExitCode::from(2);
         }
     };
@@ -118,7 +138,7 @@ fn main() -> ExitCode {
         Command::Helix(a) => steer::helix(&a),
         Command::Steer(a) => steer::steer(&a),
         Command::Bench(a) => bench::bench(&a),
-        Command::Experiment(a) => study::experiment(&a),
+        Command::Experiment(a) => experiment::experiment(&a),
         Command::Reproduce(a) => study::reproduce(&a),
         Command::Run(a) => study::run(&a),
         Command::Merge(a) => study::merge(&a),

@@ -1,34 +1,18 @@
-//! The `experiment`, `reproduce`, `run` and `merge` commands.
+//! The `reproduce`, `run`, `merge` and `view` commands, and what they share with
+//! `experiment`.
 
-use crate::args::{ExperimentArgs, ExperimentName, MergeArgs, ReproduceArgs, RunArgs};
+use crate::args::{MergeArgs, ReproduceArgs, RunArgs};
 use crate::input_error;
 use crate::outln;
 use crate::progress::Bars;
 use anyhow::Result;
-use needlesteer_experiments::deformable::write_fig9;
-use needlesteer_experiments::paper::{self, Experiment, Partial, Row};
+use needlesteer_experiments::paper::{self, Partial, Row};
 use needlesteer_experiments::report;
-use needlesteer_experiments::reproduce::run_trials;
 use needlesteer_experiments::{ReproduceOptions, Scenario, Shard};
 use std::path::{Path, PathBuf};
 
-fn experiment_of(n: ExperimentName) -> Experiment {
-    match n {
-        ExperimentName::Table1 => Experiment::Table1,
-        ExperimentName::Table2 => Experiment::Table2,
-        ExperimentName::Fig4 => Experiment::Fig4,
-        ExperimentName::Fig5 => Experiment::Fig5,
-        ExperimentName::Fig7 => Experiment::Fig7,
-        ExperimentName::Fig9 | ExperimentName::Baselines | ExperimentName::MeshConvergence => {
-            unreachable!(
-                "fig9, baselines and mesh-convergence are not experiments of the paper's registry"
-            )
-        }
-    }
-}
-
 /// Runs `f` in a rayon pool with `threads` workers (all cores if `None`).
-fn with_threads<T: Send>(threads: Option<u32>, f: impl FnOnce() -> T + Send) -> Result<T> {
+pub fn with_threads<T: Send>(threads: Option<u32>, f: impl FnOnce() -> T + Send) -> Result<T> {
     match threads {
         None => Ok(f()),
         Some(n) => {
@@ -40,16 +24,16 @@ fn with_threads<T: Send>(threads: Option<u32>, f: impl FnOnce() -> T + Send) -> 
     }
 }
 
-fn parse_shard(s: &Option<String>) -> Result<Option<Shard>> {
+pub fn parse_shard(s: &Option<String>) -> Result<Option<Shard>> {
     s.as_deref().map(|s| Ok(Shard::parse(s)?)).transpose()
 }
 
-fn partial_name(p: &Partial) -> String {
+pub fn partial_name(p: &Partial) -> String {
     let s = p.shard.expect("a shard");
     format!("partial-{}-{}-of-{}.json", p.experiment, s.index, s.count)
 }
 
-fn print_rows(rows: &[Row], json: bool) -> Result<()> {
+pub fn print_rows(rows: &[Row], json: bool) -> Result<()> {
     if json {
         outln!("{}", serde_json::json!({ "rows": rows }));
     } else {
@@ -58,147 +42,6 @@ fn print_rows(rows: &[Row], json: bool) -> Result<()> {
     Ok(())
 }
 
-/// `needlesteer experiment baselines`.
-fn baselines(a: &ExperimentArgs) -> Result<()> {
-    use needlesteer_experiments::baselines;
-    if a.shard.is_some() {
-        return Err(input_error!("baselines takes no --shard"));
-    }
-    let out = a
-        .out
-        .clone()
-        .unwrap_or_else(|| PathBuf::from("out").join("baselines"));
-    let options = baselines::BaselineOptions {
-        grid: a.grid.map_or(20, |g| g as usize),
-        seed: a.seed,
-        conditions: baselines::Condition::ALL
-            .into_iter()
-            .filter(|c| !(a.no_tissue && c.is_tissue()))
-            .collect(),
-    };
-    let bars = Bars::default();
-    let table = with_threads(a.threads, || baselines::run(&options, &bars))??;
-    let files = baselines::write(&out, &table)?;
-    if a.json {
-        outln!("{}", serde_json::to_string(&table)?);
-    } else {
-        outln!("{}", baselines::markdown(&table).trim_end());
-        for f in files {
-            outln!("wrote {}", f.display());
-        }
-    }
-    Ok(())
-}
-
-/// `needlesteer experiment NAME`.
-pub fn experiment(a: &ExperimentArgs) -> Result<()> {
-    if !matches!(a.name, ExperimentName::MeshConvergence) {
-        if !a.cells.is_empty() {
-            return Err(input_error!("--cells applies to mesh-convergence only"));
-        }
-        if a.closed_targets.is_some() {
-            return Err(input_error!(
-                "--closed-targets applies to mesh-convergence only"
-            ));
-        }
-    }
-    if matches!(a.name, ExperimentName::Baselines) {
-        return baselines(a);
-    }
-    if matches!(a.name, ExperimentName::MeshConvergence) {
-        use needlesteer_experiments::deformable::{
-            convergence_markdown, mesh_convergence, ConvergenceSetup, CONVERGENCE_CELLS,
-        };
-        if a.shard.is_some() || a.seed.is_some() || a.grid.is_some() {
-            return Err(input_error!(
-                "mesh-convergence takes no --shard, --seed or --grid: its trials are deterministic"
-            ));
-        }
-        let cells: Vec<usize> = if a.cells.is_empty() {
-            CONVERGENCE_CELLS.to_vec()
-        } else {
-            a.cells.iter().map(|&c| c as usize).collect()
-        };
-        let setup = ConvergenceSetup {
-            cells,
-            closed_targets: a.closed_targets.map_or(1, |n| n as usize),
-        };
-        let bars = Bars::default();
-        let c = with_threads(a.threads, || mesh_convergence(&setup, &bars))??;
-        if a.json {
-            outln!("{}", serde_json::to_string(&c)?);
-        } else {
-            outln!("{}", convergence_markdown(&c).trim_end());
-        }
-        return Ok(());
-    }
-    if a.no_tissue {
-        return Err(input_error!("--no-tissue applies to baselines only"));
-    }
-    if matches!(a.name, ExperimentName::Fig9) {
-        if a.shard.is_some() || a.seed.is_some() {
-            return Err(input_error!(
-                "fig9 takes no --shard or --seed: its trials are deterministic"
-            ));
-        }
-        let out = a
-            .out
-            .clone()
-            .unwrap_or_else(|| PathBuf::from("out").join("fig9"));
-        let grid = a.grid.map_or(8, |g| g as usize);
-        if grid > 64 {
-            return Err(input_error!(
-                "invalid --grid {grid} for fig9: expected 1 to 64"
-            ));
-        }
-        let bars = Bars::default();
-        let s = with_threads(a.threads, || write_fig9(grid, &out, &bars))??;
-        if a.json {
-            outln!("{}", serde_json::to_string(&s)?);
-        } else {
-            outln!("{s}");
-            outln!("wrote {}", out.join("fig9.png").display());
-        }
-        return Ok(());
-    }
-    let exp = experiment_of(a.name);
-    let shard = parse_shard(&a.shard)?;
-    let out = a
-        .out
-        .clone()
-        .unwrap_or_else(|| PathBuf::from("out").join(exp.name()));
-    let grid = a.grid.map(|g| g as usize);
-    let bars = Bars::default();
-    let p = with_threads(a.threads, || run_trials(exp, grid, a.seed, shard, &bars))??;
-    if let (Some(_), Some(p)) = (shard, &p) {
-        std::fs::create_dir_all(&out)
-            .map_err(|e| input_error!("cannot create --out '{}': {e}", out.display()))?;
-        let path = out.join(partial_name(p));
-        paper::write_json(&path, p)?;
-        eprintln!("wrote partial result {}", path.display());
-        return Ok(());
-    }
-    let done = paper::finish(exp, p.as_ref(), &out)?;
-    if done.rows.is_empty() {
-        if a.json {
-            outln!("{}", serde_json::json!({ "figures": done.figures }));
-        } else {
-            for f in &done.figures {
-                outln!("wrote {}", out.join(f).display());
-            }
-        }
-        return Ok(());
-    }
-    print_rows(&done.rows, a.json)?;
-    if !a.json {
-        for f in &done.figures {
-            outln!("wrote {}", out.join(f).display());
-        }
-    }
-    Ok(())
-}
-
-/// `needlesteer run SCENARIO.toml`.
 /// The library's overrides from the command line's.
 pub fn overrides(a: &crate::args::OverrideArgs) -> needlesteer_experiments::Overrides {
     use crate::args::EstimatorChoice;
@@ -214,6 +57,7 @@ pub fn overrides(a: &crate::args::OverrideArgs) -> needlesteer_experiments::Over
     }
 }
 
+/// `needlesteer run SCENARIO.toml`.
 pub fn run(a: &RunArgs) -> Result<()> {
     let path = &a.scenario;
     let text = std::fs::read_to_string(path)

@@ -492,9 +492,14 @@ fn experiment_baselines_json() {
         let err = String::from_utf8_lossy(&o.stderr);
         assert!(err.contains(named), "{cells}: {err}");
     }
+    // Each experiment takes only its own flags: clap refuses the others by name.
     let o = run(&["experiment", "fig9", "--cells", "8"]);
     assert_eq!(o.status.code(), Some(2));
-    assert!(String::from_utf8_lossy(&o.stderr).contains("mesh-convergence only"));
+    let err = String::from_utf8_lossy(&o.stderr);
+    assert!(
+        err.contains("'--cells'") && err.contains("experiment fig9"),
+        "{err}"
+    );
     // Its closed-loop targets: 1 to 6, for it alone.
     for n in ["0", "7"] {
         let o = run(&["experiment", "mesh-convergence", "--closed-targets", n]);
@@ -507,7 +512,8 @@ fn experiment_baselines_json() {
     }
     let o = run(&["experiment", "fig9", "--closed-targets", "2"]);
     assert_eq!(o.status.code(), Some(2));
-    assert!(String::from_utf8_lossy(&o.stderr).contains("mesh-convergence only"));
+    let err = String::from_utf8_lossy(&o.stderr);
+    assert!(err.contains("'--closed-targets'"), "{err}");
 }
 
 /// `run` of a user's scenario, sharded and merged, equals the whole run.
