@@ -29,6 +29,34 @@ fn tmp(name: &str) -> std::path::PathBuf {
     dir.join(name)
 }
 
+/// Runs each command line (words split at spaces) and checks that it is refused: exit
+/// code 2, one line on stderr containing the needle and no panic, nothing on stdout.
+fn refused_each(cases: &[(String, String)]) {
+    for (line, needle) in cases {
+        let args: Vec<&str> = line.split(' ').collect();
+        let t0 = std::time::Instant::now();
+        let o = run(&args);
+        let err = String::from_utf8_lossy(&o.stderr);
+        assert_eq!(o.status.code(), Some(2), "{line}: {err}");
+        assert_eq!(err.trim_end().lines().count(), 1, "{line}: {err}");
+        assert!(
+            err.contains(needle.as_str()) && err.len() < 300,
+            "{line}: {err}"
+        );
+        assert!(!err.contains("panicked"), "{line}: {err}");
+        assert!(stdout(&o).is_empty(), "{line} printed output");
+        assert!(t0.elapsed().as_secs() < 20, "{line}: {:?}", t0.elapsed());
+    }
+}
+
+/// `(line, needle)` pairs of [`refused_each`] from string slices.
+fn cases(pairs: &[(&str, &str)]) -> Vec<(String, String)> {
+    pairs
+        .iter()
+        .map(|(l, n)| (l.to_string(), n.to_string()))
+        .collect()
+}
+
 /// The `helix` JSON is the screw exponential `exp(d V̂)`, computed here independently as
 /// the series of the 4×4 matrix exponential (scaling and squaring).
 #[test]
@@ -149,135 +177,74 @@ fn steer_trace_has_header_and_dense_rows() {
     assert!(!path.with_extension("csv.partial").exists());
 }
 
-/// Bad input: one line on stderr naming the value, exit code 2, never a panic.
+/// Bad numbers and targets: one line on stderr naming the value, exit code 2, never a
+/// panic, and a bad targets file runs nothing.
 #[test]
 fn bad_input_exits_2_with_one_line() {
     let missing = tmp("does-not-exist.csv");
     let bad_csv = tmp("bad.csv");
     std::fs::write(&bad_csv, "0,0,1\n0,zero,2\n").unwrap();
-    let cases: Vec<(Vec<&str>, &str)> = vec![
-        (vec!["helix", "--twist", "NaN", "--distance", "1"], "NaN"),
-        (vec!["helix", "--twist", "1", "--distance", "inf"], "inf"),
-        (vec!["helix", "--twist", "1", "--distance", "-1"], "-1"),
+    let mut all = cases(&[
+        ("helix --twist NaN --distance 1", "NaN"),
+        ("helix --twist 1 --distance inf", "inf"),
+        ("helix --twist 1 --distance -1", "-1"),
+        ("helix --twist 1 --distance 1 --radius 0", "0"),
+        ("helix --twist 1 --distance 1 --radius -2", "-2"),
+        ("steer --target 0,0,1 --radius -1", "-1"),
+        ("steer --target 0,0,1 --helices 0", "helices"),
+        ("steer --target 0,0,1 --refresh 0", "refresh"),
+        ("steer --target 0,0,1 --refresh -0.1", "-0.1"),
+        ("steer --target 0,0,1 --epsilon 0", "epsilon"),
+        ("steer --target 0,0,1 --max-twist -3", "-3"),
+        ("steer --target 1,2", "1,2"),
+        ("steer --target a,b,c", "a,b,c"),
+        ("steer --target 0,nan,1", "nan"),
+        ("bench --suite nonsense", "nonsense"),
+        ("steer --target 0,0,1 --margin -1", "--margin"),
+    ]);
+    all.push((
+        format!("steer --targets {}", missing.display()),
+        "does-not-exist".into(),
+    ));
+    all.push((
+        format!("steer --targets {}", bad_csv.display()),
+        "line 2".into(),
+    ));
+    refused_each(&all);
+}
+
+/// Invalid shapes and a start outside the workspace: one line naming the value, exit 2.
+#[test]
+fn bad_shapes_exit_2_with_one_line() {
+    let all = cases(&[
         (
-            vec!["helix", "--twist", "1", "--distance", "1", "--radius", "0"],
-            "0",
-        ),
-        (
-            vec!["helix", "--twist", "1", "--distance", "1", "--radius", "-2"],
-            "-2",
-        ),
-        (vec!["steer", "--target", "0,0,1", "--radius", "-1"], "-1"),
-        (
-            vec!["steer", "--target", "0,0,1", "--helices", "0"],
-            "helices",
-        ),
-        (
-            vec!["steer", "--target", "0,0,1", "--refresh", "0"],
-            "refresh",
-        ),
-        (
-            vec!["steer", "--target", "0,0,1", "--refresh", "-0.1"],
-            "-0.1",
-        ),
-        (
-            vec!["steer", "--target", "0,0,1", "--epsilon", "0"],
-            "epsilon",
-        ),
-        (
-            vec!["steer", "--target", "0,0,1", "--max-twist", "-3"],
-            "-3",
-        ),
-        (vec!["steer", "--target", "1,2"], "1,2"),
-        (vec!["steer", "--target", "a,b,c"], "a,b,c"),
-        (vec!["steer", "--target", "0,nan,1"], "nan"),
-        (
-            vec!["steer", "--targets", missing.to_str().unwrap()],
-            "does-not-exist",
-        ),
-        (
-            vec!["steer", "--targets", bad_csv.to_str().unwrap()],
-            "line 2",
-        ),
-        (vec!["bench", "--suite", "nonsense"], "nonsense"),
-        // Invalid shapes and a start outside the workspace.
-        (
-            vec![
-                "steer",
-                "--target",
-                "0,0,1",
-                "--obstacle",
-                "sphere:0,0,2,-1",
-            ],
+            "steer --target 0,0,1 --obstacle sphere:0,0,2,-1",
             "sphere radius",
         ),
         (
-            vec!["steer", "--target", "0,0,1", "--obstacle", "sphere:0,0,2"],
+            "steer --target 0,0,1 --obstacle sphere:0,0,2",
             "sphere:0,0,2",
         ),
+        ("steer --target 0,0,1 --obstacle cone:0,0,2,1", "cone"),
         (
-            vec!["steer", "--target", "0,0,1", "--obstacle", "cone:0,0,2,1"],
-            "cone",
-        ),
-        (
-            vec![
-                "steer",
-                "--target",
-                "0,0,1",
-                "--obstacle",
-                "capsule:0,1,1,0,1,2,0",
-            ],
+            "steer --target 0,0,1 --obstacle capsule:0,1,1,0,1,2,0",
             "capsule radius",
         ),
         (
-            vec![
-                "steer",
-                "--target",
-                "0,0,1",
-                "--workspace",
-                "box:1,-1,-1,1,0,6",
-            ],
+            "steer --target 0,0,1 --workspace box:1,-1,-1,1,0,6",
             "inverted",
         ),
         (
-            vec![
-                "steer",
-                "--target",
-                "0,0,1",
-                "--workspace",
-                "box:1,2,1,2,1,2",
-            ],
+            "steer --target 0,0,1 --workspace box:1,2,1,2,1,2",
             "outside",
         ),
         (
-            vec![
-                "steer",
-                "--target",
-                "0,0,1",
-                "--obstacle",
-                "sphere:0,0,0,0.5",
-            ],
+            "steer --target 0,0,1 --obstacle sphere:0,0,0,0.5",
             "inside an obstacle",
         ),
-        (
-            vec!["steer", "--target", "0,0,1", "--workspace", "ball:0,0,0,1"],
-            "ball",
-        ),
-        (
-            vec!["steer", "--target", "0,0,1", "--margin", "-1"],
-            "--margin",
-        ),
-    ];
-    for (args, needle) in cases {
-        let o = run(&args);
-        let err = String::from_utf8_lossy(&o.stderr);
-        assert_eq!(o.status.code(), Some(2), "{args:?}: {err}");
-        assert_eq!(err.trim_end().lines().count(), 1, "{args:?}: {err}");
-        assert!(err.contains(needle), "{args:?}: {err}");
-        assert!(!err.contains("panicked"));
-        // A bad targets file runs nothing.
-        assert!(stdout(&o).is_empty(), "{args:?} printed output");
-    }
+        ("steer --target 0,0,1 --workspace ball:0,0,0,1", "ball"),
+    ]);
+    refused_each(&all);
 }
 
 #[test]
@@ -471,49 +438,42 @@ fn experiment_baselines_json() {
     ] {
         assert!(dir.join(f).exists(), "{f}");
     }
-    let o = run(&["experiment", "baselines", "--grid", "101", "--no-tissue"]);
-    assert_eq!(o.status.code(), Some(2));
-    let err = String::from_utf8_lossy(&o.stderr);
-    assert!(err.contains("101") && err.lines().count() == 1, "{err}");
-    let o = run(&["experiment", "table1", "--no-tissue"]);
-    assert_eq!(o.status.code(), Some(2));
-    // --cells sets the FEM mesh of the tissue bench only.
-    let o = run(&["bench", "--suite", "unbounded", "--cells", "12"]);
-    assert_eq!(o.status.code(), Some(2));
-    assert!(String::from_utf8_lossy(&o.stderr).contains("--cells"));
-    // The mesh-convergence study's trials are deterministic: no grid, seed or shard.
-    let o = run(&["experiment", "mesh-convergence", "--grid", "2"]);
-    assert_eq!(o.status.code(), Some(2));
-    assert!(String::from_utf8_lossy(&o.stderr).contains("mesh-convergence"));
-    // Its meshes: ascending, each 2 to 32 hexes per side; for it alone.
-    for (cells, named) in [("8,6", "6"), ("6,33", "33"), ("8,8", "8"), ("1,8", "1")] {
-        let o = run(&["experiment", "mesh-convergence", "--cells", cells]);
-        assert_eq!(o.status.code(), Some(2), "{cells}");
-        let err = String::from_utf8_lossy(&o.stderr);
-        assert!(err.contains(named), "{cells}: {err}");
-    }
-    // Each experiment takes only its own flags: clap refuses the others by name.
-    let o = run(&["experiment", "fig9", "--cells", "8"]);
-    assert_eq!(o.status.code(), Some(2));
-    let err = String::from_utf8_lossy(&o.stderr);
-    assert!(
-        err.contains("'--cells'") && err.contains("experiment fig9"),
-        "{err}"
-    );
-    // Its closed-loop targets: 1 to 6, for it alone.
-    for n in ["0", "7"] {
-        let o = run(&["experiment", "mesh-convergence", "--closed-targets", n]);
-        assert_eq!(o.status.code(), Some(2), "{n}");
-        let err = String::from_utf8_lossy(&o.stderr);
-        assert!(
-            err.contains(&format!("'{n}' for '--closed-targets")),
-            "{err}"
-        );
-    }
-    let o = run(&["experiment", "fig9", "--closed-targets", "2"]);
-    assert_eq!(o.status.code(), Some(2));
-    let err = String::from_utf8_lossy(&o.stderr);
-    assert!(err.contains("'--closed-targets'"), "{err}");
+}
+
+/// Each experiment takes only its own flags (clap refuses the others, naming the flag
+/// and the command), and its values within their limits.
+#[test]
+fn experiments_refuse_flags_and_values_beyond_their_own() {
+    refused_each(&cases(&[
+        ("experiment baselines --grid 101 --no-tissue", "101"),
+        ("experiment table1 --no-tissue", "'--no-tissue'"),
+        // --cells sets the FEM mesh of the tissue bench only.
+        ("bench --suite unbounded --cells 12", "--cells"),
+        // The mesh-convergence study's trials are deterministic: no grid, seed or shard.
+        ("experiment mesh-convergence --grid 2", "mesh-convergence"),
+        ("experiment mesh-convergence --seed 2", "'--seed'"),
+        ("experiment mesh-convergence --shard 0/2", "'--shard'"),
+        // Its meshes: ascending, each 2 to 32 hexes per side; for it alone.
+        ("experiment mesh-convergence --cells 8,6", "6"),
+        ("experiment mesh-convergence --cells 6,33", "33"),
+        ("experiment mesh-convergence --cells 8,8", "8"),
+        ("experiment mesh-convergence --cells 1,8", "1"),
+        (
+            "experiment fig9 --cells 8",
+            "'--cells' found for `needlesteer experiment fig9`",
+        ),
+        // Its closed-loop targets: 1 to 6, for it alone.
+        (
+            "experiment mesh-convergence --closed-targets 0",
+            "'0' for '--closed-targets",
+        ),
+        (
+            "experiment mesh-convergence --closed-targets 7",
+            "'7' for '--closed-targets",
+        ),
+        ("experiment fig9 --closed-targets 2", "'--closed-targets'"),
+        ("experiment baselines --shard 0/2", "'--shard'"),
+    ]));
 }
 
 /// `run` of a user's scenario, sharded and merged, equals the whole run.
@@ -943,8 +903,7 @@ fn extreme_inputs_get_a_result_or_a_named_limit() {
 /// `helix --twist 1e300 --distance 1e300 --json` printed a tip frame of `null`s and
 /// exited 0; a radius of 5e-324 did the same; a capsule with an endpoint at 1e300 made
 /// the clearance NaN (printed `null`); `tissue --time-step 1e-300` ran without end.
-/// Each now gives a one-line error naming the value with exit 2, and the inputs
-/// beside them a finite answer.
+/// Each now gives a one-line error naming the value with exit 2.
 #[test]
 fn overflowing_inputs_are_named_not_printed_as_null() {
     let slow = tmp("slow-scene.toml");
@@ -955,117 +914,67 @@ fn overflowing_inputs_are_named_not_printed_as_null() {
     .unwrap()
     .replace("speed_cm_s = 1.0", "speed_cm_s = 1e-300");
     std::fs::write(&slow, text).unwrap();
-    let errors: Vec<(Vec<&str>, &str)> = vec![
+    let mut all = cases(&[
         (
-            vec!["helix", "--twist", "1e300", "--distance", "1e300", "--json"],
+            "helix --twist 1e300 --distance 1e300 --json",
             "--twist 1e300, --distance 1e300",
         ),
+        ("helix --twist 1e300 --distance 1e300", "overflows"),
         (
-            vec!["helix", "--twist", "1e300", "--distance", "1e300"],
-            "overflows",
-        ),
-        (
-            vec![
-                "helix",
-                "--twist",
-                "1",
-                "--distance",
-                "1",
-                "--radius",
-                "5e-324",
-            ],
+            "helix --twist 1 --distance 1 --radius 5e-324",
             "--radius 5e-324",
         ),
+        ("helix --twist 1 --distance -1e300", "--distance -1e300"),
         (
-            vec!["helix", "--twist", "1", "--distance", "-1e300"],
-            "--distance -1e300",
-        ),
-        (
-            vec![
-                "steer",
-                "--target",
-                "0,-1.5,4",
-                "--obstacle",
-                "capsule:1e300,0,0,-1e300,0,0,1",
-            ],
+            "steer --target 0,-1.5,4 --obstacle capsule:1e300,0,0,-1e300,0,0,1",
             "1e300 exceeds",
         ),
         (
-            vec![
-                "steer",
-                "--target",
-                "0,-1.5,4",
-                "--workspace",
-                "box:-inf,1,-1,1,0,6",
-            ],
-            "'-inf' is not a finite number",
+            "steer --target 0,-1.5,4 --workspace box:-inf,1,-1,1,0,6",
+            "'-inf' is not a finite",
         ),
-        (vec!["tissue", "--time-step", "1e-300"], "1e-300"),
-        (vec!["tissue", "--time-step", "1e300"], "1e300"),
-        (
-            vec!["tissue", "--scenario", slow.to_str().unwrap()],
-            "steps",
-        ),
-    ];
-    for (args, needle) in errors {
-        let t0 = std::time::Instant::now();
-        let o = run(&args);
-        let err = String::from_utf8_lossy(&o.stderr);
-        assert_eq!(o.status.code(), Some(2), "{args:?}: {err}");
-        assert_eq!(err.trim().lines().count(), 1, "{args:?}: {err}");
-        assert!(err.contains(needle) && err.len() < 300, "{args:?}: {err}");
-        assert!(stdout(&o).is_empty(), "{args:?} printed output");
-        assert!(t0.elapsed().as_secs() < 20, "{args:?}: {:?}", t0.elapsed());
-    }
-    for args in [
-        vec!["helix", "--twist", "1", "--distance", "1e300", "--json"],
-        vec!["helix", "--twist", "1e300", "--distance", "1", "--json"],
-        vec![
-            "helix",
-            "--twist",
-            "1",
-            "--distance",
-            "1",
-            "--radius",
-            "1e300",
-            "--json",
-        ],
-        vec![
-            "helix",
-            "--twist",
-            "5e-324",
-            "--distance",
-            "5e-324",
-            "--json",
-        ],
+        ("tissue --time-step 1e-300", "1e-300"),
+        ("tissue --time-step 1e300", "1e300"),
+    ]);
+    all.push((
+        format!("tissue --scenario {}", slow.display()),
+        "steps".into(),
+    ));
+    refused_each(&all);
+}
+
+/// The inputs beside those of [`overflowing_inputs_are_named_not_printed_as_null`] get
+/// a finite tip frame: twelve numbers, no `null`, no NaN.
+#[test]
+fn huge_and_tiny_helix_inputs_give_a_finite_frame() {
+    for line in [
+        "helix --twist 1 --distance 1e300 --json",
+        "helix --twist 1e300 --distance 1 --json",
+        "helix --twist 1 --distance 1 --radius 1e300 --json",
+        "helix --twist 5e-324 --distance 5e-324 --json",
     ] {
-        let o = run(&args);
+        let o = run(&line.split(' ').collect::<Vec<_>>());
         assert!(
             o.status.success(),
-            "{args:?}: {}",
+            "{line}: {}",
             String::from_utf8_lossy(&o.stderr)
         );
         let text = stdout(&o);
         assert!(
             !text.contains("null") && !text.contains("NaN"),
-            "{args:?}: {text}"
+            "{line}: {text}"
         );
         let v = json(&o);
+        let rows = v["rotation"].as_array().unwrap().iter();
         let numbers: Vec<f64> = v["position"]
             .as_array()
             .unwrap()
             .iter()
-            .chain(
-                v["rotation"]
-                    .as_array()
-                    .unwrap()
-                    .iter()
-                    .flat_map(|r| r.as_array().unwrap()),
-            )
+            .chain(rows.flat_map(|r| r.as_array().unwrap()))
             .map(|x| x.as_f64().unwrap())
             .collect();
-        assert_eq!(numbers.len(), 12, "{args:?}");
-        assert!(numbers.iter().all(|x| x.is_finite()), "{args:?}: {text}");
+        assert_eq!(numbers.len(), 12, "{line}");
+        assert!(numbers.iter().all(|x| x.is_finite()), "{line}: {text}");
     }
 }
 
