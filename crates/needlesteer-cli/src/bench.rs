@@ -375,44 +375,49 @@ fn bench_tissue(a: &BenchArgs) -> Result<()> {
     if a.json {
         outln!("{}", serde_json::to_string(&out)?);
     } else {
-        outln!("{}", out.suite);
-        outln!(
-            "  {} steps: {:.0} steps/s, {:.2} s wall for {:.2} s simulated ({:.1}x real time)",
-            out.steps,
-            out.steps_per_s,
-            out.wall_time_s,
-            out.sim_time_s,
-            out.sim_time_s / out.wall_time_s
-        );
-        outln!(
-            "  per step: mean {:.2} ms, p50 {:.2} ms, p99 {:.2} ms, max {:.2} ms; elements {:.2} ms, external terms and right-hand side {:.2} ms, solve (products, factor, assembly) {:.2} ms",
-            out.step.mean_us / 1e3,
-            out.step.p50_us / 1e3,
-            out.step.p99_us / 1e3,
-            out.step.max_us / 1e3,
-            out.elements_ms,
-            out.rhs_ms,
-            out.solve_ms
-        );
-        outln!(
-            "  the pattern grew {} times as the needle reached new elements ({:.3} s in all); {} symbolic analyses",
-            out.pattern_growths,
-            out.pattern_growth_s,
-            out.analyses
-        );
-        outln!(
-            "  per step: {:.3} Cholesky factorizations, {:.2} conjugate-gradient iterations, {:.2} forward solves for the moving tip contact; the step on {}",
-            out.factorizations_per_step,
-            out.pcg_iterations_per_step,
-            out.spring_solves_per_step,
-            if out.parallel_step { "two threads" } else { "one thread" }
-        );
-        outln!(
-            "  the factor renewed {} times by the renewal rule, {} at the age limit, {} after a stale solve did not converge",
-            out.renewals_by_rule,
-            out.renewals_at_age_limit,
-            out.renewals_after_stale_failure
-        );
+        print_tissue_bench(&out);
     }
     Ok(())
+}
+
+/// The text form of `bench --suite tissue`.
+fn print_tissue_bench(out: &TissueBench) {
+    outln!("{}", out.suite);
+    outln!(
+        "  {} steps: {:.0} steps/s, {:.2} s wall for {:.2} s simulated ({:.1}x real time)",
+        out.steps,
+        out.steps_per_s,
+        out.wall_time_s,
+        out.sim_time_s,
+        out.sim_time_s / out.wall_time_s
+    );
+    outln!(
+        "  per step: mean {:.2} ms, p50 {:.2} ms, p99 {:.2} ms, max {:.2} ms; elements {:.2} ms, external terms and right-hand side {:.2} ms, solve (products, factor, assembly) {:.2} ms",
+        out.step.mean_us / 1e3,
+        out.step.p50_us / 1e3,
+        out.step.p99_us / 1e3,
+        out.step.max_us / 1e3,
+        out.elements_ms,
+        out.rhs_ms,
+        out.solve_ms
+    );
+    outln!(
+        "  the pattern grew {} times as the needle reached new elements ({:.3} s in all); {} symbolic analyses",
+        out.pattern_growths,
+        out.pattern_growth_s,
+        out.analyses
+    );
+    outln!(
+        "  per step: {:.3} Cholesky factorizations, {:.2} conjugate-gradient iterations, {:.2} forward solves for the moving tip contact; the step on {}",
+        out.factorizations_per_step,
+        out.pcg_iterations_per_step,
+        out.spring_solves_per_step,
+        if out.parallel_step { "two threads" } else { "one thread" }
+    );
+    outln!(
+        "  the factor renewed {} times by the renewal rule, {} at the age limit, {} after a stale solve did not converge",
+        out.renewals_by_rule,
+        out.renewals_at_age_limit,
+        out.renewals_after_stale_failure
+    );
 }

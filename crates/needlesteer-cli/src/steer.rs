@@ -381,50 +381,72 @@ pub fn steer(a: &SteerArgs) -> Result<()> {
             } else {
                 dir.clone()
             };
-            let name = format!(
-                "{} to ({}, {}, {})",
-                a.kind.kind().name(),
-                target.x,
-                target.y,
-                target.z
-            );
-            let summary = format!(
-                "{} after {} iterations, final error {:.3} % r",
-                r.termination,
-                r.iterations,
-                100.0 * r.final_error / radius
-            );
-            write_dataset(&dir, &Dataset::Trial(rec.finish(name, summary, &ws)))?;
+            write_view(&dir, rec, a.kind, (target, &r, radius), &ws)?;
         }
         if let Some(path) = &a.trace {
             write_trace(path, &r)?;
         }
-        if a.json {
-            writeln!(
-                out,
-                "{}",
-                serde_json::to_string(&trial_json(target, &r, radius))?
-            )?;
-        } else {
-            let j = trial_json(target, &r, radius);
-            writeln!(
-                out,
-                "target [{}, {}, {}]: {} after {} iterations, inserted {:.4}; final error {:.6} ({:.3} % r); controller {:.1} us/iteration mean, {:.1} us max",
-                target.x, target.y, target.z, j.termination, j.iterations, j.inserted_length,
-                j.final_error, j.final_error_pct_r, j.mean_step_us, j.max_step_us
-            )?;
-            if let Some(c) = j.min_clearance {
-                writeln!(
-                    out,
-                    "  workspace: min clearance {c:.6}{}",
-                    if j.collided {
-                        " -- COLLIDED"
-                    } else {
-                        ", no collision"
-                    }
-                )?;
+        print_trial(&mut out, target, &r, radius, a.json)?;
+    }
+    Ok(())
+}
+
+/// Writes the trial `(target, result, radius)` of controller `kind`, as recorded by
+/// `rec`, into `dir` for `needlesteer view`.
+fn write_view(
+    dir: &Path,
+    rec: RigidRecorder,
+    kind: crate::args::ControllerChoice,
+    (target, r, radius): (&Point3<f64>, &TrialResult, f64),
+    ws: &Workspace,
+) -> Result<()> {
+    let name = format!(
+        "{} to ({}, {}, {})",
+        kind.kind().name(),
+        target.x,
+        target.y,
+        target.z
+    );
+    let summary = format!(
+        "{} after {} iterations, final error {:.3} % r",
+        r.termination,
+        r.iterations,
+        100.0 * r.final_error / radius
+    );
+    write_dataset(dir, &Dataset::Trial(rec.finish(name, summary, ws)))?;
+    Ok(())
+}
+
+/// Prints one trial of `steer` to `out`: a JSON line, or a line of text (and one of
+/// clearance in a bounded workspace).
+fn print_trial(
+    out: &mut impl Write,
+    target: &Point3<f64>,
+    r: &TrialResult,
+    radius: f64,
+    json: bool,
+) -> Result<()> {
+    let j = trial_json(target, r, radius);
+    if json {
+        writeln!(out, "{}", serde_json::to_string(&j)?)?;
+        return Ok(());
+    }
+    writeln!(
+        out,
+        "target [{}, {}, {}]: {} after {} iterations, inserted {:.4}; final error {:.6} ({:.3} % r); controller {:.1} us/iteration mean, {:.1} us max",
+        target.x, target.y, target.z, j.termination, j.iterations, j.inserted_length,
+        j.final_error, j.final_error_pct_r, j.mean_step_us, j.max_step_us
+    )?;
+    if let Some(c) = j.min_clearance {
+        writeln!(
+            out,
+            "  workspace: min clearance {c:.6}{}",
+            if j.collided {
+                " -- COLLIDED"
+            } else {
+                ", no collision"
             }
-        }
+        )?;
     }
     Ok(())
 }
