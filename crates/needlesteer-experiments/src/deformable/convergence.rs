@@ -131,11 +131,9 @@ pub const MAX_CLOSED_TARGETS: usize = super::scene::NEARBY_TARGET_SHIFTS.len();
 // The error message and the CLI's range say 6.
 const _: () = assert!(MAX_CLOSED_TARGETS == 6);
 
-/// Runs the study of `setup`, ticking `progress` once per trial or calibration.
-pub fn mesh_convergence(
-    setup: &ConvergenceSetup,
-    progress: &dyn Progress,
-) -> Result<Convergence, ExperimentError> {
+/// Checks `setup`: 1 to [`MAX_CLOSED_TARGETS`] closed-loop targets, and at least two
+/// meshes, ascending.
+fn validate(setup: &ConvergenceSetup) -> Result<(), ExperimentError> {
     let cells = &setup.cells[..];
     if !(1..=MAX_CLOSED_TARGETS).contains(&setup.closed_targets) {
         return Err(ExperimentError::OutOfRange {
@@ -158,6 +156,16 @@ pub fn mesh_convergence(
             limit: "more than the mesh before it (ascending)",
         });
     }
+    Ok(())
+}
+
+/// Runs the study of `setup`, ticking `progress` once per trial or calibration.
+pub fn mesh_convergence(
+    setup: &ConvergenceSetup,
+    progress: &dyn Progress,
+) -> Result<Convergence, ExperimentError> {
+    validate(setup)?;
+    let cells = &setup.cells[..];
     let scenes: Vec<Vec<Scene>> = [Scene::builtin("fig8")?, Scene::builtin("fig1")?]
         .iter()
         .map(Scene::nearby_targets)
@@ -201,13 +209,24 @@ pub fn mesh_convergence(
         })
         .collect::<Result<_, ExperimentError>>()?;
     progress.end("");
-    let runs: Vec<MeshRuns> = cells
+    Ok(table(&mesh_runs(cells, &jobs, &trials, &radii)))
+}
+
+/// The trials of `jobs` (mesh, scene, mode, target), run as `trials`, and the turning
+/// radii `radii` (cm), gathered mesh by mesh.
+fn mesh_runs(
+    cells: &[usize],
+    jobs: &[(usize, usize, Mode, usize)],
+    trials: &[TrialOutcome],
+    radii: &[f64],
+) -> Vec<MeshRuns> {
+    cells
         .iter()
         .enumerate()
         .map(|(k, &c)| {
             let at = |s: usize, mode: Mode| -> Vec<TrialOutcome> {
                 jobs.iter()
-                    .zip(&trials)
+                    .zip(trials)
                     .filter(|((jc, js, jm, _), _)| *jc == c && *js == s && *jm == mode)
                     .map(|(_, t)| t.clone())
                     .collect()
@@ -224,8 +243,7 @@ pub fn mesh_convergence(
                 radius_cm: radii[k],
             }
         })
-        .collect();
-    Ok(table(&runs))
+        .collect()
 }
 
 /// What the study measures on one mesh: the Figure 8 and Figure 1 trials (in that

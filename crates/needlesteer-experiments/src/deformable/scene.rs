@@ -285,18 +285,41 @@ impl Scene {
             .collect()
     }
 
+    /// The built-in scenes: name, scene file (relative to the repository), its text.
+    pub const BUILTIN: [(&'static str, &'static str, &'static str); 5] = [
+        ("fig8", "scenarios/tissue-fig8.toml", FIG8),
+        ("fig1", "scenarios/tissue-fig1.toml", FIG1),
+        (
+            "fig8-imaging",
+            "scenarios/tissue-fig8-imaging.toml",
+            FIG8_IMAGING,
+        ),
+        (
+            "fig8-ultrasound",
+            "scenarios/tissue-fig8-ultrasound.toml",
+            FIG8_ULTRASOUND,
+        ),
+        (
+            "fig8-torsion",
+            "scenarios/tissue-fig8-torsion.toml",
+            FIG8_TORSION,
+        ),
+    ];
+
+    /// The scene file of the built-in scene `name`, relative to the repository.
+    pub fn builtin_file(name: &str) -> Option<&'static str> {
+        Self::BUILTIN
+            .iter()
+            .find(|(n, _, _)| *n == name)
+            .map(|(_, file, _)| *file)
+    }
+
     /// A built-in scene by name: `fig8`, `fig1`, `fig8-imaging`, `fig8-ultrasound` or
     /// `fig8-torsion`.
     pub fn builtin(name: &str) -> Result<Self, ExperimentError> {
-        match name {
-            "fig8" => Self::parse(FIG8, "scenarios/tissue-fig8.toml"),
-            "fig1" => Self::parse(FIG1, "scenarios/tissue-fig1.toml"),
-            "fig8-imaging" => Self::parse(FIG8_IMAGING, "scenarios/tissue-fig8-imaging.toml"),
-            "fig8-ultrasound" => {
-                Self::parse(FIG8_ULTRASOUND, "scenarios/tissue-fig8-ultrasound.toml")
-            }
-            "fig8-torsion" => Self::parse(FIG8_TORSION, "scenarios/tissue-fig8-torsion.toml"),
-            _ => Err(ExperimentError::Scenario {
+        match Self::BUILTIN.iter().find(|(n, _, _)| *n == name) {
+            Some((_, file, text)) => Self::parse(text, file),
+            None => Err(ExperimentError::Scenario {
                 origin: "--scenario".into(),
                 line: None,
                 message: format!(

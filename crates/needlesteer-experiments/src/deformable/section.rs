@@ -70,57 +70,16 @@ pub fn reproduce_section(
 ) -> Result<String, ExperimentError> {
     let dir = out.join("tissue");
     let scenes = [Scene::builtin("fig8")?, Scene::builtin("fig1")?];
-    // The default mesh first, then (full mode) the other meshes of the convergence
-    // study, finest first.
-    let mut meshes = vec![DEFAULT_CELLS];
-    if !quick {
-        let mut others: Vec<usize> = super::CONVERGENCE_CELLS
-            .into_iter()
-            .filter(|&c| c != DEFAULT_CELLS)
-            .collect();
-        others.sort_unstable_by(|a, b| b.cmp(a));
-        meshes.extend(others);
-    }
-    let seeds = if quick { 2 } else { IMAGING_SEEDS };
+    let meshes = section_meshes(quick);
     // The trials on every mesh (the 16-cell ones run longest) beside everything else
     // of the section, so that both cores stay busy to the end.
     let (all, side) = rayon::join(
         || trial_pairs(&scenes, &meshes, &dir),
-        || -> Result<_, ExperimentError> {
-            use rayon::prelude::*;
-            let calibration = meshes
-                .par_iter()
-                .map(|&cells| {
-                    let setup = CalibrationSetup {
-                        cells,
-                        ..CalibrationSetup::default()
-                    };
-                    let c = calibration::free_insertion(&setup)?;
-                    Ok((cells, c.fit.radius * 100.0, c.bevel_radius * 100.0))
-                })
-                .collect::<Result<Vec<_>, ExperimentError>>()?;
-            let (imaging, (ultrasound, sensing)) = rayon::join(
-                || imaging_pair("fig8-imaging", &dir, seeds),
-                || {
-                    rayon::join(
-                        || imaging_pair("fig8-ultrasound", &dir, seeds),
-                        sensing_trials,
-                    )
-                },
-            );
-            let fig9 = if quick {
-                None
-            } else {
-                Some(write_fig9(8, &dir.join("fig9"), progress)?)
-            };
-            Ok((calibration, imaging?, ultrasound?, sensing?, fig9))
-        },
+        || side_studies(&meshes, &dir, quick, progress),
     );
     let all = all?;
-    let (calibration, imaging, (us_raw, us_filtered), sensing, fig9) = side?;
+    let side = side?;
     let errors = |v: &[TrialOutcome]| v.iter().map(|t| t.final_error_mm).collect::<Vec<_>>();
-    let imaging = (errors(&imaging.0), errors(&imaging.1));
-    let ultrasound = (errors(&us_raw), errors(&us_filtered));
     let mut pairs = all.clone().into_iter();
     let trials = pairs
         .by_ref()
@@ -129,28 +88,13 @@ pub fn reproduce_section(
         .map(|((c, o), sc)| (c, o, sc.paper_mm))
         .collect();
     let refined = pairs.collect();
-    let convergence = (!quick).then(|| {
-        let runs: Vec<super::MeshRuns> = meshes
-            .iter()
-            .enumerate()
-            .map(|(k, &cells)| {
-                let (f8, f1) = (&all[2 * k], &all[2 * k + 1]);
-                super::MeshRuns {
-                    cells,
-                    closed: [vec![f8.0.clone()], vec![f1.0.clone()]],
-                    open: [f8.1.clone(), f1.1.clone()],
-                    radius_cm: calibration[k].1,
-                }
-            })
-            .collect();
-        super::convergence_table(&runs)
-    });
+    let convergence = (!quick).then(|| convergence_of(&meshes, &all, &side.calibration));
     if let Some(c) = &convergence {
         crate::paper::write_json(&dir.join("mesh-convergence.json"), c)?;
     }
     let convergence = convergence.as_ref().map(super::convergence_markdown);
     let mut figures = trial_figures(&scenes);
-    let fig9 = fig9.map(|s| {
+    let fig9 = side.fig9.map(|s| {
         figures.push((
             "Figure 9: final error over the x, z slice at y = 5 cm, deformable vs rigid".into(),
             "tissue/fig9/fig9.png".into(),
@@ -160,22 +104,124 @@ pub fn reproduce_section(
     Ok(report::deformable_markdown(&report::DeformableReport {
         trials,
         refined,
-        calibration,
+        calibration: side.calibration,
         material: scenes[0].material,
         threads: rayon::current_num_threads(),
         fig9,
-        imaging: Some(imaging),
-        ultrasound: Some(ultrasound),
-        sensing,
+        imaging: Some((errors(&side.imaging.0), errors(&side.imaging.1))),
+        ultrasound: Some((errors(&side.ultrasound.0), errors(&side.ultrasound.1))),
+        sensing: side.sensing,
+        scenes: report::SensingScenes::builtin()?,
+        torsion_eta_deg_per_r: TORSION_LAG_ETA_DEG_PER_R,
         convergence,
         figures,
     }))
 }
 
+/// The meshes of the section (hexes per side): the default first, then (full mode)
+/// the other meshes of the convergence study, finest first.
+fn section_meshes(quick: bool) -> Vec<usize> {
+    let mut meshes = vec![DEFAULT_CELLS];
+    if !quick {
+        let mut others: Vec<usize> = super::CONVERGENCE_CELLS
+            .into_iter()
+            .filter(|&c| c != DEFAULT_CELLS)
+            .collect();
+        others.sort_unstable_by(|a, b| b.cmp(a));
+        meshes.extend(others);
+    }
+    meshes
+}
+
+/// The trials without and with the Kalman filter, seed by seed.
+type ImagingTrials = (Vec<TrialOutcome>, Vec<TrialOutcome>);
+
+/// The section's studies beside the closed- and open-loop trials.
+struct SideStudies {
+    /// Per mesh: hexes per side, turning radius (cm), bevel radius (cm).
+    calibration: Vec<(usize, f64, f64)>,
+    imaging: ImagingTrials,
+    ultrasound: ImagingTrials,
+    sensing: Vec<(String, TrialOutcome)>,
+    fig9: Option<Fig9Summary>,
+}
+
+/// Runs the calibration on every mesh of `meshes`, the noisy-imaging and ultrasound
+/// seeds, the sensing trials and (full mode) Figure 9, in parallel, writing under
+/// `dir`.
+fn side_studies(
+    meshes: &[usize],
+    dir: &Path,
+    quick: bool,
+    progress: &dyn Progress,
+) -> Result<SideStudies, ExperimentError> {
+    use rayon::prelude::*;
+    let seeds = if quick { 2 } else { IMAGING_SEEDS };
+    let calibration = meshes
+        .par_iter()
+        .map(|&cells| {
+            let setup = CalibrationSetup {
+                cells,
+                ..CalibrationSetup::default()
+            };
+            let c = calibration::free_insertion(&setup)?;
+            Ok((cells, c.fit.radius * 100.0, c.bevel_radius * 100.0))
+        })
+        .collect::<Result<Vec<_>, ExperimentError>>()?;
+    let (imaging, (ultrasound, sensing)) = rayon::join(
+        || imaging_pair("fig8-imaging", dir, seeds),
+        || {
+            rayon::join(
+                || imaging_pair("fig8-ultrasound", dir, seeds),
+                sensing_trials,
+            )
+        },
+    );
+    let fig9 = if quick {
+        None
+    } else {
+        Some(write_fig9(8, &dir.join("fig9"), progress)?)
+    };
+    Ok(SideStudies {
+        calibration,
+        imaging: imaging?,
+        ultrasound: ultrasound?,
+        sensing: sensing?,
+        fig9,
+    })
+}
+
+/// The mesh-convergence table of the section's trials `all` ((closed, open) pairs of
+/// Figure 8 and Figure 1, mesh-major over `meshes`) and its `calibration`.
+fn convergence_of(
+    meshes: &[usize],
+    all: &[(TrialOutcome, TrialOutcome)],
+    calibration: &[(usize, f64, f64)],
+) -> super::Convergence {
+    let runs: Vec<super::MeshRuns> = meshes
+        .iter()
+        .enumerate()
+        .map(|(k, &cells)| {
+            let (f8, f1) = (&all[2 * k], &all[2 * k + 1]);
+            super::MeshRuns {
+                cells,
+                closed: [vec![f8.0.clone()], vec![f1.0.clone()]],
+                open: [f8.1.clone(), f1.1.clone()],
+                radius_cm: calibration[k].1,
+            }
+        })
+        .collect();
+    super::convergence_table(&runs)
+}
+
+/// The band rate lag compensation is given in the torsion trial, deg per r: the
+/// torsion scene's band (it cannot be estimated without an imaged roll).
+pub const TORSION_LAG_ETA_DEG_PER_R: f64 = 6.0;
+
 /// The realistic-sensing and torsion trials of the report, on the scenes' own (the
 /// default) mesh: Figure 8 under ultrasound in open loop and in closed loop on the raw
 /// images and through the Kalman filter, and with shaft torsion closed, with and
-/// without lag compensation given the scene's η = 6°/r; in parallel.
+/// without lag compensation given [`TORSION_LAG_ETA_DEG_PER_R`]; in parallel.
 pub fn sensing_trials() -> Result<Vec<(String, TrialOutcome)>, ExperimentError> {
     use needlesteer_control::EstimatorKind;
     use rayon::prelude::*;
@@ -185,7 +231,7 @@ pub fn sensing_trials() -> Result<Vec<(String, TrialOutcome)>, ExperimentError> 
         let mut s = base.clone();
         s.estimator.kind = kind;
         s.controller.lag_compensation = lag;
-        s.controller.lag_eta_deg_per_r = lag.then_some(6.0);
+        s.controller.lag_eta_deg_per_r = lag.then_some(TORSION_LAG_ETA_DEG_PER_R);
         s
     };
     let jobs: Vec<(&str, Scene, Mode)> = vec![
