@@ -8,9 +8,12 @@ use crate::outln;
 use crate::progress::Bars;
 use crate::study::{parse_shard, partial_name, print_rows, with_threads};
 use anyhow::Result;
-use needlesteer_experiments::deformable::write_fig9;
+use needlesteer_experiments::experiment::{
+    Baselines, Fig9, Fig9Options, MeshConvergence, PaperExperiment, PaperOptions, PaperOutcome,
+    RunExperiment,
+};
 use needlesteer_experiments::paper::{self, Experiment};
-use needlesteer_experiments::reproduce::run_trials;
+use needlesteer_experiments::render::Render;
 use std::path::{Path, PathBuf};
 
 /// `needlesteer experiment NAME`.
@@ -42,34 +45,38 @@ fn print_written(out: &Path, files: &[String]) {
 
 /// `needlesteer experiment table1|table2|fig4|fig5|fig7`.
 fn paper_experiment(exp: Experiment, a: &PaperArgs) -> Result<()> {
-    let shard = parse_shard(&a.shard)?;
-    let out = out_dir(&a.out, exp.name());
-    let grid = a.grid.map(|g| g as usize);
+    let options = PaperOptions {
+        experiment: exp,
+        grid: a.grid.map(|g| g as usize),
+        seed: a.seed,
+        shard: parse_shard(&a.shard)?,
+        out: out_dir(&a.out, exp.name()),
+    };
+    let out = &options.out;
     let bars = Bars::default();
-    let p = with_threads(a.common.threads, || {
-        run_trials(exp, grid, a.seed, shard, &bars)
-    })??;
-    if let (Some(_), Some(p)) = (shard, &p) {
-        std::fs::create_dir_all(&out)
-            .map_err(|e| input_error!("cannot create --out '{}': {e}", out.display()))?;
-        let path = out.join(partial_name(p));
-        paper::write_json(&path, p)?;
-        eprintln!("wrote partial result {}", path.display());
-        return Ok(());
-    }
-    let done = paper::finish(exp, p.as_ref(), &out)?;
+    let done = match with_threads(a.common.threads, || PaperExperiment::run(&options, &bars))?? {
+        PaperOutcome::Partial(p) => {
+            std::fs::create_dir_all(out)
+                .map_err(|e| input_error!("cannot create --out '{}': {e}", out.display()))?;
+            let path = out.join(partial_name(&p));
+            paper::write_json(&path, &p)?;
+            eprintln!("wrote partial result {}", path.display());
+            return Ok(());
+        }
+        PaperOutcome::Finished(done) => done,
+    };
     let json = a.common.json;
     if done.rows.is_empty() {
         if json {
             outln!("{}", serde_json::json!({ "figures": done.figures }));
         } else {
-            print_written(&out, &done.figures);
+            print_written(out, &done.figures);
         }
         return Ok(());
     }
     print_rows(&done.rows, json)?;
     if !json {
-        print_written(&out, &done.figures);
+        print_written(out, &done.figures);
     }
     Ok(())
 }
@@ -79,7 +86,9 @@ fn fig9(a: &Fig9Args) -> Result<()> {
     let out = out_dir(&a.out, "fig9");
     let grid = a.grid.map_or(8, |g| g as usize);
     let bars = Bars::default();
-    let s = with_threads(a.common.threads, || write_fig9(grid, &out, &bars))??;
+    let options = Fig9Options { grid, out };
+    let s = with_threads(a.common.threads, || Fig9::run(&options, &bars))??;
+    let out = options.out;
     if a.common.json {
         outln!("{}", serde_json::to_string(&s)?);
     } else {
@@ -102,12 +111,12 @@ fn baselines(a: &BaselinesArgs) -> Result<()> {
             .collect(),
     };
     let bars = Bars::default();
-    let table = with_threads(a.common.threads, || baselines::run(&options, &bars))??;
+    let table = with_threads(a.common.threads, || Baselines::run(&options, &bars))??;
     let files = baselines::write(&out, &table)?;
     if a.common.json {
         outln!("{}", serde_json::to_string(&table)?);
     } else {
-        outln!("{}", baselines::markdown(&table).trim_end());
+        outln!("{}", table.markdown().trim_end());
         for f in files {
             outln!("wrote {}", f.display());
         }
@@ -117,9 +126,7 @@ fn baselines(a: &BaselinesArgs) -> Result<()> {
 
 /// `needlesteer experiment mesh-convergence`.
 fn mesh_convergence(a: &ConvergenceArgs) -> Result<()> {
-    use needlesteer_experiments::deformable::{
-        convergence_markdown, mesh_convergence, ConvergenceSetup, CONVERGENCE_CELLS,
-    };
+    use needlesteer_experiments::deformable::{ConvergenceSetup, CONVERGENCE_CELLS};
     let cells: Vec<usize> = if a.cells.is_empty() {
         CONVERGENCE_CELLS.to_vec()
     } else {
@@ -130,8 +137,8 @@ fn mesh_convergence(a: &ConvergenceArgs) -> Result<()> {
         closed_targets: a.closed_targets.map_or(1, |n| n as usize),
     };
     let bars = Bars::default();
-    let c = with_threads(a.common.threads, || mesh_convergence(&setup, &bars))??;
-    let markdown = convergence_markdown(&c);
+    let c = with_threads(a.common.threads, || MeshConvergence::run(&setup, &bars))??;
+    let markdown = c.markdown();
     if let Some(dir) = &a.out {
         paper::create_dir(dir)?;
         paper::write_text(&dir.join("mesh-convergence.md"), &markdown)?;

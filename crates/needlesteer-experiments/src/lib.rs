@@ -5,7 +5,8 @@
 //! figures ([`paper`], [`figures`]), the deformable-tissue experiments
 //! ([`deformable`]), the baseline controllers side by side with ours ([`baselines`]),
 //! the whole reproduction ([`mod@reproduce`]) and its report
-//! ([`report`]), the 3D viewer pages ([`view`]), with progress reported through [`progress`] and shared statistics in
+//! ([`report`]), every experiment behind one interface ([`experiment`]) presented by one
+//! renderer ([`render`]), the 3D viewer pages ([`view`]), with progress reported through [`progress`] and shared statistics in
 //! [`stats`].
 //!
 //! Lengths are in units of the curvature radius `r` unless a scenario sets another
@@ -15,11 +16,13 @@
 pub mod baselines;
 pub mod deformable;
 pub mod error;
+pub mod experiment;
 pub mod figures;
 pub mod interrupt;
 pub mod overrides;
 pub mod paper;
 pub mod progress;
+pub mod render;
 pub mod report;
 pub mod reproduce;
 pub mod scenario;

@@ -84,7 +84,7 @@ pub fn rows(p: &Partial) -> Result<Vec<Row>, ExperimentError> {
 }
 
 /// What [`finish`] wrote.
-#[derive(Debug, Clone, PartialEq)]
+#[derive(Debug, Clone, PartialEq, Serialize)]
 pub struct Finished {
     /// Table rows (one per scenario; for Figure 7, one per slice).
     pub rows: Vec<Row>,
