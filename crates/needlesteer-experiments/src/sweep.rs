@@ -48,8 +48,8 @@ pub struct Shard {
     pub count: usize,
 }
 
-/// The serde form of a [`Shard`], checked on the way in (a partial result with a shard
-/// index at or above its count once made `merge` panic).
+/// The serde form of a [`Shard`], checked on the way in: a partial result whose shard
+/// index is at or above its count is refused, not merged.
 #[derive(Deserialize)]
 struct ShardFields {
     index: usize,
