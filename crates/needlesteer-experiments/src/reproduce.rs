@@ -7,6 +7,7 @@
 use crate::deformable::section;
 use crate::paper::{self, create_dir, Experiment, Partial};
 use crate::progress::Progress;
+use crate::render::Render;
 use crate::report::{self, ReportInput};
 use crate::{ExperimentError, Shard};
 use std::path::PathBuf;
@@ -127,11 +128,13 @@ fn baselines_section(
         progress,
     )?;
     baselines::write(&out.join("baselines"), &table)?;
+    let fem_radius_mm = crate::deformable::Scene::builtin("fig8")?.radius * 1e3;
+    let success = baselines::SUCCESS_FRACTION_R;
     Ok(format!(
         "## Baselines: sliding mode, duty cycling and the helical MPC on the same trials\n\n\
          Rigid conditions on a {grid} x {grid} grid over region R (errors in % r), the FEM \
-         scenes{} on the 8-cell sweep mesh (one trial each, errors in mm). Success: final error \
-         at most 2 % r (1 mm at r = 5 cm). Rotation: mean total base rotation per trial. \
+         scenes{} on the {}-cell sweep mesh (one trial each, errors in mm). Success: final error \
+         at most {} % r ({} mm at r = {} cm). Rotation: mean total base rotation per trial. \
          Step times are wall times while the trials ran in parallel. The data are in \
          baselines/baselines.csv and baselines.json.\n\n{}\n\
          ![Mean error per condition](baselines/baselines-error.png)\n\n\
@@ -141,7 +144,11 @@ fn baselines_section(
         } else {
             ""
         },
-        baselines::markdown(&table)
+        needlesteer_fem::mesh::SWEEP_CELLS,
+        100.0 * success,
+        success * fem_radius_mm,
+        fem_radius_mm / 10.0,
+        table.markdown()
     ))
 }
 

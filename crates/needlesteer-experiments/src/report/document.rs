@@ -1,9 +1,10 @@
 //! The text of `REPORT.md`: the stamp, the rigid-tissue tables and figures, then the
 //! deformable-tissue and baseline sections.
 
-use super::table::{bar, markdown_table, within_bar};
+use super::table::{bar, markdown_table, within_bar, PAPER_MARGIN_PCT_R};
 use crate::paper::Row;
 use crate::stamp::{self, Stamp};
+use needlesteer_control::ControllerConfig;
 
 /// Everything the report states.
 #[derive(Debug, Clone)]
@@ -60,21 +61,19 @@ pub fn report_markdown(r: &ReportInput) -> String {
         timings: r.timings.clone(),
     };
     let mut s = stamp.markdown();
-    s.push_str(
+    s.push_str(&format!(
         "Units: lengths in units of the curvature radius r; errors are final tip-target \
          distances in % r over region R (x = 0, y in [-3r, 3r], z in [1.5r, 6r]). The \
-         controller is needlesteer's default (100 helices, phi_max = 10 pi rad/r, refresh \
-         2 % r, epsilon 0.2 % r, maneuver on, continuous twist refinement on, steps \
-         clamped to the predicted closest point, and the stall rule: a trial with no new \
-         closest approach by epsilon within 2 pi r switches to short-horizon recovery, and \
-         stops (stalled) after a second such window, so no trial runs to a limit) unless \
+         controller is needlesteer's default ({}) unless \
          a row says otherwise; rows marked extension go beyond the paper and are judged \
-         against their own goal (Bar); the paper's rows against the paper's mean + 0.5 % r; \
+         against their own goal (Bar); the paper's rows against the paper's mean + {} % r; \
          the row \
          \"Reference, discrete selection\" is the paper's discrete selection. Where Table \
          II and the text disagree (docs/paper-errata.md), Table II's values are used; \
          each row's parameters say which.\n\n",
-    );
+        controller_text(&ControllerConfig::default()),
+        number(PAPER_MARGIN_PCT_R),
+    ));
     for (title, rows) in &r.tables {
         s.push_str(&format!("## {title}\n\n"));
         s.push_str(&markdown_table(rows));
@@ -109,4 +108,53 @@ pub fn report_markdown(r: &ReportInput) -> String {
         s.push_str(b);
     }
     s
+}
+
+/// `v` with at most three decimals and no trailing zeros (`10`, `0.2`).
+fn number(v: f64) -> String {
+    let t = format!("{v:.3}");
+    t.trim_end_matches('0').trim_end_matches('.').to_string()
+}
+
+/// The controller `c` in words, lengths in units of its radius.
+fn controller_text(c: &ControllerConfig) -> String {
+    use needlesteer_control::StepPolicy;
+    let r = c.radius;
+    let pi = std::f64::consts::PI;
+    let on = |b: bool| if b { "on" } else { "off" };
+    let steps = match c.step_policy {
+        StepPolicy::ClampToClosest => "steps clamped to the predicted closest point",
+        StepPolicy::FullRefresh => "steps of the full refresh distance",
+    };
+    format!(
+        "{} helices, phi_max = {} pi rad/r, refresh {} % r, epsilon {} % r, maneuver {}, \
+         continuous twist refinement {}, {steps}, and the stall rule: a trial with no new \
+         closest approach by epsilon within {} pi r switches to short-horizon recovery, and \
+         stops (stalled) after a second such window, so no trial runs to a limit",
+        c.helices,
+        number(c.max_twist * r / pi),
+        number(100.0 * c.refresh / r),
+        number(100.0 * c.epsilon / r),
+        on(c.maneuver),
+        on(c.refine),
+        number(c.stall_length / (pi * r)),
+    )
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    /// The report's words for the default controller are computed from it.
+    #[test]
+    fn the_default_controller_in_words() {
+        let t = controller_text(&ControllerConfig::default());
+        assert!(
+            t.starts_with("100 helices, phi_max = 10 pi rad/r, refresh 2 % r, epsilon 0.2 % r, maneuver on, continuous twist refinement on, steps clamped"),
+            "{t}"
+        );
+        assert!(t.contains("within 2 pi r"), "{t}");
+        assert_eq!(number(0.5), "0.5");
+        assert_eq!(number(10.0), "10");
+    }
 }
