@@ -85,7 +85,7 @@ pub fn bench(a: &BenchArgs) -> Result<()> {
         ..Default::default()
     };
     let mut estimator = needlesteer_control::EstimatorConfig::default();
-    crate::study::overrides(&a.overrides).apply_to(&mut cfg, &mut estimator);
+    a.overrides.library().apply_to(&mut cfg, &mut estimator);
     cfg.validate()?;
     let (ws, name) = match a.suite {
         Suite::Unbounded => (

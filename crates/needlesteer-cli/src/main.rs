@@ -10,6 +10,7 @@ mod progress;
 mod steer;
 mod study;
 mod tissue;
+mod view;
 
 use args::{Cli, Command};
 use clap::Parser;
@@ -144,7 +145,7 @@ fn main() -> ExitCode {
         Command::Merge(a) => study::merge(&a),
         Command::Tissue(a) => tissue::tissue(&a),
         Command::CalibrateNeedle(a) => tissue::calibrate(&a),
-        Command::View(a) => study::view(&a),
+        Command::View(a) => view::view(&a),
     };
     let result = result.and_then(|()| {
         // A run that finished its work regardless (such as a trial ended `interrupted`)

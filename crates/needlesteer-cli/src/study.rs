@@ -1,5 +1,4 @@
-//! The `reproduce`, `run`, `merge` and `view` commands, and what they share with
-//! `experiment`.
+//! The `reproduce`, `run` and `merge` commands, and what they share with `experiment`.
 
 use crate::args::{MergeArgs, ReproduceArgs, RunArgs};
 use crate::input_error;
@@ -42,21 +41,6 @@ pub fn print_rows(rows: &[Row], json: bool) -> Result<()> {
     Ok(())
 }
 
-/// The library's overrides from the command line's.
-pub fn overrides(a: &crate::args::OverrideArgs) -> needlesteer_experiments::Overrides {
-    use crate::args::EstimatorChoice;
-    use needlesteer_control::EstimatorKind;
-    needlesteer_experiments::Overrides {
-        lag_compensation: a.lag_compensation || a.lag_eta.is_some(),
-        lag_eta_deg_per_r: a.lag_eta,
-        estimator: a.estimator.map(|e| match e {
-            EstimatorChoice::None => EstimatorKind::None,
-            EstimatorChoice::Kalman => EstimatorKind::Kalman,
-        }),
-        estimate_curvature: a.estimate_curvature,
-    }
-}
-
 /// `needlesteer run SCENARIO.toml`.
 pub fn run(a: &RunArgs) -> Result<()> {
     let path = &a.scenario;
@@ -68,7 +52,7 @@ pub fn run(a: &RunArgs) -> Result<()> {
             "{source} is a deformable-tissue scene: run it with `needlesteer tissue --scenario {source}`"
         ));
     }
-    let text = overrides(&a.overrides).apply(&text, &source)?;
+    let text = a.overrides.library().apply(&text, &source)?;
     let grid = a.grid.map(|g| g as usize);
     let s = Scenario::parse(&text, &source, grid)?;
     let shard = parse_shard(&a.shard)?;
@@ -119,27 +103,6 @@ pub fn run(a: &RunArgs) -> Result<()> {
         )?;
     }
     report_scenario(&row, &out, a.json)
-}
-
-/// `needlesteer view PATH`.
-pub fn view(a: &crate::args::ViewArgs) -> Result<()> {
-    let out = a.out.clone().unwrap_or_else(|| a.path.join("view.html"));
-    let (datasets, bytes) = needlesteer_experiments::view::write_page(&a.path, &out)?;
-    outln!(
-        "wrote {} ({datasets} dataset{}, {:.2} MB)",
-        out.display(),
-        if datasets == 1 { "" } else { "s" },
-        bytes as f64 / 1e6
-    );
-    if a.open {
-        if let Err(e) = std::process::Command::new("xdg-open").arg(&out).status() {
-            eprintln!(
-                "could not open the page ({e}): open {} in a browser",
-                out.display()
-            );
-        }
-    }
-    Ok(())
 }
 
 fn report_scenario(row: &Row, out: &Path, json: bool) -> Result<()> {

@@ -62,7 +62,9 @@ impl Observer for Watch {
 /// `needlesteer tissue`.
 pub fn tissue(a: &TissueArgs) -> Result<()> {
     let mut scene = load_scene(&a.scenario)?;
-    crate::study::overrides(&a.overrides).apply_to(&mut scene.controller, &mut scene.estimator);
+    a.overrides
+        .library()
+        .apply_to(&mut scene.controller, &mut scene.estimator);
     scene.controller.validate()?;
     if let Some(c) = a.cells {
         scene.cells = c as usize;

@@ -16,7 +16,7 @@ pub use experiment::{
     BaselinesArgs, ConvergenceArgs, ExperimentArgs, ExperimentCommand, Fig9Args, PaperArgs,
 };
 pub use finite::finite;
-pub use overrides::{EstimatorChoice, OverrideArgs};
+pub use overrides::OverrideArgs;
 pub use steer::{ControllerArgs, ControllerChoice, DemoArgs, HelixArgs, SteerArgs};
 pub use study::{MergeArgs, ReproduceArgs, RunArgs, ViewArgs};
 pub use tissue::{CalibrateArgs, ModeName, TissueArgs};

@@ -30,3 +30,19 @@ pub enum EstimatorChoice {
     /// Kalman filters of the target and of the tip pose.
     Kalman,
 }
+
+impl OverrideArgs {
+    /// The library's overrides from the command line's.
+    pub fn library(&self) -> needlesteer_experiments::Overrides {
+        use needlesteer_control::EstimatorKind;
+        needlesteer_experiments::Overrides {
+            lag_compensation: self.lag_compensation || self.lag_eta.is_some(),
+            lag_eta_deg_per_r: self.lag_eta,
+            estimator: self.estimator.map(|e| match e {
+                EstimatorChoice::None => EstimatorKind::None,
+                EstimatorChoice::Kalman => EstimatorKind::Kalman,
+            }),
+            estimate_curvature: self.estimate_curvature,
+        }
+    }
+}
