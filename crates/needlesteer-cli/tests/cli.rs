@@ -978,6 +978,33 @@ fn huge_and_tiny_helix_inputs_give_a_finite_frame() {
     }
 }
 
+/// `run --lag-eta 1e300` stated the override as a 301-digit number in the row's
+/// parameters; huge values are now shown in scientific notation, and the row is finite.
+#[test]
+fn a_huge_override_is_stated_briefly() {
+    let scenario = concat!(
+        env!("CARGO_MANIFEST_DIR"),
+        "/../../scenarios/table1-reference.toml"
+    );
+    let dir = tmp_dir("huge-eta");
+    let o = run(&[
+        "run",
+        scenario,
+        "--lag-eta",
+        "1e300",
+        "--grid",
+        "1",
+        "--json",
+        "--out",
+        dir.to_str().unwrap(),
+    ]);
+    assert!(o.status.success(), "{}", String::from_utf8_lossy(&o.stderr));
+    let v = json(&o);
+    let p = v["parameters"].as_str().unwrap();
+    assert!(p.contains("lag eta 1e300 deg/r") && p.len() < 200, "{p}");
+    assert!(v["mean_pct_r"].as_f64().unwrap().is_finite(), "{v}");
+}
+
 /// Ctrl-C (SIGINT) ends a long sweep cleanly: exit code 130, one line on stderr, and no
 /// result file for the unfinished sweep (none that looks complete, none half-written).
 #[test]

@@ -69,7 +69,13 @@ impl Overrides {
         }
         if let Some(eta) = self.lag_eta_deg_per_r {
             table(&mut doc, "controller", &bad)?.insert("lag_eta_deg_per_r".into(), eta.into());
-            said.push(format!("lag eta {eta} deg/r"));
+            // Scientific notation beyond everyday magnitudes keeps the line short.
+            let shown = if eta != 0.0 && !(1e-4..1e15).contains(&eta.abs()) {
+                format!("{eta:e}")
+            } else {
+                format!("{eta}")
+            };
+            said.push(format!("lag eta {shown} deg/r"));
         }
         if let Some(kind) = self.estimator {
             let name = match kind {
