@@ -22,27 +22,18 @@ pub struct Latency {
     pub max_us: f64,
 }
 
-/// Statistics of `times` (seconds); sorts it.
+/// Statistics of `times` (seconds); sorts it. The quantiles are the nearest-rank ones
+/// of [`needlesteer_experiments::stats::quantile`]; no times give zeros.
 pub fn latency(times: &mut [f64]) -> Latency {
+    use needlesteer_experiments::stats::{mean, quantile};
     times.sort_by(f64::total_cmp);
-    let n = times.len();
-    let q = |f: f64| -> f64 {
-        if n == 0 {
-            0.0
-        } else {
-            1e6 * times[((n as f64 * f).ceil() as usize).clamp(1, n) - 1]
-        }
-    };
+    let us = |v: f64| if times.is_empty() { 0.0 } else { 1e6 * v };
     Latency {
-        iterations: n,
-        mean_us: if n == 0 {
-            0.0
-        } else {
-            1e6 * times.iter().sum::<f64>() / n as f64
-        },
-        p50_us: q(0.5),
-        p99_us: q(0.99),
-        max_us: q(1.0),
+        iterations: times.len(),
+        mean_us: us(mean(times)),
+        p50_us: us(quantile(times, 0.5)),
+        p99_us: us(quantile(times, 0.99)),
+        max_us: us(quantile(times, 1.0)),
     }
 }
 
@@ -94,7 +85,7 @@ pub fn bench(a: &BenchArgs) -> Result<()> {
         ..Default::default()
     };
     let mut estimator = needlesteer_control::EstimatorConfig::default();
-    crate::study::overrides(&a.overrides).apply_to(&mut cfg, &mut estimator);
+    a.overrides.library().apply_to(&mut cfg, &mut estimator);
     cfg.validate()?;
     let (ws, name) = match a.suite {
         Suite::Unbounded => (
@@ -342,11 +333,11 @@ fn bench_tissue(a: &BenchArgs) -> Result<()> {
         max_insertion: 0.02,
         ..scene.clone()
     };
-    run_trial_fem(&warm, Mode::Closed, f64::INFINITY, &mut Quiet)?;
+    run_trial_fem(&warm, Mode::Closed, None, &mut Quiet)?;
     let mut best: Option<needlesteer_experiments::deformable::TrialOutcome> = None;
     let mut times = Vec::new();
     for _ in 0..a.repeat {
-        let r = run_trial_fem(&scene, Mode::Closed, f64::INFINITY, &mut Quiet)?;
+        let r = run_trial_fem(&scene, Mode::Closed, None, &mut Quiet)?;
         times.extend_from_slice(&r.step_times_s);
         if best.as_ref().is_none_or(|b| r.wall_time_s < b.wall_time_s) {
             best = Some(r);
@@ -384,44 +375,49 @@ fn bench_tissue(a: &BenchArgs) -> Result<()> {
     if a.json {
         outln!("{}", serde_json::to_string(&out)?);
     } else {
-        outln!("{}", out.suite);
-        outln!(
-            "  {} steps: {:.0} steps/s, {:.2} s wall for {:.2} s simulated ({:.1}x real time)",
-            out.steps,
-            out.steps_per_s,
-            out.wall_time_s,
-            out.sim_time_s,
-            out.sim_time_s / out.wall_time_s
-        );
-        outln!(
-            "  per step: mean {:.2} ms, p50 {:.2} ms, p99 {:.2} ms, max {:.2} ms; elements {:.2} ms, external terms and right-hand side {:.2} ms, solve (products, factor, assembly) {:.2} ms",
-            out.step.mean_us / 1e3,
-            out.step.p50_us / 1e3,
-            out.step.p99_us / 1e3,
-            out.step.max_us / 1e3,
-            out.elements_ms,
-            out.rhs_ms,
-            out.solve_ms
-        );
-        outln!(
-            "  the pattern grew {} times as the needle reached new elements ({:.3} s in all); {} symbolic analyses",
-            out.pattern_growths,
-            out.pattern_growth_s,
-            out.analyses
-        );
-        outln!(
-            "  per step: {:.3} Cholesky factorizations, {:.2} conjugate-gradient iterations, {:.2} forward solves for the moving tip contact; the step on {}",
-            out.factorizations_per_step,
-            out.pcg_iterations_per_step,
-            out.spring_solves_per_step,
-            if out.parallel_step { "two threads" } else { "one thread" }
-        );
-        outln!(
-            "  the factor renewed {} times by the renewal rule, {} at the age limit, {} after a stale solve did not converge",
-            out.renewals_by_rule,
-            out.renewals_at_age_limit,
-            out.renewals_after_stale_failure
-        );
+        print_tissue_bench(&out);
     }
     Ok(())
+}
+
+/// The text form of `bench --suite tissue`.
+fn print_tissue_bench(out: &TissueBench) {
+    outln!("{}", out.suite);
+    outln!(
+        "  {} steps: {:.0} steps/s, {:.2} s wall for {:.2} s simulated ({:.1}x real time)",
+        out.steps,
+        out.steps_per_s,
+        out.wall_time_s,
+        out.sim_time_s,
+        out.sim_time_s / out.wall_time_s
+    );
+    outln!(
+        "  per step: mean {:.2} ms, p50 {:.2} ms, p99 {:.2} ms, max {:.2} ms; elements {:.2} ms, external terms and right-hand side {:.2} ms, solve (products, factor, assembly) {:.2} ms",
+        out.step.mean_us / 1e3,
+        out.step.p50_us / 1e3,
+        out.step.p99_us / 1e3,
+        out.step.max_us / 1e3,
+        out.elements_ms,
+        out.rhs_ms,
+        out.solve_ms
+    );
+    outln!(
+        "  the pattern grew {} times as the needle reached new elements ({:.3} s in all); {} symbolic analyses",
+        out.pattern_growths,
+        out.pattern_growth_s,
+        out.analyses
+    );
+    outln!(
+        "  per step: {:.3} Cholesky factorizations, {:.2} conjugate-gradient iterations, {:.2} forward solves for the moving tip contact; the step on {}",
+        out.factorizations_per_step,
+        out.pcg_iterations_per_step,
+        out.spring_solves_per_step,
+        if out.parallel_step { "two threads" } else { "one thread" }
+    );
+    outln!(
+        "  the factor renewed {} times by the renewal rule, {} at the age limit, {} after a stale solve did not converge",
+        out.renewals_by_rule,
+        out.renewals_at_age_limit,
+        out.renewals_after_stale_failure
+    );
 }

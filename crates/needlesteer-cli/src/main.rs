@@ -5,10 +5,12 @@
 
 mod args;
 mod bench;
+mod experiment;
 mod progress;
 mod steer;
 mod study;
 mod tissue;
+mod view;
 
 use args::{Cli, Command};
 use clap::Parser;
@@ -25,6 +27,17 @@ impl std::fmt::Display for InputError {
 }
 
 impl std::error::Error for InputError {}
+
+/// `v` for a message: plain decimals for ordinary magnitudes, scientific notation
+/// (`1e300`) for huge and tiny ones, so that an error line stays one short line.
+pub fn show(v: f64) -> String {
+    let m = v.abs();
+    if m != 0.0 && m.is_finite() && !(1e-4..1e15).contains(&m) {
+        format!("{v:e}")
+    } else {
+        format!("{v}")
+    }
+}
 
 /// Shorthand for an [`InputError`] wrapped in `anyhow`.
 #[macro_export]
@@ -69,6 +82,19 @@ fn exit_code(e: &anyhow::Error) -> u8 {
     }
 }
 
+/// The command of clap's usage line in `text` (`Usage: needlesteer experiment fig9
+/// [OPTIONS]` gives `needlesteer experiment fig9`).
+fn usage_command(text: &str) -> Option<String> {
+    let usage = text
+        .lines()
+        .find_map(|l| l.trim().strip_prefix("Usage: "))?;
+    let words: Vec<&str> = usage
+        .split_whitespace()
+        .take_while(|w| !w.starts_with(['[', '<', '-']))
+        .collect();
+    (!words.is_empty()).then(|| words.join(" "))
+}
+
 fn main() -> ExitCode {
     let cli = match Cli::try_parse() {
         Ok(cli) => cli,
@@ -87,10 +113,16 @@ fn main() -> ExitCode {
                     ExitCode::SUCCESS
                 };
             }
-            // One line: clap's first line, without the usage block.
+            // One line: clap's first line, without the usage block; a flag the command
+            // does not take also names the command.
             let text = e.render().to_string();
             let line = text.lines().next().unwrap_or("error: invalid arguments");
-            eprintln!("{line}");
+            match usage_command(&text) {
+                Some(cmd) if e.kind() == ErrorKind::UnknownArgument => {
+                    eprintln!("{line} for `{cmd}` (see `{cmd} --help`)")
+                }
+                _ => eprintln!("{line}"),
+            }
             return ExitCode::from(2);
         }
     };
@@ -107,13 +139,13 @@ fn main() -> ExitCode {
         Command::Helix(a) => steer::helix(&a),
         Command::Steer(a) => steer::steer(&a),
         Command::Bench(a) => bench::bench(&a),
-        Command::Experiment(a) => study::experiment(&a),
+        Command::Experiment(a) => experiment::experiment(&a),
         Command::Reproduce(a) => study::reproduce(&a),
         Command::Run(a) => study::run(&a),
         Command::Merge(a) => study::merge(&a),
         Command::Tissue(a) => tissue::tissue(&a),
         Command::CalibrateNeedle(a) => tissue::calibrate(&a),
-        Command::View(a) => study::view(&a),
+        Command::View(a) => view::view(&a),
     };
     let result = result.and_then(|()| {
         // A run that finished its work regardless (such as a trial ended `interrupted`)

@@ -62,7 +62,9 @@ impl Observer for Watch {
 /// `needlesteer tissue`.
 pub fn tissue(a: &TissueArgs) -> Result<()> {
     let mut scene = load_scene(&a.scenario)?;
-    crate::study::overrides(&a.overrides).apply_to(&mut scene.controller, &mut scene.estimator);
+    a.overrides
+        .library()
+        .apply_to(&mut scene.controller, &mut scene.estimator);
     scene.controller.validate()?;
     if let Some(c) = a.cells {
         scene.cells = c as usize;
@@ -70,10 +72,12 @@ pub fn tissue(a: &TissueArgs) -> Result<()> {
     if let Some(h) = a.time_step {
         if !(h > 0.0 && h <= 1.0) {
             return Err(input_error!(
-                "invalid --time-step {h}: expected a step in (0, 1] s"
+                "invalid --time-step {}: expected a step in (0, 1] s",
+                crate::show(h)
             ));
         }
         scene.time_step = h;
+        scene.check_step_count("--time-step")?;
     }
     let mode = match a.mode {
         ModeName::Closed => Mode::Closed,
@@ -93,7 +97,7 @@ pub fn tissue(a: &TissueArgs) -> Result<()> {
         }
         None => {
             let mut watch = Watch::new(&label, None, true);
-            let r = deformable::run_trial_fem(&scene, mode, 0.02, &mut watch);
+            let r = deformable::run_trial_fem(&scene, mode, Some(0.02), &mut watch);
             watch.done();
             r?
         }

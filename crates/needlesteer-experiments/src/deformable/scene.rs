@@ -255,6 +255,10 @@ pub const FIG8_ULTRASOUND: &str = include_str!("../../../../scenarios/tissue-fig
 /// Figure 8 with shaft torsion.
 pub const FIG8_TORSION: &str = include_str!("../../../../scenarios/tissue-fig8-torsion.toml");
 
+/// The most simulation steps a scene's insertion may take (see
+/// [`Scene::step_count`]): about an hour of simulation on the default mesh.
+pub const MAX_STEPS: f64 = 1e6;
+
 /// Target offsets `(Δy, Δz)` of [`Scene::nearby_targets`], m.
 pub const NEARBY_TARGET_SHIFTS: [(f64, f64); 6] = [
     (0.0, 0.0),
@@ -281,18 +285,41 @@ impl Scene {
             .collect()
     }
 
+    /// The built-in scenes: name, scene file (relative to the repository), its text.
+    pub const BUILTIN: [(&'static str, &'static str, &'static str); 5] = [
+        ("fig8", "scenarios/tissue-fig8.toml", FIG8),
+        ("fig1", "scenarios/tissue-fig1.toml", FIG1),
+        (
+            "fig8-imaging",
+            "scenarios/tissue-fig8-imaging.toml",
+            FIG8_IMAGING,
+        ),
+        (
+            "fig8-ultrasound",
+            "scenarios/tissue-fig8-ultrasound.toml",
+            FIG8_ULTRASOUND,
+        ),
+        (
+            "fig8-torsion",
+            "scenarios/tissue-fig8-torsion.toml",
+            FIG8_TORSION,
+        ),
+    ];
+
+    /// The scene file of the built-in scene `name`, relative to the repository.
+    pub fn builtin_file(name: &str) -> Option<&'static str> {
+        Self::BUILTIN
+            .iter()
+            .find(|(n, _, _)| *n == name)
+            .map(|(_, file, _)| *file)
+    }
+
     /// A built-in scene by name: `fig8`, `fig1`, `fig8-imaging`, `fig8-ultrasound` or
     /// `fig8-torsion`.
     pub fn builtin(name: &str) -> Result<Self, ExperimentError> {
-        match name {
-            "fig8" => Self::parse(FIG8, "scenarios/tissue-fig8.toml"),
-            "fig1" => Self::parse(FIG1, "scenarios/tissue-fig1.toml"),
-            "fig8-imaging" => Self::parse(FIG8_IMAGING, "scenarios/tissue-fig8-imaging.toml"),
-            "fig8-ultrasound" => {
-                Self::parse(FIG8_ULTRASOUND, "scenarios/tissue-fig8-ultrasound.toml")
-            }
-            "fig8-torsion" => Self::parse(FIG8_TORSION, "scenarios/tissue-fig8-torsion.toml"),
-            _ => Err(ExperimentError::Scenario {
+        match Self::BUILTIN.iter().find(|(n, _, _)| *n == name) {
+            Some((_, file, text)) => Self::parse(text, file),
+            None => Err(ExperimentError::Scenario {
                 origin: "--scenario".into(),
                 line: None,
                 message: format!(
@@ -317,7 +344,7 @@ impl Scene {
         let up = Vector3::new(pitch.sin(), pitch.cos(), 0.0);
         let roll = i.bevel_roll_deg.to_radians();
         let bevel = up * roll.cos() + heading.cross(&up) * roll.sin();
-        Ok(Self {
+        let scene = Self {
             name: file.name,
             description: file.description,
             paper_mm: file.paper.map(|p| (p.closed_mm, p.open_mm)),
@@ -349,6 +376,38 @@ impl Scene {
                 ..ControllerConfig::for_radius(file.radius_cm / 100.0)
             },
             estimator: file.estimator,
+        };
+        scene.check_step_count(source)?;
+        Ok(scene)
+    }
+
+    /// The simulation steps of an insertion to the limit: `max_insertion / (speed ·
+    /// time_step)`.
+    pub fn step_count(&self) -> f64 {
+        self.max_insertion / (self.speed * self.time_step)
+    }
+
+    /// Checks that an insertion to the limit takes at most [`MAX_STEPS`] steps;
+    /// `origin` names the scene (or the flag that set its time step) in the error.
+    pub fn check_step_count(&self, origin: &str) -> Result<(), ExperimentError> {
+        let n = self.step_count();
+        if n <= MAX_STEPS {
+            return Ok(());
+        }
+        Err(ExperimentError::Scenario {
+            origin: origin.into(),
+            line: None,
+            message: format!(
+                "time step {:?} s at {:?} cm/s up to {:?} cm takes {} steps: expected at most {MAX_STEPS:e}",
+                self.time_step,
+                self.speed * 100.0,
+                self.max_insertion * 100.0,
+                if n.is_finite() {
+                    format!("{n:.3e}")
+                } else {
+                    "too many".into()
+                }
+            ),
         })
     }
 
