@@ -1,8 +1,8 @@
 //! Results pinned to the last bit: a dozen rigid-tissue trials across the shipped
 //! scenarios (every perturbation model), the Table I reference row at grid 10, and the
-//! Figure 8 closed-loop error in the FEM tissue. The pins are the same binary's
-//! results for the same inputs and thread count; a change to any of them is a change of
-//! behaviour, made on purpose in a commit of its own that re-pins them.
+//! Figure 8 closed-loop error in the FEM tissue (on one thread per step and on two: the
+//! same bits). A change to any of them is a change of behaviour, made on purpose in a
+//! commit of its own that re-pins them.
 //!
 //! The pinned values live in `tests/pins.toml`. To regenerate them after a deliberate
 //! change of behaviour, run
@@ -39,7 +39,7 @@ fn pin(name: &str, got: f64) {
         let mut pins = read();
         pins.insert(name.to_string(), got);
         let mut text = String::from(
-            "# Pinned results of tests/pinned.rs (the same binary, inputs and thread count).\n\
+            "# Pinned results of tests/pinned.rs.\n\
              # Regenerate: NEEDLESTEER_REPIN=1 cargo test --release -p needlesteer-experiments --test pinned\n",
         );
         for (k, v) in &pins {
@@ -123,20 +123,17 @@ fn fig8_on_the_sweep_mesh(threads: needlesteer_fem::StepThreads) -> f64 {
 }
 
 /// On the sweep mesh (8 cells), where the studies of many trials run, on one thread
-/// per step (`step_threads = "one"`; the default there is the pool's threads).
+/// per step (`step_threads = "one"`; the default there is two).
 #[test]
 fn fig8_closed_loop_error_is_bit_identical() {
     let got = fig8_on_the_sweep_mesh(needlesteer_fem::StepThreads::One);
-    pin("fig8 closed sweep mesh one thread mm", got);
+    pin("fig8 closed sweep mesh mm", got);
 }
 
-/// Across thread counts a trial agrees within a tolerance, not bit for bit (faer's
-/// factorization may round differently on more threads): the Figure 8 closed loop on
-/// the pool's threads per step (`step_threads = "two"`) ends within 10⁻⁶ mm of the one
-/// on one thread.
+/// On two threads per step (`step_threads = "two"`): the same bits as on one (a step's
+/// halves are fixed and added in order, and the factorization runs on one thread).
 #[test]
-fn fig8_closed_loop_error_on_the_pools_threads_agrees_with_one_thread() {
-    let two = fig8_on_the_sweep_mesh(needlesteer_fem::StepThreads::Two);
-    let one = fig8_on_the_sweep_mesh(needlesteer_fem::StepThreads::One);
-    assert!((two - one).abs() <= 1e-6, "{two} mm against {one} mm");
+fn fig8_closed_loop_error_on_two_threads_per_step_is_bit_identical() {
+    let got = fig8_on_the_sweep_mesh(needlesteer_fem::StepThreads::Two);
+    pin("fig8 closed sweep mesh mm", got);
 }

@@ -3,8 +3,8 @@
 //! [`Lanes`] holds one `f64` per element and rounds every operation as the `f64`
 //! operation of each lane, so the written-out formulas of [`crate::element`] (generic
 //! over [`Real`]) give each element the results of its own scalar pass, bit for bit,
-//! while the processor works on the four elements in the same instructions (the vector
-//! instructions the build targets).
+//! while the processor works on the four elements in the same instructions (AVX where
+//! the processor has it, chosen at run time through `pulp`; SSE2 otherwise).
 //!
 //! [`corotated4`] is [`Tet::deformation_gradient`], [`Tet::rotation_from`] and
 //! [`Tet::corotated`] for four elements. The polar iteration runs in step on all four:
@@ -295,12 +295,31 @@ mod tests {
             )
     }
 
+    /// The lanes as the element pass compiles them: a `pulp` operation, for the best
+    /// vector instructions the processor has.
+    struct Vectorized<'a, F> {
+        tets: [&'a Tet; LANES],
+        x: &'a [[Point3<f64>; 4]; LANES],
+        v: &'a [[Vector3<f64>; 4]; LANES],
+        guesses: [&'a Matrix3<f64>; LANES],
+        sink: F,
+    }
+
+    impl<F: FnMut(usize, Matrix3<f64>, &Corotated)> pulp::WithSimd for Vectorized<'_, F> {
+        type Output = ();
+
+        #[inline(always)]
+        fn with_simd<S: pulp::Simd>(self, _simd: S) {
+            corotated4(self.tets, self.x, self.v, self.guesses, self.sink)
+        }
+    }
+
     proptest! {
         /// Four elements at once give each element its scalar pass's rotation and
         /// corotated quantities, bit for bit (`==` on every `f64`, and NaN where the
         /// scalar pass has NaN), whichever way each element's polar iteration goes:
         /// the plain Newton steps, the scaled ones or the SVD of a nearly inverted
-        /// element, mixed within one call.
+        /// element, mixed within one call; in both compiled forms.
         #[test]
         fn four_elements_at_once_are_four_scalar_passes(cases in prop::array::uniform4(case())) {
             let mesh = Mesh::cube(0.01, 1).unwrap();
@@ -352,6 +371,15 @@ mod tests {
             };
             let mut got = Vec::new();
             corotated4(tets, &xs, &vs, guess_refs, |l, r, c| got.push((l, bits(&(r, *c)))));
+            let mut vectorized = Vec::new();
+            pulp::Arch::new().dispatch(Vectorized {
+                tets,
+                x: &xs,
+                v: &vs,
+                guesses: guess_refs,
+                sink: |l, r, c: &Corotated| vectorized.push((l, bits(&(r, *c)))),
+            });
+            prop_assert_eq!(&vectorized, &got);
             let want: Vec<(usize, Vec<u64>)> = want.iter().enumerate().map(|(l, w)| (l, bits(w))).collect();
             prop_assert_eq!(got, want);
         }

@@ -4,10 +4,10 @@
 //! with corotational linear elasticity, consistent mass, Rayleigh damping and linearized
 //! backward-Euler time integration ([`tissue`]), solved by conjugate gradients
 //! preconditioned with faer's sparse Cholesky factor of a recent step (symbolic analysis
-//! once, redone only after the needle coupled new nodes; faer's single-precision
-//! supernodal numeric factorization, renewed once the solves on it cost more than their
-//! mean, its own cost included, and updated between factorizations for the needle's
-//! moving tip contact; the private `solver` module, described in `docs/fem-solver.md`).
+//! once, redone only after the needle coupled new nodes; a single-precision numeric
+//! factorization, stored in half precision for the solves, renewed once the solves on it
+//! cost more than their mean, its own cost included, and updated between factorizations
+//! for the needle's moving tip contact).
 //!
 //! **Units: SI** (metres, kilograms, seconds, pascals, newtons), unlike the rest of
 //! needlesteer. The default scene is the paper's: a 10 cm cube `[0, 0.1]³ m`, `y` up,
@@ -34,6 +34,7 @@ pub mod coupling;
 pub mod element;
 pub mod embedding;
 pub mod error;
+mod half;
 pub mod insertion;
 mod lanes;
 pub mod line;
@@ -42,9 +43,13 @@ pub mod mesh;
 pub mod needle;
 pub mod parallel;
 pub mod plant;
+mod rank_update;
+mod renewal;
 pub mod sensing;
 mod solver;
 pub mod spread;
+mod subtree_solve;
+mod system;
 pub mod tissue;
 pub mod torsion;
 pub mod vtk;

@@ -1,37 +1,50 @@
-//! Whether a step's work runs on the rayon pool's threads.
+//! Whether a step's work runs on two threads.
 //!
-//! A time step splits two kinds of work into two fixed halves: the element pass
-//! ([`crate::Tissue::step`]) and the matrix-free products with the step's matrix. Each
-//! half sums into buffers of its own, and the halves are added in a fixed order, so
-//! their result is the same, bit for bit, whether the halves run one after the other or
-//! at once. The factorization of the preconditioner is faer's, on the pool's threads
-//! (`Par::rayon`) when the step is parallel: its rounding may differ with the thread
-//! count, within single precision, and the conjugate gradients that it preconditions
-//! reach the same tolerance either way (the determinism contract of ARCHITECTURE.md).
+//! A time step splits three kinds of work into two fixed halves: the element pass
+//! ([`crate::Tissue::step`]), the matrix-free products with the step's matrix, and the
+//! triangular solves with the preconditioner's factor on the two subtrees below its top
+//! separator. Each half sums into buffers of its own, and the halves are added in a
+//! fixed order, so the result is the same, bit for bit, whether the two halves run one
+//! after the other or at once.
 //!
-//! Handing a half to another thread costs microseconds, so a tissue runs its step on
-//! the pool's threads only from [`PARALLEL_MIN_TETS`] elements on, and on the calling
-//! thread below; a parallel step called from outside the pool runs inside it (one
-//! hand-over per step instead of one per join). [`crate::Tissue::set_parallel_step`]
-//! (or [`StepThreads`], a scene's `[tissue] step_threads`) chooses either way for a
-//! given tissue. A sweep of many trials keeps the cores busy with trials of its own (the
-//! experiments' `rayon` iterators), whatever a step does.
+//! Running them at once pays only when each half is long against the cost of handing it
+//! to the other thread. On the 2-core VM this project is measured on, a `rayon::join`
+//! of two 5 µs halves took 6 to 84 µs inside the pool and 22 to 214 µs from outside it
+//! (the example `join_cost`; more when the other thread had gone to sleep), and halves
+//! of 5 ms sometimes ran no faster than one after the other. A tissue therefore splits
+//! its step across two threads only from [`PARALLEL_MIN_TETS`] elements on, and runs it
+//! on the calling thread below. A two-thread step called from outside the pool runs
+//! inside it (one hand-over per step instead of one per join), with the other worker
+//! kept awake and taking the halves for the step's duration (the private
+//! `in_pool_kept_awake`);
+//! [`crate::Tissue::set_parallel_step`] (or [`StepThreads`], a scene's
+//! `[tissue] step_threads`) chooses either way for a given tissue, on a machine where
+//! the balance differs. A sweep of many trials keeps both cores busy with
+//! trials of its own (the experiments' `rayon` iterators), whatever a step does.
 
-/// The fewest elements for which a tissue runs its step on the rayon pool's threads:
-/// the 8-cell mesh's 3072 (`needlesteer bench --suite tissue --cells N` with
-/// `step_threads` one and two measures the balance on a given machine).
+use std::sync::atomic::{AtomicBool, Ordering};
+
+/// The fewest elements for which a tissue runs the halves of its step on two threads
+/// (when the rayon pool has them): the 8-cell mesh's 3072.
+///
+/// Measured on the Figure 8 closed loop (`needlesteer bench --suite tissue --cells N`,
+/// alternated runs of one and two threads per step, the step inside the rayon pool):
+/// on 8 cells (3072 tets) 595–758 steps/s on two threads against 447–731 on one
+/// (five pairs), on 12 cells (10 368 tets) 141–217 against 120–168 (six pairs), and on
+/// 6 cells (1296 tets) 1110–1272 against 1175–1557 (three pairs), so one thread
+/// there. Before the step moved into the pool, two threads lost on 8 and 12 cells
+/// (176–336 against 331–551 and 70–96 against 85–104 steps/s).
 pub const PARALLEL_MIN_TETS: usize = 3_072;
 
-/// Whether a tissue of `tets` elements runs its step on the pool's threads
+/// Whether a tissue of `tets` elements runs its step on two threads
 /// ([`PARALLEL_MIN_TETS`]).
 pub fn step_is_parallel(tets: usize) -> bool {
     tets >= PARALLEL_MIN_TETS
 }
 
 /// How many threads a tissue's step runs on: the scene files' `[tissue] step_threads`
-/// (`"auto"`, `"one"` or `"two"`). The element pass and the products give the same bits
-/// either way; faer's factorization of the preconditioner may round differently, so
-/// results agree within the solver's tolerance, not bit for bit.
+/// (`"auto"`, `"one"` or `"two"`). The results are the same, bit for bit, either way;
+/// only the wall time differs.
 #[derive(Debug, Clone, Copy, PartialEq, Eq, Default)]
 #[cfg_attr(
     feature = "serde",
@@ -39,13 +52,13 @@ pub fn step_is_parallel(tets: usize) -> bool {
     serde(rename_all = "kebab-case")
 )]
 pub enum StepThreads {
-    /// The pool's threads from [`PARALLEL_MIN_TETS`] elements on, one below
+    /// Two threads from [`PARALLEL_MIN_TETS`] elements on, one below
     /// ([`step_is_parallel`]).
     #[default]
     Auto,
     /// One thread: the halves one after the other.
     One,
-    /// The rayon pool's threads whatever the mesh size.
+    /// Two threads (when the rayon pool has them) whatever the mesh size.
     Two,
 }
 
@@ -60,10 +73,42 @@ impl StepThreads {
     }
 }
 
-/// `f()` run inside the rayon pool when called from outside it, so that its joins hand
-/// their halves to the pool's other threads directly.
-pub(crate) fn in_pool<R: Send>(f: impl FnOnce() -> R + Send) -> R {
-    rayon::scope(|_| f())
+/// `f()` run inside the rayon pool (called from outside it), with the pool's other
+/// worker kept busy taking the halves of `f`'s joins until `f` returns or unwinds.
+///
+/// Without it the other worker goes to sleep between a step's joins (about ten per
+/// step) and has to be woken for each half. The job that keeps it awake ([`keep_awake`])
+/// never runs on `f`'s own thread while `f` needs that thread: it is spawned first, so it
+/// is the first job another worker steals, `f`'s thread pops only the halves it pushed
+/// after it, and if no other worker has taken it by the time `f` is done (a pool of one
+/// thread), the scope runs it then, and it returns at once.
+pub(crate) fn in_pool_kept_awake<R: Send>(f: impl FnOnce() -> R + Send) -> R {
+    let done = AtomicBool::new(false);
+    rayon::scope(|s| {
+        s.spawn(|_| keep_awake(&done));
+        // Set however `f` ends: if it unwinds, the scope waits for the keeper before
+        // passing the panic on.
+        let _done = SetOnDrop(&done);
+        f()
+    })
+}
+
+/// Sets its flag when dropped.
+struct SetOnDrop<'a>(&'a AtomicBool);
+
+impl Drop for SetOnDrop<'_> {
+    fn drop(&mut self) {
+        self.0.store(true, Ordering::Release);
+    }
+}
+
+/// Runs the rayon pool's pending work on this thread, spinning between, until `done`.
+fn keep_awake(done: &AtomicBool) {
+    while !done.load(Ordering::Acquire) {
+        if rayon::yield_now() != Some(rayon::Yield::Executed) {
+            std::hint::spin_loop();
+        }
+    }
 }
 
 /// `(a(), b())`: at once through [`rayon::join`] when `parallel`, else `a` then `b` on
@@ -86,19 +131,27 @@ where
 mod tests {
     use super::*;
 
-    /// A panic inside the pool is passed on to the caller.
+    /// A panic inside the pool ends the job that keeps the other worker awake, and is
+    /// passed on to the caller instead of leaving the scope waiting for that job.
     #[test]
-    fn a_panic_in_the_pool_is_passed_on() {
-        let caught = std::panic::catch_unwind(|| {
-            in_pool(|| {
-                let (a, b) = join(true, || 1, || 2);
-                if a + b == 3 {
-                    panic!("inside the pool");
-                }
-            })
+    fn a_panic_kept_awake_is_passed_on_not_hung() {
+        let (send, receive) = std::sync::mpsc::channel();
+        std::thread::spawn(move || {
+            let caught = std::panic::catch_unwind(|| {
+                in_pool_kept_awake(|| {
+                    let (a, b) = join(true, || 1, || 2);
+                    if a + b == 3 {
+                        panic!("inside the pool");
+                    }
+                })
+            });
+            send.send(caught.is_err()).unwrap();
         });
-        assert!(caught.is_err());
-        assert_eq!(in_pool(|| join(true, || 4, || 5)), (4, 5));
+        let panicked = receive
+            .recv_timeout(std::time::Duration::from_secs(60))
+            .expect("the panic came back within 60 s");
+        assert!(panicked);
+        assert_eq!(in_pool_kept_awake(|| join(true, || 4, || 5)), (4, 5));
     }
 
     /// Both forms return the two results in order; the threshold splits the meshes

@@ -8,11 +8,13 @@
 //! coupled to the body (the needle), then sets `v += Δv`, `x += h v`.
 //!
 //! The system is solved by conjugate gradients to a relative residual of `10⁻⁵`,
-//! preconditioned by faer's Cholesky factor of a recent step's matrix (in single
-//! precision, renewed once the solves on it cost more than their mean, its own cost
-//! included, and updated in between for the needle's moving tip contact; the crate's
-//! private `solver` module); its products with the matrix are computed element by
-//! element, and the matrix is assembled only when a factorization needs it. The sparsity pattern only grows when an
+//! preconditioned by a Cholesky factor of a recent step's matrix (computed in single
+//! precision, stored in half precision, renewed once the solves on it cost more than
+//! their mean, its own cost included, and updated in between for the needle's moving
+//! tip contact; the crate's private `solver`, `subtree_solve`, `half`, `renewal` and
+//! `rank_update` modules); its products with the matrix are computed
+//! element by element, and the matrix is assembled only when a factorization needs it
+//! (the private `system` module). The sparsity pattern only grows when an
 //! external term couples two nodes that no element couples; the symbolic analysis is
 //! redone only at the next factorization after that, and every step reuses it, the
 //! factor's storage and the scratch buffers.
@@ -21,12 +23,33 @@ use crate::coupling::External;
 use crate::element::{Corotated, Tet};
 use crate::lanes::{corotated4, LANES};
 use crate::solver::Solver;
-use crate::solver::{element_values, ElementSlots, RotatedElement, StepSystem};
+use crate::system::{element_values, ElementSlots, RotatedElement, StepSystem};
 use crate::{FemError, Material, Mesh};
 use faer::sparse::SparseColMat;
 use nalgebra::{Matrix3, Point3, Vector3};
 use needlesteer_math::{finite, positive};
 use std::time::Instant;
+
+/// [`Tissue::element_range`]'s work as a `pulp` operation: compiled for the best vector
+/// instructions the processor has (four elements' `f64` lanes in one instruction where
+/// it has AVX) and chosen at run time, with the same results on every path.
+struct ElementRange<'a, 'b> {
+    tissue: &'a Tissue,
+    range: std::ops::Range<usize>,
+    out: (&'b mut [Matrix3<f64>], &'b mut [RotatedElement]),
+    a_m: f64,
+    a_k: f64,
+}
+
+impl pulp::WithSimd for ElementRange<'_, '_> {
+    type Output = NodeSums;
+
+    #[inline(always)]
+    fn with_simd<S: pulp::Simd>(self, _simd: S) -> NodeSums {
+        self.tissue
+            .element_range_body(self.range, self.out, self.a_m, self.a_k)
+    }
+}
 
 /// Cumulative wall time of the phases of [`Tissue::step_coupled`], seconds.
 #[derive(Debug, Clone, Copy, Default, PartialEq)]
@@ -280,22 +303,22 @@ impl Tissue {
         }
     }
 
-    /// Whether a step runs on the rayon pool's threads ([`crate::parallel`]: by default
+    /// Whether a step runs its halves on two threads ([`crate::parallel`]: by default
     /// from [`crate::parallel::PARALLEL_MIN_TETS`] elements on).
     pub fn parallel_step(&self) -> bool {
         self.solver.parallel()
     }
 
-    /// Runs the steps on the rayon pool's threads or on the calling thread, whatever the
-    /// mesh size. The element pass and the products give the same bits either way; the
-    /// factorization's rounding may differ, within the solver's tolerance
-    /// ([`crate::parallel`]).
+    /// Runs the steps' halves on two threads (when the rayon pool has them) or on the
+    /// calling thread, whatever the mesh size: the default threshold was measured on a
+    /// 2-core VM, where handing work to another thread is slow. The results are the
+    /// same, bit for bit, either way.
     pub fn set_parallel_step(&mut self, parallel: bool) {
         self.solver.set_parallel(parallel);
     }
 
-    /// Chooses one thread or the pool's for the steps by [`crate::StepThreads`] (for
-    /// this tissue's element count).
+    /// Chooses one or two threads for the steps by [`crate::StepThreads`] (for this
+    /// tissue's element count).
     pub fn set_step_threads(&mut self, threads: crate::StepThreads) {
         self.set_parallel_step(threads.parallel(self.tets.len()));
     }
@@ -401,10 +424,11 @@ impl Tissue {
     /// (see the module documentation). Fixed DOFs keep their positions. The inputs are
     /// checked before anything changes.
     pub fn step_coupled(&mut self, h: f64, ext: &External) -> Result<(), FemError> {
-        // A parallel step runs inside the rayon pool, where a join hands its half to
-        // another thread far faster than from outside ([`crate::parallel`]).
+        // A two-thread step runs inside the rayon pool, where a join hands its half to
+        // the other thread far faster than from outside, and keeps the other worker
+        // awake for its duration ([`crate::parallel`]).
         if self.parallel_step() && rayon::current_thread_index().is_none() {
-            return crate::parallel::in_pool(|| self.step_coupled(h, ext));
+            return crate::parallel::in_pool_kept_awake(|| self.step_coupled(h, ext));
         }
         positive("time step", h)?;
         ext.validate(self.x.len())?;
@@ -533,6 +557,24 @@ impl Tissue {
     /// product data into `out` (one entry per element of `range`), their node sums
     /// returned.
     fn element_range(
+        &self,
+        range: std::ops::Range<usize>,
+        out: (&mut [Matrix3<f64>], &mut [RotatedElement]),
+        a_m: f64,
+        a_k: f64,
+    ) -> NodeSums {
+        pulp::Arch::new().dispatch(ElementRange {
+            tissue: self,
+            range,
+            out,
+            a_m,
+            a_k,
+        })
+    }
+
+    /// The body of [`Tissue::element_range`].
+    #[inline(always)]
+    fn element_range_body(
         &self,
         range: std::ops::Range<usize>,
         out: (&mut [Matrix3<f64>], &mut [RotatedElement]),
@@ -685,52 +727,38 @@ mod tests {
     use super::*;
     use crate::solver::visit_entries;
 
-    /// The determinism contract of a step: the same thread count gives the same state,
-    /// bit for bit; other thread counts (outside the rayon pool, where the step moves
-    /// into it, inside pools of two threads and of one, and with the step set to one
-    /// thread) agree within `THREADS_TOLERANCE` of the largest displacement (the
-    /// factorization's rounding may differ with the thread count; conjugate gradients
-    /// reach the step's tolerance either way).
+    /// A mesh large enough for a two-thread step gives the same state, bit for bit,
+    /// stepped from outside the rayon pool (the step moves into it), inside a pool of
+    /// two threads, inside a pool of one, and with the step set to one thread.
     #[test]
-    fn a_step_agrees_across_thread_counts_and_repeats_bit_for_bit() {
-        const THREADS_TOLERANCE: f64 = 1e-6;
+    fn two_thread_step_is_the_same_outside_and_inside_the_pool() {
         let cells = 8;
         assert!(crate::parallel::step_is_parallel(6 * cells * cells * cells));
-        let run = |parallel: bool| {
+        let run = || {
             let mut t = Tissue::paper_cube(cells, Material::default()).unwrap();
             assert!(t.parallel_step());
-            t.set_parallel_step(parallel);
             let f = top_pressure(&t, 500.0);
             for _ in 0..3 {
                 t.step(0.02, &f).unwrap();
             }
             assert!(t.x != t.mesh().nodes, "the pressure moved the top");
-            t.x.iter()
-                .zip(&t.mesh().nodes)
-                .map(|(x, x0)| x - x0)
-                .collect::<Vec<_>>()
+            t.x
         };
-        let outside = run(true);
-        assert!(run(true) == outside, "the same thread count, the same bits");
-        let largest = outside.iter().map(|u| u.norm()).fold(0.0, f64::max);
-        let agrees = |got: &[Vector3<f64>], what: &str| {
-            let worst = got
-                .iter()
-                .zip(&outside)
-                .map(|(a, b)| (a - b).norm())
-                .fold(0.0, f64::max);
-            assert!(
-                worst <= THREADS_TOLERANCE * largest,
-                "{what}: {worst:e} of {largest:e}"
-            );
-        };
-        agrees(&run(false), "one thread");
+        let outside = run();
+        let mut serial = Tissue::paper_cube(cells, Material::default()).unwrap();
+        serial.set_parallel_step(false);
+        assert!(!serial.parallel_step());
+        let f = top_pressure(&serial, 500.0);
+        for _ in 0..3 {
+            serial.step(0.02, &f).unwrap();
+        }
+        assert!(serial.x == outside, "one thread");
         for threads in [2, 1] {
             let pool = rayon::ThreadPoolBuilder::new()
                 .num_threads(threads)
                 .build()
                 .unwrap();
-            agrees(&pool.install(|| run(true)), &format!("{threads} threads"));
+            assert!(pool.install(run) == outside, "{threads} threads");
         }
     }
 

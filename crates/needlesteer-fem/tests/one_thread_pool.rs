@@ -1,8 +1,10 @@
-//! A parallel step called from outside a rayon pool of one thread.
+//! A two-thread step called from outside a rayon pool of one thread.
 //!
-//! The step moves into the pool, and its joins and faer's factorization run on the one
-//! worker: it must finish (not wait for a second thread) and give the serial step's
-//! bits. This file is its own process, so it can make the global pool one thread.
+//! The step moves into the pool and spawns a job that keeps the other worker busy
+//! taking its halves until the step ends. With one worker there is no other: the job
+//! must then wait in the queue and return at once when the scope runs it after the
+//! step, rather than take the only thread while the step still needs it (which would
+//! hang). This file is its own process, so it can make the global pool one thread.
 
 use nalgebra::Vector3;
 use needlesteer_fem::{Material, Tissue};

@@ -2,7 +2,7 @@
 //! Woodbury update of the factor between its factorizations.
 //!
 //! The factor `M = L Lᵀ` of [`crate::solver`] serves the steps until it is renewed
-//! ([`crate::solver::renewal`]). Most of the matrix changes slowly (the
+//! ([`crate::renewal`]). Most of the matrix changes slowly (the
 //! element rotations), but the needle's tip contact, a spring `c u uᵀ` with
 //! `c = h² k_c` and `u = w ⊗ t` on the cutting front's tet ([`crate::MovingSpring`]),
 //! moves at every step, and it is stiff: `h² k_c` = 8 kg in the 20 ms step against a
@@ -13,11 +13,11 @@
 //! The preconditioner therefore inverts the factored matrix with its spring moved:
 //! `M' = M − c_f u_f u_fᵀ + c u uᵀ` (`c_f u_f u_fᵀ` the spring in the factored matrix,
 //! `c u uᵀ` the present one), exactly up to the factor's rounding. With `L̃` the stored
-//! factor (`M⁻¹ = (L̃ L̃ᵀ)⁻¹`), `ṽ_j = L̃⁻¹ u_j` (forward solves in the factor's order)
-//! and `D = diag(c_j)`,
+//! factor and `σ` its scale (`M⁻¹ = σ (L̃ L̃ᵀ)⁻¹`, [`crate::half`]), `ṽ_j = L̃⁻¹ u_j`
+//! (forward solves in the factor's order) and `D = diag(σ c_j)`,
 //!
 //! ```text
-//! M'⁻¹ = L̃⁻ᵀ (I + Ṽ D Ṽᵀ)⁻¹ L̃⁻¹,   (I + Ṽ D Ṽᵀ)⁻¹ = I − Ṽ S⁻¹ Ṽᵀ,   S = D⁻¹ + ṼᵀṼ,
+//! M'⁻¹ = σ L̃⁻ᵀ (I + Ṽ D Ṽᵀ)⁻¹ L̃⁻¹,   (I + Ṽ D Ṽᵀ)⁻¹ = I − Ṽ S⁻¹ Ṽᵀ,   S = D⁻¹ + ṼᵀṼ,
 //! ```
 //!
 //! the Woodbury identity: between the forward and the backward solve, `y ← y − Ṽ S⁻¹ Ṽᵀ y`,
@@ -33,7 +33,7 @@
 use nalgebra::{DMatrix, DVector};
 
 /// A term `c u uᵀ` of a matrix over the free DOFs, forward-solved with a factor:
-/// `ṽ = L̃⁻¹ u` in the factor's order.
+/// `ṽ = L̃⁻¹ u` in the factor's order, and `σ c`.
 #[derive(Debug, Clone, PartialEq)]
 pub(crate) struct SolvedTerm {
     /// `u` over the free DOFs, in their order (what the term was made from).
@@ -42,6 +42,8 @@ pub(crate) struct SolvedTerm {
     pub(crate) c: f64,
     /// `ṽ = L̃⁻¹ P u`.
     pub(crate) v: Vec<f32>,
+    /// `σ c`.
+    pub(crate) d: f64,
 }
 
 /// The update `y ← y − Ṽ S⁻¹ Ṽᵀ y` of one solve (see the module documentation).
@@ -67,9 +69,9 @@ impl RankUpdate {
             }
         }
         let terms: Vec<(&[f32], f64)> = add
-            .map(|t| (&t.v[..], t.c))
+            .map(|t| (&t.v[..], t.d))
             .into_iter()
-            .chain(remove.map(|t| (&t.v[..], -t.c)))
+            .chain(remove.map(|t| (&t.v[..], -t.d)))
             .filter(|(_, d)| *d != 0.0)
             .collect();
         if terms.is_empty() || terms.iter().any(|(_, d)| !d.is_finite()) {
@@ -132,9 +134,10 @@ mod tests {
     use super::*;
 
     fn term(u: Vec<f64>, c: f64) -> SolvedTerm {
-        // With L̃ = I: ṽ = u.
+        // With L̃ = I and σ = 1: ṽ = u, σ c = c.
         SolvedTerm {
             v: u.iter().map(|x| *x as f32).collect(),
+            d: c,
             u,
             c,
         }
@@ -151,7 +154,7 @@ mod tests {
         m.try_inverse().unwrap() * DVector::from_iterator(n, b.iter().map(|x| f64::from(*x)))
     }
 
-    /// With `L̃ = I` the updated preconditioner is the exact inverse of
+    /// With `L̃ = I` (σ = 1) the updated preconditioner is the exact inverse of
     /// `I + c u uᵀ − c_f u_f u_fᵀ`: checked against a dense inverse, for a spring added,
     /// and for one added while a softer one is removed.
     #[test]

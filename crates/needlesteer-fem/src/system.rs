@@ -14,7 +14,7 @@
 //! instructions per element (the element's share of a product with the assembled
 //! matrix took 265, but in about half the wall time), while computing and adding the
 //! element's 78 matrix entries at every step took about 2,470; the matrix is assembled
-//! only when the factor is computed anew ([`crate::solver::renewal`]: every 31 to 39 steps on
+//! only when the factor is computed anew ([`crate::renewal`]: every 31 to 39 steps on
 //! average in the Figure 8 bench). (Keeping the elements' matrix in 3 × 3 node blocks instead,
 //! filled at every step, made a product cheap, about 90 instructions per element, but
 //! the filling cost about 1,250: 9 % more instructions in all at 8 cells.)
@@ -22,9 +22,9 @@
 //! The external blocks of [`External`] act through their own products, each diagonal
 //! block by its lower triangle mirrored, as in the assembled matrix.
 
-use super::{visit_entries, Operator, Pattern};
 use crate::coupling::External;
 use crate::element::{packed_index, Tet, PACKED};
+use crate::solver::{visit_entries, Operator, Pattern};
 use nalgebra::{Matrix3, Vector3};
 use std::borrow::Cow;
 

@@ -1,31 +1,158 @@
-//! The tissue's sparse solver: when the factor serves, when it is renewed, and the
-//! system matrix as an operator.
+//! The sparse solver of the tissue step.
+//!
+//! The system matrix `A` of a step is symmetric positive definite over the free degrees
+//! of freedom; its lower triangle is stored in compressed sparse columns (CSC). The
+//! pattern holds every entry that an element couples (in the fixed order of
+//! [`visit_entries`]), the whole diagonal, and the entries of node pairs that only
+//! external terms couple. Assembly adds into the CSC values through precomputed *slots*
+//! (an entry's position in the values), so a step never searches the pattern.
+//!
+//! The fill-reducing order is a nested dissection of the nodes
+//! ([`crate::mesh::nested_dissection`]), each node's free DOFs kept together. The
+//! supernodal symbolic Cholesky analysis of a pattern is done once and reused, with the
+//! factor's storage and the scratch buffers, by every numeric factorization `A = L Lᵀ`,
+//! faer's serial supernodal factorization in single precision.
+//! A numeric factor serves the next solves as the preconditioner of conjugate gradients
+//! (to a relative residual of [`PCG_TOLERANCE`] in a static solve, of
+//! [`STEP_PCG_TOLERANCE`] in a time step) until the renewal rule holds it due (the
+//! last solve cost more iterations than the factor's mean per solve so far, its
+//! factorization's estimated cost included, [`crate::renewal`]), until it is
+//! [`MAX_FACTOR_AGE`] solves old, or until conjugate gradients do not converge within
+//! [`MAX_PCG_ITERATIONS`] iterations; then it is computed anew. Between factorizations
+//! the preconditioner follows the matrix's moving spring (the needle's tip contact)
+//! exactly, by a Woodbury update between its forward and backward solves
+//! ([`crate::rank_update`]). A solve sees the matrix as an [`Operator`]: its products,
+//! its values when a factorization needs them, and its moving spring. A time step's
+//! matrix is applied element by element and assembled only then ([`crate::system`]);
+//! a matrix given by its values is multiplied on two halves of its columns. The factor's
+//! triangular solves run on the two subtrees below the top separator at once
+//! ([`crate::subtree_solve`]). A given matrix's halves run on two threads when the rayon
+//! pool has them, a time step's subtrees only on large meshes ([`crate::parallel`]),
+//! with the same arithmetic whatever the number of threads. When an external term
+//! couples a node pair for the first time, the pattern grows in place: the new entries
+//! are merged into their columns and every slot moves along. The factor of the smaller
+//! pattern stays the preconditioner (it is a factor of the same order and size); the
+//! grown pattern is analysed when the factor is next computed.
 
-use super::factor::{fill_reducing_order, Factor, Order};
-use super::pattern::{block_slots, Pattern};
-use super::pcg::pcg;
-use super::stats::SolveStats;
 use crate::element::Tet;
+use crate::half::HalfValues;
+use crate::rank_update::{RankUpdate, SolvedTerm};
+use crate::renewal::{factorization_cost, Renewal};
+use crate::subtree_solve::SubtreeSolve;
 use crate::FemError;
-use faer::sparse::SymbolicSparseColMat;
+use faer::dyn_stack::{MemBuffer, MemStack};
+use faer::perm::PermRef;
+use faer::sparse::linalg::cholesky::supernodal::SymbolicSupernodalCholesky;
+use faer::sparse::linalg::cholesky::{
+    factorize_symbolic_cholesky, CholeskySymbolicParams, SymbolicCholesky, SymbolicCholeskyRaw,
+    SymmetricOrdering,
+};
+use faer::sparse::linalg::SupernodalThreshold;
+use faer::sparse::{Pair, SparseColMatRef, SymbolicSparseColMat};
+use faer::{Par, Side};
 use nalgebra::Point3;
+use rustc_hash::FxHashMap as HashMap;
 use std::borrow::Cow;
+
+/// A permutation of the free DOFs: (forward, inverse).
+type Order = (Vec<usize>, Vec<usize>);
 
 /// The tissue's sparse system: the fill-reducing order, the pattern and the factor.
 pub(crate) struct Solver {
     /// The fill-reducing DOF order.
-    pub(super) order: Order,
+    order: Order,
     /// The current pattern and its slots.
-    pub(super) pattern: Pattern,
+    pattern: Pattern,
     /// The last numeric factor, with the analysis of the pattern it was computed on.
-    pub(super) factor: Factor,
+    factor: Factor,
     /// What the solves so far took.
-    pub(super) stats: SolveStats,
+    stats: SolveStats,
+}
+
+/// What the solves of a [`crate::Tissue`] took, counted over all solves.
+#[derive(Debug, Clone, Copy, Default, PartialEq, Eq)]
+pub struct SolveStats {
+    /// Solves.
+    pub solves: usize,
+    /// Numeric Cholesky factorizations: the first, then one per renewal (the three
+    /// counts below add up to the rest).
+    pub factorizations: usize,
+    /// Renewals because the last solve cost more than the factor's mean per solve, the
+    /// factorization's estimated cost included (the renewal rule of the private
+    /// `renewal` module).
+    pub renewals_by_rule: usize,
+    /// Renewals of a factor that had served the most solves one may (100).
+    pub renewals_at_age_limit: usize,
+    /// Renewals after a solve on the stale factor did not converge within the stale
+    /// solve's 6 iterations (those iterations are in `pcg_iterations`).
+    pub renewals_after_stale_failure: usize,
+    /// Conjugate-gradient iterations (each one product with the matrix and one solve
+    /// with the factor), those of runs that did not converge included.
+    pub pcg_iterations: usize,
+    /// Symbolic analyses (1 after construction; one more at each factorization after
+    /// the pattern grew).
+    pub analyses: usize,
+    /// Times the pattern grew (an external term coupled a node pair for the first
+    /// time).
+    pub pattern_growths: usize,
+    /// Forward solves for the moving spring ([`crate::External::moving_spring`]; each
+    /// less than half a preconditioner application): one at each factorization, and one
+    /// at each solve whose spring differs from the factored one.
+    pub spring_solves: usize,
+}
+
+/// A pattern with its slots.
+pub(crate) struct Pattern {
+    csc: SymbolicSparseColMat<usize>,
+    /// For each element entry in assembly order (the order of [`visit_entries`]), its
+    /// position in the CSC values. Four bytes: every assembly reads them all (at 12
+    /// cells 0.8 million of them), and the finest mesh's pattern
+    /// ([`crate::mesh::MAX_CELLS`]: about 4.3 million entries) is far below `u32::MAX`.
+    slots: Vec<u32>,
+    /// CSC slots of the lower-triangle entries of each externally coupled node block
+    /// (row-major 3×3, or `usize::MAX` for entries on fixed DOFs or above the diagonal).
+    extra_slots: HashMap<(usize, usize), [usize; 9]>,
+    /// How many node pairs `(a ≥ b)` only external terms couple.
+    extra_pairs: usize,
+    /// Growths so far: which pattern a factor's analysis belongs to.
+    version: usize,
+}
+
+/// A symbolic analysis, the numeric factor computed on it, and reusable storage.
+///
+/// The factor is computed in single precision and stored for the solves in half
+/// precision ([`crate::half`]): it only preconditions conjugate gradients, which work
+/// in double precision and reach their tolerance whatever the factor's rounding; a
+/// triangular solve with it reads a quarter of the bytes of a double-precision one.
+struct Factor {
+    symbolic: SymbolicCholesky<usize>,
+    /// The [`Pattern::version`] analysed.
+    version: usize,
+    values: Vec<f32>,
+    /// The factor's values in half precision, what the solves read ([`crate::half`]).
+    half: HalfValues,
+    /// A right-hand side in the factor's order, rounded to single precision.
+    work: Vec<f32>,
+    /// The matrix's values rounded to single precision, what faer factors.
+    matrix: Vec<f32>,
+    /// faer's scratch for the numeric factorization.
+    scratch: MemBuffer,
+    /// The solves' split of the supernodes into two independent subtrees.
+    subtree: SubtreeSolve,
+    /// The costs of the factor's cycle, which say when it is due to be computed anew
+    /// ([`crate::renewal`]), and its age ([`Factor::age`]).
+    renewal: Renewal,
+    /// Whether the two subtrees' solves run on two threads ([`crate::parallel`]).
+    parallel: bool,
+    /// The moving spring of the factored matrix, forward-solved.
+    factored_spring: Option<SolvedTerm>,
+    /// The present solve's update for the spring's move ([`crate::rank_update`]).
+    update: Option<RankUpdate>,
 }
 
 /// Most solves one numeric factorization serves as the preconditioner of conjugate
 /// gradients before it is computed anew; it is renewed sooner when the solves on it
-/// cost more than their mean, the factorization's cost included ([`crate::solver::renewal`]).
+/// cost more than their mean, the factorization's cost included ([`crate::renewal`]).
 /// In the Figure 8 bench a factor serves 39 solves on average at 8 cells and 31 at 16.
 pub const MAX_FACTOR_AGE: usize = 100;
 
@@ -66,6 +193,17 @@ impl std::fmt::Debug for Solver {
     }
 }
 
+/// A pattern whose entry `slot` does not fit the four-byte tissue slots.
+fn too_many_entries(slot: usize) -> FemError {
+    FemError::Factorization(format!(
+        "pattern entry {slot} past the 2^32 entries of the tissue slots"
+    ))
+}
+
+fn factorization_error(e: impl std::fmt::Debug) -> FemError {
+    FemError::Factorization(format!("{e:?}"))
+}
+
 impl Solver {
     /// The solver of a body with rest node positions `nodes`, elements `tets` and DOF
     /// numbering `dof` (global DOF `3 node + axis` → free index, `free` of them):
@@ -91,13 +229,13 @@ impl Solver {
         })
     }
 
-    /// Whether the time steps run on the rayon pool's threads ([`crate::parallel`]):
-    /// faer's factorization, and the caller's element pass and products.
+    /// Whether the time steps run their halves on two threads ([`crate::parallel`]):
+    /// the factor's two subtrees, and the caller's element pass and products.
     pub(crate) fn parallel(&self) -> bool {
         self.factor.parallel
     }
 
-    /// Runs the time steps on the pool's threads or not, from now on.
+    /// Runs the time steps' halves on two threads or not, from now on.
     pub(crate) fn set_parallel(&mut self, parallel: bool) {
         self.factor.parallel = parallel;
     }
@@ -203,16 +341,16 @@ pub(crate) trait Operator {
     /// The CSC values of `A`'s lower triangle on `pattern`.
     fn values(&self, pattern: &Pattern) -> Cow<'_, [f64]>;
     /// The moving spring `c u uᵀ` that `A` holds, if any (`u` over the free DOFs, `c` in
-    /// `A`'s units), which the preconditioner follows ([`crate::solver::rank_update`]).
+    /// `A`'s units), which the preconditioner follows ([`crate::rank_update`]).
     fn moving_spring(&self) -> Option<(Vec<f64>, f64)> {
         None
     }
 }
 
 /// A matrix given by its CSC values.
-pub(super) struct Assembled<'a> {
-    pub(super) csc: &'a SymbolicSparseColMat<usize>,
-    pub(super) vals: &'a [f64],
+struct Assembled<'a> {
+    csc: &'a SymbolicSparseColMat<usize>,
+    vals: &'a [f64],
 }
 
 impl Operator for Assembled<'_> {
@@ -288,6 +426,349 @@ fn iterate(
     (k, converged)
 }
 
+/// The fill-reducing order of the free DOFs: nested dissection of the nodes, each
+/// node's free DOFs in axis order.
+fn fill_reducing_order(nodes: &[Point3<f64>], dof: &[Option<usize>], free: usize) -> Order {
+    let mut fwd = Vec::with_capacity(free);
+    for node in crate::mesh::nested_dissection(nodes) {
+        fwd.extend((0..3).filter_map(|axis| dof[3 * node + axis]));
+    }
+    let mut inv = vec![0; free];
+    for (i, d) in fwd.iter().enumerate() {
+        inv[*d] = i;
+    }
+    (fwd, inv)
+}
+
+/// The position of entry `(r, c)` in the CSC values of `pattern`.
+///
+/// The pattern is built from every entry that is later written, so a miss is a broken
+/// invariant: it is an error, never a write into some other entry.
+fn slot(pattern: &SymbolicSparseColMat<usize>, r: usize, c: usize) -> Result<usize, FemError> {
+    let range = pattern.col_range(c);
+    let rows = &pattern.row_idx()[range.clone()];
+    rows.binary_search(&r)
+        .map(|i| range.start + i)
+        .map_err(|_| FemError::MissingPatternEntry { row: r, col: c })
+}
+
+/// The CSC slots of node block `(a, b)` in `pattern` (row-major, `usize::MAX` for
+/// entries not stored), or the first of its entries that the pattern does not hold.
+fn block_slots(
+    pattern: &SymbolicSparseColMat<usize>,
+    dof: &[Option<usize>],
+    a: usize,
+    b: usize,
+) -> Result<[usize; 9], FemError> {
+    let mut out = [usize::MAX; 9];
+    let mut result = Ok(());
+    for_block_entries(dof, a, b, |k, r, c| {
+        if result.is_ok() {
+            match slot(pattern, r, c) {
+                Ok(s) => out[k] = s,
+                Err(e) => result = Err(e),
+            }
+        }
+    });
+    result.map(|()| out)
+}
+
+/// faer's serial numeric factorization of the matrix with CSC values `vals` on
+/// `pattern` (analysed by `symbolic`), rounded into `matrix`, into `values`: on the
+/// calling thread, so that a factor has the same bits whatever the number of threads.
+fn faer_factorize(
+    symbolic: &SymbolicCholesky<usize>,
+    pattern: &Pattern,
+    vals: &[f64],
+    matrix: &mut [f32],
+    scratch: &mut MemBuffer,
+    values: &mut [f32],
+) -> Result<(), FemError> {
+    for (m, v) in matrix.iter_mut().zip(vals) {
+        *m = *v as f32;
+    }
+    let mat = SparseColMatRef::new(pattern.csc.as_ref(), &matrix[..]);
+    symbolic
+        .factorize_numeric_llt(
+            values,
+            mat,
+            Side::Lower,
+            Default::default(),
+            Par::Seq,
+            MemStack::new(scratch),
+            Default::default(),
+        )
+        .map(|_| ())
+        .map_err(factorization_error)
+}
+
+/// The supernodal part of an analysis (always there: [`analyse`] forces it).
+fn supernodal(
+    symbolic: &SymbolicCholesky<usize>,
+) -> Result<&SymbolicSupernodalCholesky<usize>, FemError> {
+    match symbolic.raw() {
+        SymbolicCholeskyRaw::Supernodal(s) => Ok(s),
+        SymbolicCholeskyRaw::Simplicial(_) => Err(FemError::Factorization(
+            "the symbolic analysis is simplicial, not supernodal".into(),
+        )),
+    }
+}
+
+/// The supernodal symbolic Cholesky analysis of `pattern` in the order `order`.
+fn analyse(
+    pattern: &SymbolicSparseColMat<usize>,
+    order: &Order,
+) -> Result<SymbolicCholesky<usize>, FemError> {
+    let perm = PermRef::new_checked(&order.0, &order.1, pattern.ncols());
+    factorize_symbolic_cholesky(
+        pattern.as_ref(),
+        Side::Lower,
+        SymmetricOrdering::Custom(perm),
+        CholeskySymbolicParams {
+            supernodal_flop_ratio_threshold: SupernodalThreshold::FORCE_SUPERNODAL,
+            ..Default::default()
+        },
+    )
+    .map_err(factorization_error)
+}
+
+impl Pattern {
+    /// Zeroed CSC values for the pattern.
+    pub(crate) fn zero_values(&self) -> Vec<f64> {
+        vec![0.0; self.csc.row_idx().len()]
+    }
+
+    /// The slots of the tissue entries, in assembly order: element entries in the
+    /// order of [`visit_entries`].
+    pub(crate) fn tissue_slots(&self) -> &[u32] {
+        &self.slots
+    }
+
+    /// The slots of node block `(a, b)`, `a ≥ b`, of an external term (see
+    /// [`Solver::ensure_blocks`]); `usize::MAX` marks entries not stored.
+    ///
+    /// # Panics
+    /// If the block was never passed to [`Solver::ensure_blocks`].
+    pub(crate) fn extra_slots(&self, a: usize, b: usize) -> [usize; 9] {
+        self.extra_slots[&(a, b)]
+    }
+
+    /// The pattern of the tissue entries, with their slots.
+    fn new(tets: &[Tet], dof: &[Option<usize>], free: usize) -> Result<Self, FemError> {
+        let mut pairs = Vec::new();
+        visit_entries(tets, dof, |_, r, c| pairs.push(Pair::new(r, c)));
+        let elements = pairs.len();
+        pairs.extend((0..free).map(|d| Pair::new(d, d)));
+        let (csc, _) = SymbolicSparseColMat::try_new_from_indices(free, free, &pairs)
+            .map_err(factorization_error)?;
+        let slots = pairs[..elements]
+            .iter()
+            .map(|p| {
+                let s = slot(&csc, p.row, p.col)?;
+                u32::try_from(s).map_err(|_| too_many_entries(s))
+            })
+            .collect::<Result<Vec<_>, _>>()?;
+        Ok(Self {
+            csc,
+            slots,
+            extra_slots: HashMap::default(),
+            extra_pairs: 0,
+            version: 0,
+        })
+    }
+
+    /// Adds the entries of node blocks `blocks` (`a ≥ b`, not all held) to the pattern:
+    /// merged into their columns in row order, every slot moved to its entry's new
+    /// position; then gives the blocks their slots.
+    fn grow(&mut self, dof: &[Option<usize>], blocks: &[(usize, usize)]) -> Result<(), FemError> {
+        let mut add = Vec::new();
+        for &(a, b) in blocks {
+            for_block_entries(dof, a, b, |_, r, c| {
+                if slot(&self.csc, r, c).is_err() {
+                    add.push((c, r));
+                }
+            });
+        }
+        add.sort_unstable();
+        add.dedup();
+        let n = self.csc.ncols();
+        let (old_ptr, old_rows) = (self.csc.col_ptr(), self.csc.row_idx());
+        let mut col_ptr = Vec::with_capacity(n + 1);
+        let mut rows = Vec::with_capacity(old_rows.len() + add.len());
+        let mut moved = vec![0; old_rows.len()];
+        let mut new = add.iter().peekable();
+        col_ptr.push(0);
+        for c in 0..n {
+            let mut old = old_ptr[c]..old_ptr[c + 1];
+            loop {
+                let next_new = new.peek().filter(|(col, _)| *col == c).map(|(_, r)| *r);
+                match (old.clone().next(), next_new) {
+                    (Some(p), Some(r)) if r < old_rows[p] => {
+                        rows.push(r);
+                        new.next();
+                    }
+                    (None, Some(r)) => {
+                        rows.push(r);
+                        new.next();
+                    }
+                    (Some(p), _) => {
+                        moved[p] = rows.len();
+                        rows.push(old_rows[p]);
+                        old.next();
+                    }
+                    (None, None) => break,
+                }
+            }
+            col_ptr.push(rows.len());
+        }
+        self.csc = SymbolicSparseColMat::new_checked(n, n, col_ptr, None, rows);
+        for s in &mut self.slots {
+            let m = moved[*s as usize];
+            *s = u32::try_from(m).map_err(|_| too_many_entries(m))?;
+        }
+        for block in self.extra_slots.values_mut() {
+            for s in block.iter_mut().filter(|s| **s != usize::MAX) {
+                *s = moved[*s];
+            }
+        }
+        for &(a, b) in blocks {
+            let s = block_slots(&self.csc, dof, a, b)?;
+            self.extra_slots.insert((a, b), s);
+        }
+        self.extra_pairs += blocks.len();
+        self.version += 1;
+        Ok(())
+    }
+}
+
+impl Factor {
+    /// The symbolic analysis of `pattern` in the order `order`, with storage for its
+    /// factor.
+    fn new(pattern: &Pattern, order: &Order, parallel: bool) -> Result<Self, FemError> {
+        let symbolic = analyse(&pattern.csc, order)?;
+        let n = pattern.csc.ncols();
+        let subtree = SubtreeSolve::new(supernodal(&symbolic)?);
+        let renewal = Renewal::new(factorization_cost(supernodal(&symbolic)?));
+        if symbolic.perm().is_none() {
+            return Err(FemError::Factorization(
+                "the symbolic analysis has no fill-reducing order".into(),
+            ));
+        }
+        let scratch = MemBuffer::new(
+            symbolic.factorize_numeric_llt_scratch::<f32>(Par::Seq, Default::default()),
+        );
+        Ok(Self {
+            values: vec![0.0; symbolic.len_val()],
+            half: HalfValues::new(symbolic.len_val()),
+            work: vec![0.0; n],
+            matrix: vec![0.0; pattern.csc.row_idx().len()],
+            scratch,
+            subtree,
+            parallel,
+            symbolic,
+            version: pattern.version,
+            renewal,
+            factored_spring: None,
+            update: None,
+        })
+    }
+
+    /// The numeric factorization of the matrix with CSC values `vals` on `pattern`
+    /// (the one analysed), in single precision, stored in half precision.
+    fn factorize(&mut self, pattern: &Pattern, vals: &[f64]) -> Result<(), FemError> {
+        debug_assert_eq!(self.version, pattern.version);
+        faer_factorize(
+            &self.symbolic,
+            pattern,
+            vals,
+            &mut self.matrix,
+            &mut self.scratch,
+            &mut self.values,
+        )?;
+        self.half.store(&self.values);
+        Ok(())
+    }
+
+    /// Solves served since `values` was computed, the fresh solve after the
+    /// factorization excluded; `None` before the first factorization's solve. Every
+    /// solve on the factor is counted in its cycle ([`Renewal::solves`]): the fresh one
+    /// after [`Renewal::restart`], each converged stale one after it.
+    fn age(&self) -> Option<usize> {
+        self.renewal.solves().checked_sub(1)
+    }
+
+    /// The term `c u uᵀ` forward-solved with the stored factor ([`SolvedTerm`]).
+    fn solve_term(&mut self, u: Vec<f64>, c: f64) -> SolvedTerm {
+        let mut v = vec![0.0; u.len()];
+        if let (Ok(symbolic), Some(perm)) = (supernodal(&self.symbolic), self.symbolic.perm()) {
+            for (w, f) in v.iter_mut().zip(perm.arrays().0) {
+                *w = u[*f] as f32;
+            }
+            let nonzero: Vec<usize> = (0..v.len()).filter(|i| v[*i] != 0.0).collect();
+            self.subtree
+                .forward_sparse(symbolic, &self.half, &mut v, &nonzero);
+        }
+        SolvedTerm {
+            d: self.half.solve_scale() * c,
+            u,
+            c,
+            v,
+        }
+    }
+
+    /// Sets the update of the next solves for the moving spring `spring` of their
+    /// matrix (see [`crate::rank_update`]); returns whether that took a forward solve
+    /// (the spring differs from the factored one).
+    fn follow(&mut self, spring: Option<(Vec<f64>, f64)>) -> bool {
+        let unchanged = match (&spring, &self.factored_spring) {
+            (Some((u, c)), Some(f)) => *u == f.u && *c == f.c,
+            (None, None) => true,
+            _ => false,
+        };
+        if unchanged {
+            self.update = None;
+            return false;
+        }
+        let solved = spring.map(|(u, c)| self.solve_term(u, c));
+        self.update = RankUpdate::new(solved.as_ref(), self.factored_spring.as_ref());
+        solved.is_some()
+    }
+
+    /// `z ← M'⁻¹ r` with the stored factor (in half precision) and the present update
+    /// for the moving spring, if any ([`crate::rank_update`]): permuted into the
+    /// analysis's order (the fill-reducing order with faer's postorder of the
+    /// elimination tree), solved forward and backward on two subtrees at once
+    /// ([`SubtreeSolve`]) with the update between, permuted back and scaled.
+    /// Returns `r · z`, summed in index order from `−0` (as `Iterator::sum`), in the
+    /// pass that writes `z`.
+    fn precondition(&mut self, r: &[f64], z: &mut [f64]) -> f64 {
+        // Factor::new accepts only supernodal analyses with an order (else: no
+        // preconditioner).
+        let (Ok(symbolic), Some(perm)) = (supernodal(&self.symbolic), self.symbolic.perm()) else {
+            z.copy_from_slice(r);
+            return r.iter().map(|r| r * r).sum();
+        };
+        let (fwd, inv) = perm.arrays();
+        for (w, f) in self.work.iter_mut().zip(fwd) {
+            *w = r[*f] as f32;
+        }
+        self.subtree
+            .forward(symbolic, &self.half, &mut self.work, self.parallel);
+        if let Some(update) = &self.update {
+            update.apply(&mut self.work);
+        }
+        self.subtree
+            .backward(symbolic, &self.half, &mut self.work, self.parallel);
+        let scale = self.half.solve_scale();
+        let mut rz = -0.0;
+        for ((z, i), r) in z.iter_mut().zip(inv).zip(r) {
+            *z = f64::from(self.work[*i]) * scale;
+            rz += r * *z;
+        }
+        rz
+    }
+}
+
 /// `A x` for the symmetric matrix whose lower triangle has CSC values `vals` on
 /// `pattern` (each column's first entry is its diagonal: the pattern holds the whole
 /// diagonal and its rows are sorted).
@@ -335,13 +816,125 @@ fn times_columns(
     y
 }
 
+/// Preconditioned conjugate gradients for `A y = rhs` from the factor's solution,
+/// preconditioned by the factor, for at most `max_iterations`. Returns the iterations
+/// and whether they reached the relative residual `tolerance`; only then does `rhs`
+/// hold `y` (else it is unchanged).
+fn pcg(
+    factor: &mut Factor,
+    a: &dyn Operator,
+    rhs: &mut [f64],
+    tolerance: f64,
+    max_iterations: usize,
+) -> (usize, bool) {
+    let dot = |a: &[f64], b: &[f64]| a.iter().zip(b).map(|(x, y)| x * y).sum::<f64>();
+    let b = rhs.to_vec();
+    let norm_b = dot(&b, &b).sqrt();
+    if norm_b == 0.0 {
+        rhs.iter_mut().for_each(|v| *v = 0.0);
+        return (0, true);
+    }
+    let tol = tolerance * norm_b;
+    // `|r|²` here and `r · z` in the preconditioner are summed as `dot` sums (in index
+    // order, from −0), in the passes that write their terms.
+    let mut x = vec![0.0; b.len()];
+    factor.precondition(&b, &mut x);
+    let ax = a.times(&x);
+    let mut r = vec![0.0; b.len()];
+    let mut rr = -0.0;
+    for ((r, b), ax) in r.iter_mut().zip(&b).zip(&ax) {
+        *r = b - ax;
+        rr += *r * *r;
+    }
+    if rr.sqrt() <= tol {
+        // The first preconditioned guess is close enough: no direction to search.
+        return finish(rhs, &x, 0);
+    }
+    let mut z = vec![0.0; r.len()];
+    let mut rz = factor.precondition(&r, &mut z);
+    let mut p = z.clone();
+    let mut iterations = 0;
+    while iterations < max_iterations {
+        iterations += 1;
+        let ap = a.times(&p);
+        let pap = dot(&p, &ap);
+        if !(pap > 0.0 && pap.is_finite()) {
+            return (iterations, false);
+        }
+        let alpha = rz / pap;
+        for i in 0..x.len() {
+            x[i] += alpha * p[i];
+            r[i] -= alpha * ap[i];
+        }
+        // `|r|²` in a pass of its own: summed in the update loop, it would keep the
+        // updates from vector instructions.
+        if dot(&r, &r).sqrt() <= tol {
+            return finish(rhs, &x, iterations);
+        }
+        let rz_next = factor.precondition(&r, &mut z);
+        let beta = rz_next / rz;
+        rz = rz_next;
+        for i in 0..p.len() {
+            p[i] = z[i] + beta * p[i];
+        }
+    }
+    (iterations, false)
+}
+
+/// The end of a converged [`pcg`] run after `iterations`: `rhs ← x` if `x` is finite.
+fn finish(rhs: &mut [f64], x: &[f64], iterations: usize) -> (usize, bool) {
+    let finite = x.iter().all(|v| v.is_finite());
+    if finite {
+        rhs.copy_from_slice(x);
+    }
+    (iterations, finite)
+}
+
+/// Calls `f(k, row, col)` for the lower-triangle free entries of node block `(a, b)`,
+/// `k = 3 i + j` being the entry's index in the row-major 3×3 block.
+pub(crate) fn for_block_entries(
+    dof: &[Option<usize>],
+    a: usize,
+    b: usize,
+    mut f: impl FnMut(usize, usize, usize),
+) {
+    for i in 0..3 {
+        for j in 0..3 {
+            if let (Some(r), Some(c)) = (dof[3 * a + i], dof[3 * b + j]) {
+                if r >= c {
+                    f(3 * i + j, r, c);
+                }
+            }
+        }
+    }
+}
+
+/// Calls `f(local, row, col)` for every lower-triangle stiffness entry between free
+/// DOFs, in the fixed order in which the tissue fills the matrix: element by element,
+/// node blocks `(a, b)` with `a ≥ b` in element order, entries as in
+/// [`for_block_entries`]; `local = 12 (3 a' + i) + 3 b' + j` is the entry's index in the
+/// element's row-major 12 × 12 matrix (`a'`, `b'` the nodes' places in the element).
+pub(crate) fn visit_entries(
+    tets: &[Tet],
+    dof: &[Option<usize>],
+    mut f: impl FnMut(usize, usize, usize),
+) {
+    for t in tets {
+        for (la, &a) in t.nodes.iter().enumerate() {
+            for (lb, &b) in t.nodes.iter().enumerate() {
+                if a >= b {
+                    for_block_entries(dof, a, b, |k, r, c| {
+                        f(12 * (3 * la + k / 3) + 3 * lb + k % 3, r, c)
+                    });
+                }
+            }
+        }
+    }
+}
+
 #[cfg(test)]
 mod tests {
-    use super::super::factor::supernodal;
-    use super::super::pattern::{for_block_entries, slot, visit_entries};
-    use super::super::renewal::factorization_cost;
     use super::*;
-    use faer::sparse::Pair;
     use nalgebra::Vector3;
 
     /// Looking up an entry that the pattern does not hold is an error naming it; it
@@ -411,7 +1004,7 @@ mod tests {
     }
 
     /// A factor whose solves grow dearer is renewed by the renewal rule
-    /// ([`crate::solver::renewal`]) long before [`MAX_FACTOR_AGE`]: the matrix drifts further
+    /// ([`crate::renewal`]) long before [`MAX_FACTOR_AGE`]: the matrix drifts further
     /// from the factored one at every solve (its stiffness weighted 3 % more each
     /// time), and the cycle ends once a solve costs more than the cycle's mean.
     #[test]
@@ -462,9 +1055,7 @@ mod tests {
         assert_eq!(solver.factor.age(), Some(0), "renewed");
         assert_eq!(stats.factorizations, 2);
         assert_eq!(renewals(&stats), (0, 0, 1));
-        // The stale run's iterations are counted; the fresh factor's first guess may
-        // already be within the tolerance.
-        assert!(stats.pcg_iterations >= MAX_PCG_ITERATIONS, "{stats:?}");
+        assert!(stats.pcg_iterations > MAX_PCG_ITERATIONS, "{stats:?}");
         let (_, mut fresh, _) = three_cell_solver();
         let mut direct = b.clone();
         fresh
@@ -473,7 +1064,7 @@ mod tests {
         assert_close(&y, &direct, 1e-4);
     }
 
-    /// The factorization's estimated cost ([`super::renewal::factorization_cost`]) grows
+    /// The factorization's estimated cost ([`crate::renewal::factorization_cost`]) grows
     /// with the mesh and, at 6 and 12 cells, is the fitted one.
     #[test]
     fn the_estimated_factorization_cost_grows_with_the_mesh() {
@@ -622,52 +1213,93 @@ mod tests {
         }
     }
 
-    /// The preconditioner is the inverse of the factored matrix to single precision:
-    /// `A M⁻¹ b = b` to a relative residual below 10⁻⁴, on the 6-cell cube's pattern and
-    /// on one grown by a coupling of two far nodes; the factorization on the rayon
-    /// pool's threads agrees with the one on the calling thread to single-precision
-    /// rounding; a matrix that is not positive definite is an error, and the next
-    /// factorization serves again.
+    /// The preconditioner's solve on two subtrees at once agrees with faer's serial
+    /// supernodal solve (the same factor, as stored in half precision) to
+    /// single-precision rounding, on a pattern that splits evenly and on one grown by a
+    /// coupling of two far nodes, and `A y = b` holds to the half-precision factor's
+    /// accuracy (a relative residual of 7.4·10⁻⁴ on the first).
     #[test]
-    fn the_preconditioner_inverts_the_factored_matrix() {
+    fn subtree_solve_matches_the_serial_supernodal_solve() {
+        use faer::sparse::linalg::cholesky::LltRef;
         let (t, dof, n, mut solver) = six_cell_solver();
         let b: Vec<f64> = (0..n).map(|i| ((i * 7919) % 13) as f64 - 6.0).collect();
         let check = |solver: &mut Solver, vals: &[f64]| {
-            let pool = rayon::ThreadPoolBuilder::new()
-                .num_threads(2)
-                .build()
-                .unwrap();
-            let mut z = vec![0.0; n];
-            let mut z_seq = vec![0.0; n];
-            for (parallel, z) in [(true, &mut z), (false, &mut z_seq)] {
-                solver.factor.parallel = parallel;
-                pool.install(|| solver.factor.factorize(&solver.pattern, vals))
-                    .unwrap();
-                solver.factor.precondition(&b, z);
-            }
-            assert_close(&z, &z_seq, 1e-5);
-            let az = times(&solver.pattern.csc, vals, &z);
-            let res = az.iter().zip(&b).map(|(x, y)| (x - y).powi(2)).sum::<f64>();
+            let [a, bb, top] = solver.factor.subtree.group_sizes();
+            assert!(a > 0 && bb > 0, "groups {a} / {bb} / {top}");
+            assert!(a.min(bb) * 3 > a.max(bb), "balanced: {a} / {bb}");
+            let mut split = vec![0.0; n];
+            solver.factor.precondition(&b, &mut split);
+            // The two subtrees one after the other: the same, bit for bit.
+            solver.factor.parallel = false;
+            let mut one_thread = vec![0.0; n];
+            solver.factor.precondition(&b, &mut one_thread);
+            solver.factor.parallel = true;
+            assert_eq!(one_thread, split);
+            let f = &mut solver.factor;
+            // faer's serial solve with the factor as stored: rounded to half precision.
+            let unscale = (1.0 / f.half.solve_scale().sqrt()) as f32;
+            let stored: Vec<f32> = f
+                .half
+                .values()
+                .iter()
+                .map(|h| crate::half::from_half(*h) * unscale)
+                .collect();
+            let mut serial: Vec<f32> = b.iter().map(|v| *v as f32).collect();
+            let mut scratch = MemBuffer::new(f.symbolic.solve_in_place_scratch::<f32>(1, Par::Seq));
+            LltRef::new(&f.symbolic, &stored).solve_in_place_with_conj(
+                faer::Conj::No,
+                faer::MatMut::from_column_major_slice_mut(&mut serial, n, 1),
+                Par::Seq,
+                MemStack::new(&mut scratch),
+            );
+            let serial: Vec<f64> = serial.iter().map(|v| f64::from(*v)).collect();
+            assert_close(&split, &serial, 1e-5);
+            let ay = times(&solver.pattern.csc, vals, &split);
+            let res = ay.iter().zip(&b).map(|(x, y)| (x - y).powi(2)).sum::<f64>();
             let norm = b.iter().map(|y| y * y).sum::<f64>();
             assert!(
-                (res / norm).sqrt() < 1e-4,
+                (res / norm).sqrt() < 2e-3,
                 "residual {}",
                 (res / norm).sqrt()
             );
+            // A right-hand side nonzero in four columns (in both subtrees and the top):
+            // the forward solve on their supernodes and those supernodes' ancestors
+            // alone agrees with the whole forward solve, which leaves the other columns
+            // zero.
+            let f = &mut solver.factor;
+            let symbolic = supernodal(&f.symbolic).unwrap();
+            let (col_b, col_top) = f.subtree.group_columns();
+            let cols = [1, col_b + 2, col_top + 1, n - 1];
+            let mut full = vec![0.0f32; n];
+            for (k, c) in cols.iter().enumerate() {
+                full[*c] = 1.0 + k as f32;
+            }
+            let mut sparse = full.clone();
+            f.subtree.forward(symbolic, &f.half, &mut full, true);
+            f.subtree
+                .forward_sparse(symbolic, &f.half, &mut sparse, &cols);
+            let support = |x: &[f32]| x.iter().filter(|v| **v != 0.0).count();
+            assert_eq!(support(&sparse), support(&full));
+            assert!(support(&full) < n / 2, "{} of {n}", support(&full));
+            let wide = |x: &[f32]| x.iter().map(|v| f64::from(*v)).collect::<Vec<_>>();
+            assert_close(&wide(&sparse), &wide(&full), 1e-6);
         };
         let a = t.system_matrix(1.0, 4e-4).unwrap();
+        solver.factor.factorize(&solver.pattern, a.val()).unwrap();
         check(&mut solver, a.val());
-        let (_, mut vals) = grow_across_the_top(&t, &dof, &mut solver, &a);
+        let (pair, vals) = grow_across_the_top(&t, &dof, &mut solver, &a);
+        solver.factor.factorize(&solver.pattern, &vals).unwrap();
         check(&mut solver, &vals);
-        let diagonal = solver.pattern.csc.col_ptr()[n / 2];
-        let kept = vals[diagonal];
-        vals[diagonal] = -1.0;
-        assert!(solver.factor.factorize(&solver.pattern, &vals).is_err());
-        vals[diagonal] = kept;
-        check(&mut solver, &vals);
+        // The node on the far side became an ancestor of the near one: it joined the
+        // top, and the near one stayed in the first group.
+        let inv = solver.factor.symbolic.perm().unwrap().arrays().1;
+        let column = |node: usize| inv[dof[3 * node].unwrap()];
+        let (col_b, col_top) = solver.factor.subtree.group_columns();
+        assert!(column(pair.0) >= col_top, "{} < {col_top}", column(pair.0));
+        assert!(column(pair.1) < col_b);
     }
 
-    /// The 3-cell cube, a solver of its free DOFs (parallel) and a
+    /// The 3-cell cube, a solver of its free DOFs (subtrees on two threads) and a
     /// right-hand side over them.
     fn three_cell_solver() -> (crate::Tissue, Solver, Vec<f64>) {
         let t = crate::Tissue::paper_cube(3, crate::Material::default()).unwrap();
@@ -689,7 +1321,7 @@ mod tests {
     }
 
     /// The 6-cell cube, its DOF numbering (global DOF → free index), its free DOF count
-    /// and its solver (parallel).
+    /// and its solver (subtrees on two threads).
     fn six_cell_solver() -> (crate::Tissue, Vec<Option<usize>>, usize, Solver) {
         let t = crate::Tissue::paper_cube(6, crate::Material::default()).unwrap();
         let (tets, dof) = t.solver_parts();

@@ -15,7 +15,7 @@
 //! less than the mean so far and rises after: its least value is where `c_a` first
 //! exceeds `g(a)` (the replacement rule of renewal theory). The factor is computed anew
 //! before the next solve once the last solve cost more than the mean of the factor's
-//! cycle, or once it is `MAX_FACTOR_AGE` (100) solves old. The rule reads
+//! cycle, or once it is [`crate::solver::MAX_FACTOR_AGE`] solves old. The rule reads
 //! iteration counts only, so its choices, like the iterations themselves, are the
 //! same whatever the number of threads.
 //!
