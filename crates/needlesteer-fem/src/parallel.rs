@@ -8,15 +8,12 @@
 //! after the other or at once.
 //!
 //! Running them at once pays only when each half is long against the cost of handing it
-//! to the other thread. On the 2-core VM this project is measured on, a `rayon::join`
-//! of two 5 µs halves took 6 to 84 µs inside the pool and 22 to 214 µs from outside it
-//! (the example `join_cost`; more when the other thread had gone to sleep), and halves
-//! of 5 ms sometimes ran no faster than one after the other. A tissue therefore splits
-//! its step across two threads only from [`PARALLEL_MIN_TETS`] elements on, and runs it
-//! on the calling thread below. A two-thread step called from outside the pool runs
-//! inside it (one hand-over per step instead of one per join), with the other worker
-//! kept awake and taking the halves for the step's duration (the private
-//! `in_pool_kept_awake`);
+//! to the other thread, and handing a half to a sleeping worker costs tens of
+//! microseconds or more. A tissue therefore splits its step across two threads only
+//! from [`PARALLEL_MIN_TETS`] elements on, and runs it on the calling thread below. A
+//! two-thread step called from outside the pool runs inside it (one hand-over per step
+//! instead of one per join), with the other worker kept awake and taking the halves for
+//! the step's duration (the private `in_pool_kept_awake`);
 //! [`crate::Tissue::set_parallel_step`] (or [`StepThreads`], a scene's
 //! `[tissue] step_threads`) chooses either way for a given tissue, on a machine where
 //! the balance differs. A sweep of many trials keeps both cores busy with
@@ -25,15 +22,9 @@
 use std::sync::atomic::{AtomicBool, Ordering};
 
 /// The fewest elements for which a tissue runs the halves of its step on two threads
-/// (when the rayon pool has them): the 8-cell mesh's 3072.
-///
-/// Measured on the Figure 8 closed loop (`needlesteer bench --suite tissue --cells N`,
-/// alternated runs of one and two threads per step, the step inside the rayon pool):
-/// on 8 cells (3072 tets) 595–758 steps/s on two threads against 447–731 on one
-/// (five pairs), on 12 cells (10 368 tets) 141–217 against 120–168 (six pairs), and on
-/// 6 cells (1296 tets) 1110–1272 against 1175–1557 (three pairs), so one thread
-/// there. Before the step moved into the pool, two threads lost on 8 and 12 cells
-/// (176–336 against 331–551 and 70–96 against 85–104 steps/s).
+/// (when the rayon pool has them): the 8-cell mesh's 3072. `needlesteer bench --suite
+/// tissue --cells N` with `[tissue] step_threads` one and two measures the balance on a
+/// given machine; on 6 cells one thread is faster, on 8 to 16 cells two.
 pub const PARALLEL_MIN_TETS: usize = 3_072;
 
 /// Whether a tissue of `tets` elements runs its step on two threads

@@ -6,9 +6,8 @@
 //! element rotations), but the needle's tip contact, a spring `c u uᵀ` with
 //! `c = h² k_c` and `u = w ⊗ t` on the cutting front's tet ([`crate::MovingSpring`]),
 //! moves at every step, and it is stiff: `h² k_c` = 8 kg in the 20 ms step against a
-//! node's mass of about 0.6 g on the default mesh. On a factor one step old, conjugate
-//! gradients took 2.2 (8 cells) and 2.9 (12 cells) iterations instead of one on a
-//! fresh factor.
+//! node's mass of about 0.6 g on the default mesh, so without the update a factor one
+//! step old already costs conjugate gradients extra iterations.
 //!
 //! The preconditioner therefore inverts the factored matrix with its spring moved:
 //! `M' = M − c_f u_f u_fᵀ + c u uᵀ` (`c_f u_f u_fᵀ` the spring in the factored matrix,
@@ -27,8 +26,7 @@
 //! inertia of `D⁻¹` (Haynsworth), which holds when the factored matrix without its
 //! spring is positive definite, and is checked: an update that fails it is not used.
 //!
-//! In the Figure 8 closed loop the update cut the iterations per step from 3.36 to 1.95
-//! on 8 cells and from 3.89 to 2.32 on 12, for one forward solve per step.
+//! It costs one forward solve per step (`spring_solves` in [`crate::SolveStats`]).
 
 use nalgebra::{DMatrix, DVector};
 

@@ -153,15 +153,14 @@ struct Factor {
 /// Most solves one numeric factorization serves as the preconditioner of conjugate
 /// gradients before it is computed anew; it is renewed sooner when the solves on it
 /// cost more than their mean, the factorization's cost included ([`crate::renewal`]).
-/// In the Figure 8 bench a factor serves 39 solves on average at 8 cells and 31 at 16.
 pub const MAX_FACTOR_AGE: usize = 100;
 
 /// Most preconditioned conjugate-gradient iterations before a solve falls back to a
 /// fresh factorization. When the needle's bending couples a new vertex, the external
-/// stiffness gains blocks that the old factor lacks, and the solves on it took 6 to 11
-/// iterations where the others took 1 to 5 (Figure 8 bench, 8 to 16 cells, factors
-/// renewed at 20 solves). At 6, such a solve stops and factorizes anew: 6 % (8 cells)
-/// to 8 % (16 cells) fewer iterations per step, for one more factorization per trial.
+/// stiffness gains blocks that the old factor lacks, and the solves on it take more
+/// iterations than the renewal rule would allow; such a solve stops at this count and
+/// factorizes anew (the renewals it causes are counted in
+/// [`SolveStats::renewals_after_stale_failure`]).
 pub const MAX_PCG_ITERATIONS: usize = 6;
 
 /// Most conjugate-gradient iterations on a fresh factorization (one in the Figure 8
@@ -173,12 +172,9 @@ pub const MAX_FRESH_PCG_ITERATIONS: usize = 100;
 pub const PCG_TOLERANCE: f64 = 1e-10;
 
 /// Relative residual at which conjugate gradients stop in a time step (the unknown is
-/// the step's velocity change `Δv`). The Figure 8 and Figure 1 trials' target
-/// displacements and open-loop final errors at 10⁻⁵ agree with those at 10⁻⁸ to
-/// 1.5·10⁻⁶ of their values on 8 and 12 cells, the closed-loop final errors to
-/// 1.5·10⁻⁶ but for Figure 1 on 8 cells, 0.52010 against 0.52030 mm (the controller's
-/// decisions amplify the difference); 27 % (8 cells) and 29 % (12 cells) fewer
-/// iterations. A looser 10⁻⁴ saved at most 8 % of the wall time.
+/// the step's velocity change `Δv`). The trials' target displacements and final errors
+/// at this tolerance agree with those of a tighter one to a few parts in a million,
+/// except where the controller's decisions amplify the difference.
 pub const STEP_PCG_TOLERANCE: f64 = 1e-5;
 
 impl std::fmt::Debug for Solver {

@@ -10,14 +10,10 @@
 //! [`crate::element`]) gives
 //! `(R K Rᵀ p)_a = V (λ tr(G) I + μ (G + Gᵀ)) g_a`,
 //! the stress of the strain `sym(G)` in the current frame applied to `g_a`, and the
-//! consistent mass `(M p)_a = ρ V / 20 (p_a + Σ_b p_b)`. That is about 130 flops, 300
-//! instructions per element (the element's share of a product with the assembled
-//! matrix took 265, but in about half the wall time), while computing and adding the
-//! element's 78 matrix entries at every step took about 2,470; the matrix is assembled
-//! only when the factor is computed anew ([`crate::renewal`]: every 31 to 39 steps on
-//! average in the Figure 8 bench). (Keeping the elements' matrix in 3 × 3 node blocks instead,
-//! filled at every step, made a product cheap, about 90 instructions per element, but
-//! the filling cost about 1,250: 9 % more instructions in all at 8 cells.)
+//! consistent mass `(M p)_a = ρ V / 20 (p_a + Σ_b p_b)`: about 130 flops per element,
+//! far fewer than computing and adding the element's 78 matrix entries at every step.
+//! The matrix is assembled only when the factor is computed anew
+//! ([`crate::renewal`]; `needlesteer bench --suite tissue` reports how often).
 //!
 //! The external blocks of [`External`] act through their own products, each diagonal
 //! block by its lower triangle mirrored, as in the assembled matrix.

@@ -310,8 +310,8 @@ impl Tissue {
     }
 
     /// Runs the steps' halves on two threads (when the rayon pool has them) or on the
-    /// calling thread, whatever the mesh size: the default threshold was measured on a
-    /// 2-core VM, where handing work to another thread is slow. The results are the
+    /// calling thread, whatever the mesh size ([`crate::parallel::PARALLEL_MIN_TETS`]
+    /// is the default threshold). The results are the
     /// same, bit for bit, either way.
     pub fn set_parallel_step(&mut self, parallel: bool) {
         self.solver.set_parallel(parallel);
