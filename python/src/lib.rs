@@ -245,10 +245,9 @@ fn workspace(
     Ok(ws)
 }
 
-/// The controller options shared by `Controller` and `steer` (`None`: the paper's
-/// default scaled by `radius`, as in the CLI).
-#[allow(clippy::too_many_arguments)]
-fn config(
+/// The controller options shared by `Controller` and `steer`, as their keyword
+/// arguments give them (`None`: the paper's default scaled by `radius`, as in the CLI).
+struct ConfigArgs {
     radius: f64,
     max_twist: Option<f64>,
     helices: usize,
@@ -259,7 +258,22 @@ fn config(
     full_refresh: bool,
     margin: f64,
     deadline_us: Option<f64>,
-) -> PyResult<ControllerConfig> {
+}
+
+/// The controller configuration of `args`, validated.
+fn config(args: ConfigArgs) -> PyResult<ControllerConfig> {
+    let ConfigArgs {
+        radius,
+        max_twist,
+        helices,
+        refresh,
+        epsilon,
+        maneuver,
+        refine,
+        full_refresh,
+        margin,
+        deadline_us,
+    } = args;
     needlesteer_math::positive("radius", radius).map_err(err)?;
     let mut c = ControllerConfig::for_radius(radius);
     if let Some(v) = max_twist {
@@ -366,6 +380,8 @@ struct Controller {
 #[pymethods]
 impl Controller {
     #[new]
+    // The Python keyword signature is the argument list (PyO3 takes no struct of
+    // keywords).
     #[allow(clippy::too_many_arguments)]
     #[pyo3(signature = (radius = 1.0, max_twist = None, helices = 100, refresh = None,
         epsilon = None, maneuver = true, refine = true, full_refresh = false,
@@ -384,7 +400,7 @@ impl Controller {
         margin: f64,
         deadline_us: Option<f64>,
     ) -> PyResult<Self> {
-        let c = config(
+        let c = config(ConfigArgs {
             radius,
             max_twist,
             helices,
@@ -395,7 +411,7 @@ impl Controller {
             full_refresh,
             margin,
             deadline_us,
-        )?;
+        })?;
         let ws = self::workspace(workspace.as_ref(), &obstacles)?;
         let inner = RustController::new(c).map_err(err)?.with_workspace(ws);
         Ok(Self { inner })
@@ -542,6 +558,7 @@ impl TrialResult {
 /// `"duty-cycling"`: a baseline runs under the same limits (`max_twist`, `refresh`,
 /// `epsilon`) and ignores the workspace, which still measures its collisions.
 #[pyfunction]
+// The Python keyword signature is the argument list (PyO3 takes no struct of keywords).
 #[allow(clippy::too_many_arguments)]
 #[pyo3(signature = (target, radius = 1.0, max_twist = None, helices = 100, refresh = None,
     epsilon = None, maneuver = true, refine = true, full_refresh = false, workspace = None,
@@ -574,7 +591,7 @@ fn steer(
                  helical-mpc-paper, helical-mpc-robust, sliding-mode, duty-cycling"
             ))
         })?;
-    let cfg = config(
+    let cfg = config(ConfigArgs {
         radius,
         max_twist,
         helices,
@@ -585,7 +602,7 @@ fn steer(
         full_refresh,
         margin,
         deadline_us,
-    )?;
+    })?;
     let ws = self::workspace(workspace.as_ref(), &obstacles)?;
     let perturbations: Perturbations =
         from_py(py, perturbations.as_ref(), "perturbations")?.unwrap_or_default();
