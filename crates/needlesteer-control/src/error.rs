@@ -34,6 +34,35 @@ pub enum ControlError {
         /// The limit, by name and value.
         limit: &'static str,
     },
+    /// A vertex of a triangle mesh has a NaN or infinite coordinate.
+    #[error("mesh vertex {vertex} has the non-finite coordinate {value:?}")]
+    MeshVertex {
+        /// The vertex index.
+        vertex: usize,
+        /// The offending coordinate.
+        value: f64,
+    },
+    /// A triangle of a mesh is unusable (a vertex index out of range, or degenerate).
+    #[error("mesh triangle {triangle} {vertices:?}: {problem}")]
+    MeshTriangle {
+        /// The triangle index.
+        triangle: usize,
+        /// Its three vertex indices.
+        vertices: [u32; 3],
+        /// What is wrong.
+        problem: &'static str,
+    },
+    /// An edge of a mesh is not shared by exactly two triangles in opposite directions:
+    /// the mesh is open, not manifold, or not consistently oriented.
+    #[error("mesh edge {from} -> {to}: {problem}")]
+    MeshEdge {
+        /// The edge's first vertex index (as the triangle traverses it).
+        from: u32,
+        /// The edge's second vertex index.
+        to: u32,
+        /// What is wrong.
+        problem: &'static str,
+    },
     /// An error from the math layer.
     #[error(transparent)]
     Math(#[from] MathError),
@@ -58,6 +87,9 @@ impl ControlError {
             self,
             ControlError::InvalidConfig { .. }
                 | ControlError::OutOfRange { .. }
+                | ControlError::MeshVertex { .. }
+                | ControlError::MeshTriangle { .. }
+                | ControlError::MeshEdge { .. }
                 | ControlError::Math(_)
         )
     }

@@ -1,5 +1,6 @@
-//! The workspace `W`: optional box bounds and any number of obstacles, with the point
-//! and box tests the truncation of Section V-D is built on. Lengths in the controller's
+//! The workspace `W`: optional box bounds, any number of regions the needle must stay
+//! inside (a [`MeshSolid`](super::MeshSolid) of the tissue, say) and any number of
+//! obstacles, with the point and box tests the truncation of Section V-D is built on. Lengths in the controller's
 //! unit (default `r`), world coordinates.
 
 use super::shapes::{check_point, checked_box, BoxObstacle, Capsule, Shape, Sphere};
@@ -13,10 +14,12 @@ use std::sync::Arc;
 /// [`Helix::segment_aabb`](needlesteer_math::Helix::segment_aabb).
 pub const BOUNDARY_SLACK: f64 = 1e-9;
 
-/// The workspace: optional box bounds and any number of obstacles.
+/// The workspace: optional box bounds, regions and obstacles. A point is admissible when
+/// it is inside the bounds and every region and outside every obstacle.
 #[derive(Debug, Clone, Default)]
 pub struct Workspace {
     bounds: Option<Aabb>,
+    regions: Vec<Arc<dyn Shape>>,
     obstacles: Vec<Arc<dyn Shape>>,
 }
 
@@ -31,8 +34,17 @@ impl Workspace {
         let b = checked_box(min, max, "workspace box")?;
         Ok(Self {
             bounds: Some(b),
-            obstacles: Vec::new(),
+            ..Self::default()
         })
+    }
+
+    /// Adds a region the needle must stay inside, like the bounds: its box test is
+    /// [`Shape::contains_box`], with the same [`BOUNDARY_SLACK`] and no margin (the needle
+    /// enters through its surface). Its clearance inside should be exact, since the
+    /// workspace's clearance is minus the region's.
+    pub fn with_region(mut self, shape: Arc<dyn Shape>) -> Self {
+        self.regions.push(shape);
+        self
     }
 
     /// Adds an obstacle.
@@ -72,6 +84,11 @@ impl Workspace {
         self.bounds.as_ref()
     }
 
+    /// The regions the needle must stay inside.
+    pub fn regions(&self) -> &[Arc<dyn Shape>] {
+        &self.regions
+    }
+
     /// The obstacles.
     pub fn obstacles(&self) -> &[Arc<dyn Shape>] {
         &self.obstacles
@@ -84,10 +101,10 @@ impl Workspace {
 
     /// Whether the workspace constrains anything at all.
     pub fn is_unbounded(&self) -> bool {
-        self.bounds.is_none() && self.obstacles.is_empty()
+        self.bounds.is_none() && self.regions.is_empty() && self.obstacles.is_empty()
     }
 
-    /// Signed clearance of `p`: the smallest distance to a bound or obstacle surface,
+    /// Signed clearance of `p`: the smallest distance to a bound, region or obstacle surface,
     /// positive when `p` is admissible (`+∞` for an unbounded workspace).
     pub fn clearance(&self, p: &Point3<f64>) -> f64 {
         let mut c = f64::INFINITY;
@@ -101,13 +118,17 @@ impl Workspace {
                     .fold(f64::INFINITY, f64::min)
             };
         }
+        for r in &self.regions {
+            c = c.min(-r.clearance(p));
+        }
         for o in &self.obstacles {
             c = c.min(o.clearance(p));
         }
         c
     }
 
-    /// Whether `p` is admissible (inside the bounds, outside every obstacle).
+    /// Whether `p` is admissible (inside the bounds and every region, outside every
+    /// obstacle).
     pub fn admits(&self, p: &Point3<f64>) -> bool {
         self.clearance(p) >= 0.0
     }
@@ -115,7 +136,8 @@ impl Workspace {
     /// Whether every point of the closed box is admissible (conservative). The bounds
     /// are widened by [`BOUNDARY_SLACK`] so that a needle starting on a face (the paper's
     /// box has the insertion point on `z = 0`) is not rejected for the rounding margin of
-    /// its own bounding boxes.
+    /// its own bounding boxes. Regions are tested likewise, against the box shrunk by
+    /// [`BOUNDARY_SLACK`].
     ///
     /// Obstacles are tested against the box grown by `margin` (a clearance to keep from
     /// them); the bounds are not, since the needle enters through a face.
@@ -125,10 +147,27 @@ impl Workspace {
                 return false;
             }
         }
+        if !self.regions.is_empty() {
+            let inner = shrunk(aabb, BOUNDARY_SLACK);
+            if !self.regions.iter().all(|r| r.contains_box(&inner)) {
+                return false;
+            }
+        }
         if self.obstacles.is_empty() {
             return true;
         }
         let grown = aabb.dilated(margin);
         self.obstacles.iter().all(|o| o.disjoint_from(&grown))
     }
+}
+
+/// The box shrunk by `m` on every side (to its centre plane on an axis thinner than `2m`).
+fn shrunk(aabb: &Aabb, m: f64) -> Aabb {
+    let c = aabb.center();
+    let mut b = *aabb;
+    for i in 0..3 {
+        b.min[i] = (b.min[i] + m).min(c[i]);
+        b.max[i] = (b.max[i] - m).max(c[i]);
+    }
+    b
 }

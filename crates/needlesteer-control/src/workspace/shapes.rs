@@ -1,6 +1,6 @@
 //! Obstacle shapes: spheres, boxes and capsules (vessels). Each implements [`Shape`]: a
-//! signed clearance and a conservative "surely disjoint from this box" test, which is
-//! all the truncation of Section V-D needs, so new shapes need no change to the
+//! signed clearance and a conservative "surely disjoint from this box" test (and, for a
+//! shape used as a region, "surely contains this box"), which is all the truncation of Section V-D needs, so new shapes need no change to the
 //! controller. Lengths in the controller's unit (default `r`), world coordinates.
 
 use crate::ControlError;
@@ -16,6 +16,12 @@ pub trait Shape: Debug + Send + Sync {
     /// `true` only if the closed box surely does not touch the shape (conservative:
     /// `false` when unsure).
     fn disjoint_from(&self, aabb: &Aabb) -> bool;
+    /// `true` only if the closed box surely lies inside the shape (conservative: `false`
+    /// when unsure). Used when the shape is a region the needle must stay in; the
+    /// default never vouches for a box.
+    fn contains_box(&self, _aabb: &Aabb) -> bool {
+        false
+    }
     /// The shape as one of the built-in primitives, for drawing (`None` for any other
     /// shape).
     fn primitive(&self) -> Option<Primitive> {
@@ -65,6 +71,10 @@ impl Shape for Sphere {
     fn disjoint_from(&self, aabb: &Aabb) -> bool {
         aabb.distance_to_point(&self.center) > self.radius
     }
+    fn contains_box(&self, aabb: &Aabb) -> bool {
+        // The ball is convex: it holds the box if it holds every corner.
+        corners(aabb).all(|p| (p - self.center).norm() <= self.radius)
+    }
 }
 
 /// A solid axis-aligned box obstacle.
@@ -90,6 +100,9 @@ impl Shape for BoxObstacle {
     }
     fn disjoint_from(&self, aabb: &Aabb) -> bool {
         !self.aabb.intersects(aabb)
+    }
+    fn contains_box(&self, aabb: &Aabb) -> bool {
+        self.aabb.contains(aabb)
     }
 }
 
@@ -121,6 +134,24 @@ impl Shape for Capsule {
         // The box lies in the ball of radius |half extents| about its centre.
         self.axis_distance(&aabb.center()) - aabb.half_extents().norm() > self.radius
     }
+    fn contains_box(&self, aabb: &Aabb) -> bool {
+        // The capsule is convex: it holds the box if it holds every corner.
+        corners(aabb).all(|p| self.axis_distance(&p) <= self.radius)
+    }
+}
+
+/// The eight corners of a box.
+fn corners(aabb: &Aabb) -> impl Iterator<Item = Point3<f64>> + '_ {
+    (0..8).map(move |k| {
+        let pick = |bit: usize, i: usize| {
+            if k >> bit & 1 == 1 {
+                aabb.max[i]
+            } else {
+                aabb.min[i]
+            }
+        };
+        Point3::new(pick(0, 0), pick(1, 1), pick(2, 2))
+    })
 }
 
 pub(crate) fn check_point(p: &Point3<f64>, name: &'static str) -> Result<(), ControlError> {
