@@ -70,6 +70,24 @@ pub enum ExperimentError {
         /// The limit, by name and value.
         limit: &'static str,
     },
+    /// A mesh file could not be parsed (truncated, corrupt, or of an unknown format).
+    #[error("mesh file {path}: {message}")]
+    MeshRead {
+        /// The file.
+        path: String,
+        /// What went wrong.
+        message: String,
+    },
+    /// A mesh file was read but its mesh was refused (open or inconsistently oriented,
+    /// with the first bad edge; a non-finite vertex; too many triangles).
+    #[error("mesh file {path}: {source}")]
+    MeshInvalid {
+        /// The file.
+        path: String,
+        /// Why the mesh was refused.
+        #[source]
+        source: ControlError,
+    },
     /// The user interrupted the run (Ctrl-C, [`crate::interrupt`]).
     #[error("interrupted")]
     Interrupted,
@@ -96,7 +114,9 @@ impl ExperimentError {
             | ExperimentError::Merge(_)
             | ExperimentError::UnknownExperiment(_)
             | ExperimentError::OutOfRange { .. }
-            | ExperimentError::OutputDir { .. } => true,
+            | ExperimentError::OutputDir { .. }
+            | ExperimentError::MeshRead { .. }
+            | ExperimentError::MeshInvalid { .. } => true,
             ExperimentError::Control(c) => c.is_input(),
             ExperimentError::Sim(e) => e.is_input(),
             ExperimentError::Fem(e) => e.is_input(),

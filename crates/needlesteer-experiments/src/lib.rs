@@ -1,7 +1,7 @@
 //! # needlesteer-experiments
 //!
 //! The experiments and I/O layer: user scenarios in TOML ([`scenario`]) and target lists
-//! in CSV ([`targets`]), parallel, shardable sweeps ([`sweep`]), the paper's tables and
+//! in CSV ([`targets`]), anatomy meshes in STL and OBJ ([`anatomy`]), parallel, shardable sweeps ([`sweep`]), the paper's tables and
 //! figures ([`paper`], [`figures`]), the deformable-tissue experiments
 //! ([`deformable`]), the baseline controllers side by side with ours ([`baselines`]),
 //! the whole reproduction ([`mod@reproduce`]) and its report
@@ -12,6 +12,7 @@
 //! `needle.radius`; errors are reported in % r.
 #![warn(missing_docs)]
 
+pub mod anatomy;
 pub mod baselines;
 pub mod deformable;
 pub mod error;
