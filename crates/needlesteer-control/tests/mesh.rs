@@ -243,7 +243,10 @@ fn box_tests_are_conservative_under_dense_sampling() {
     assert!(!ring.disjoint_from(&inner) && ring.contains_box(&inner));
 }
 
-fn truncation_scene(rng: &mut Pcg64) -> (Workspace, Vec<(Arc<MeshSolid>, Vec<[Point3<f64>; 3]>)>) {
+/// A mesh obstacle and its triangles (for the independent checks).
+type Obstacle = (Arc<MeshSolid>, Vec<[Point3<f64>; 3]>);
+
+fn truncation_scene(rng: &mut Pcg64) -> (Workspace, Vec<Obstacle>) {
     let mut ws =
         Workspace::boxed(Point3::new(-3.0, -3.0, 0.0), Point3::new(3.0, 3.0, 6.0)).unwrap();
     let mut meshes = Vec::new();

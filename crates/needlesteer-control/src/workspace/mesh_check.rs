@@ -34,7 +34,7 @@ pub(crate) fn check_mesh(
     }
     check_edges(triangles)?;
     let volume = signed_volume(vertices, triangles);
-    if !(volume.abs() > 0.0) {
+    if volume == 0.0 || !volume.is_finite() {
         return Err(ControlError::InvalidConfig {
             name: "mesh enclosed volume",
             value: volume,
@@ -81,7 +81,7 @@ fn check_triangle(
     let [a, b, c] = t.map(|i| vertices[i as usize]);
     let (u, v) = (b - a, c - a);
     let area2 = u.cross(&v).norm();
-    if !(area2 > DEGENERATE_SINE * u.norm() * v.norm()) {
+    if area2.is_nan() || area2 <= DEGENERATE_SINE * u.norm() * v.norm() {
         return Err(bad("degenerate (zero area)"));
     }
     Ok(())
