@@ -63,6 +63,13 @@ pub enum ControlError {
         /// What is wrong.
         problem: &'static str,
     },
+    /// The triangles around a mesh vertex form more than one fan: two sheets of the
+    /// surface touch at it (the mesh is not manifold there).
+    #[error("mesh vertex {vertex}: its triangles form more than one fan (two sheets of the surface touch there)")]
+    MeshVertexFan {
+        /// The vertex index.
+        vertex: u32,
+    },
     /// An error from the math layer.
     #[error(transparent)]
     Math(#[from] MathError),
@@ -90,6 +97,7 @@ impl ControlError {
                 | ControlError::MeshVertex { .. }
                 | ControlError::MeshTriangle { .. }
                 | ControlError::MeshEdge { .. }
+                | ControlError::MeshVertexFan { .. }
                 | ControlError::Math(_)
         )
     }

@@ -72,7 +72,10 @@ impl MeshSolid {
     /// fewer than [`MIN_TRIANGLES`] or more than [`MAX_TRIANGLES`] triangles, an index out
     /// of range or a degenerate triangle ([`ControlError::MeshTriangle`]), an edge not
     /// shared by exactly two triangles in opposite directions ([`ControlError::MeshEdge`],
-    /// with its two vertex indices), or a zero enclosed volume.
+    /// with its two vertex indices), a vertex where two sheets of the surface touch
+    /// ([`ControlError::MeshVertexFan`]), or a zero enclosed volume. Self-intersection is
+    /// not checked (it would cost far more than the queries); a self-intersecting mesh
+    /// has no well-defined inside.
     pub fn new(vertices: Vec<Point3<f64>>, triangles: Vec<[u32; 3]>) -> Result<Self, ControlError> {
         let volume = check_mesh(&vertices, &triangles)?;
         let mut triangles = triangles;
@@ -253,6 +256,20 @@ mod tests {
         assert!(matches!(e, ControlError::MeshEdge { .. }), "{e}");
         assert!(e.is_input());
         let _ = v;
+    }
+
+    /// Two tetrahedra touching at one vertex pass the edge check but not the fan check.
+    #[test]
+    fn two_solids_touching_at_a_vertex_are_refused() {
+        let (mut v, f) = tetrahedron();
+        let mirrored: Vec<_> = v[1..].iter().map(|p| Point3::from(-p.coords)).collect();
+        v.extend(mirrored);
+        let mut g = f.clone();
+        // The mirror image reverses orientation, so each triangle is wound the other way.
+        let shift = |i: u32| if i == 0 { 0 } else { i + 3 };
+        g.extend(f.iter().map(|t| [shift(t[0]), shift(t[2]), shift(t[1])]));
+        let e = MeshSolid::new(v, g).unwrap_err();
+        assert_eq!(e, ControlError::MeshVertexFan { vertex: 0 }, "{e}");
     }
 
     #[test]

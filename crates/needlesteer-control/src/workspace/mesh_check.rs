@@ -1,7 +1,7 @@
 //! The checks a triangle mesh must pass before it is used as a solid: finite vertices,
 //! a size within [`MAX_TRIANGLES`], no degenerate triangle, every edge shared by exactly
-//! two triangles in opposite directions (closed and consistently oriented), and a
-//! non-zero enclosed volume.
+//! two triangles in opposite directions (closed and consistently oriented), the triangles
+//! around every vertex forming one fan (manifold), and a non-zero enclosed volume.
 
 use crate::ControlError;
 use nalgebra::Point3;
@@ -33,6 +33,7 @@ pub(crate) fn check_mesh(
         check_triangle(vertices, triangle, *t)?;
     }
     check_edges(triangles)?;
+    check_fans(triangles)?;
     let volume = signed_volume(vertices, triangles);
     if volume == 0.0 || !volume.is_finite() {
         return Err(ControlError::InvalidConfig {
@@ -111,6 +112,30 @@ fn check_edges(triangles: &[[u32; 3]]) -> Result<(), ControlError> {
                 }
             };
             return Err(ControlError::MeshEdge { from, to, problem });
+        }
+    }
+    Ok(())
+}
+
+/// Around each vertex `v`, each triangle `(v, a, b)` steps from neighbour `a` to `b`;
+/// with the edges checked, these steps form cycles, and the vertex is manifold when they
+/// form one. The lowest failing vertex is reported.
+fn check_fans(triangles: &[[u32; 3]]) -> Result<(), ControlError> {
+    let mut steps: Vec<(u32, u32, u32)> = triangles
+        .iter()
+        .flat_map(|t| [(t[0], t[1], t[2]), (t[1], t[2], t[0]), (t[2], t[0], t[1])])
+        .collect();
+    steps.sort_unstable();
+    for fan in steps.chunk_by(|x, y| x.0 == y.0) {
+        let next = |a: u32| fan[fan.partition_point(|s| s.1 < a)].2;
+        let start = fan[0].1;
+        let (mut a, mut len) = (next(start), 1);
+        while a != start && len <= fan.len() {
+            a = next(a);
+            len += 1;
+        }
+        if len != fan.len() {
+            return Err(ControlError::MeshVertexFan { vertex: fan[0].0 });
         }
     }
     Ok(())
