@@ -4,7 +4,7 @@
 
 use nalgebra::Point3;
 use needlesteer_control::workspace::mesh_fixtures::icosphere_triangles;
-use needlesteer_control::workspace::Shape;
+use needlesteer_control::workspace::{Shape, MAX_TRIANGLES};
 use needlesteer_control::ControlError;
 use needlesteer_experiments::anatomy::{read_mesh, read_obj, read_stl};
 use needlesteer_experiments::ExperimentError;
@@ -203,6 +203,23 @@ fn bad_files_are_refused_naming_the_file() {
         "{e}"
     );
     assert!(e.to_string().contains("nan.stl"), "{e}");
+    // A binary header stating more than MAX_TRIANGLES triangles.
+    let mut huge = vec![0u8; 80];
+    huge.extend_from_slice(&(MAX_TRIANGLES as u32 + 1).to_le_bytes());
+    let huge_path = d.join("huge.stl");
+    std::fs::write(&huge_path, &huge).unwrap();
+    let e = read_stl(&huge_path).unwrap_err();
+    assert!(
+        matches!(
+            e,
+            ExperimentError::MeshInvalid {
+                source: ControlError::OutOfRange { .. },
+                ..
+            }
+        ),
+        "{e}"
+    );
+    assert!(e.to_string().contains("huge.stl"), "{e}");
     // Missing file, unknown extension.
     let missing = d.join("missing.stl");
     let e = read_mesh(&missing).unwrap_err();

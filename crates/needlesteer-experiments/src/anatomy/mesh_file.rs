@@ -49,6 +49,11 @@ pub fn read_stl(path: &Path) -> Result<MeshSolid, ExperimentError> {
         message: format!("not a readable STL file ({e})"),
     };
     let reader = stl_io::create_stl_reader(&mut file).map_err(read_error)?;
+    // A binary file's header states its triangle count: refuse a huge one unread.
+    let (stated, _) = reader.size_hint();
+    if stated > MAX_TRIANGLES {
+        return Err(too_many(&name, stated));
+    }
     let mut corners = Vec::new();
     for t in reader {
         let t = t.map_err(read_error)?;
