@@ -78,3 +78,54 @@ proptest! {
 fn offset(p: Point3<f64>, v: f64) -> Point3<f64> {
     p + nalgebra::Vector3::repeat(v)
 }
+
+/// `contains_box` of the built-in shapes never vouches for a box with a sampled point
+/// outside, and vouches for boxes well inside.
+#[test]
+fn builtin_contains_box_is_conservative() {
+    use rand::{Rng, SeedableRng};
+    let shapes: [&dyn Shape; 3] = [
+        &Sphere {
+            center: Point3::new(0.2, 0.0, 0.1),
+            radius: 1.0,
+        },
+        &BoxObstacle {
+            aabb: Aabb::new(Point3::new(-1.0, -0.8, -0.5), Point3::new(0.9, 1.0, 1.2)),
+        },
+        &Capsule {
+            a: Point3::new(-0.8, 0.0, 0.0),
+            b: Point3::new(0.8, 0.3, 0.2),
+            radius: 0.6,
+        },
+    ];
+    let mut rng = rand_pcg::Pcg64::seed_from_u64(4);
+    for s in shapes {
+        let mut vouched = 0;
+        for _ in 0..2000 {
+            let c = Point3::new(rng.random(), rng.random(), rng.random()) * 2.0
+                - offset(Point3::origin(), 1.0).coords;
+            let h = nalgebra::Vector3::new(rng.random(), rng.random(), rng.random()) * 0.3;
+            let b = Aabb::new(c - h, c + h);
+            if s.contains_box(&b) {
+                vouched += 1;
+                for k in 0..125 {
+                    let t = |i: usize| (i % 5) as f64 / 4.0;
+                    let p = b.min
+                        + (b.max - b.min).component_mul(&nalgebra::Vector3::new(
+                            t(k),
+                            t(k / 5),
+                            t(k / 25),
+                        ));
+                    assert!(s.clearance(&p) <= 1e-12, "{s:?}: {b:?} holds {p} outside");
+                }
+            }
+        }
+        assert!(vouched > 50, "{s:?}: only {vouched} boxes vouched for");
+    }
+    let ws = Workspace::unbounded().with_region(std::sync::Arc::new(Sphere {
+        center: Point3::new(0.0, 0.0, 1.0),
+        radius: 1.5,
+    }));
+    assert!(ws.admits(&Point3::origin()) && !ws.admits(&Point3::new(0.0, 0.0, -0.6)));
+    assert!((ws.clearance(&Point3::origin()) - 0.5).abs() < 1e-15);
+}
