@@ -1,7 +1,7 @@
 //! `Controller::step` allocates nothing after its first call, in every configuration:
 //! a counting global allocator watches every call of whole trials (including the call
 //! that ends a trial and the next trial's first), unbounded and in a workspace with
-//! obstacles, with lag compensation, the Kalman filter and curvature estimation.
+//! obstacles (built-in shapes, and a mesh region with mesh obstacles), with lag compensation, the Kalman filter and curvature estimation.
 
 use nalgebra::Point3;
 use needlesteer_control::{
@@ -86,6 +86,20 @@ fn step_allocates_nothing_after_the_first_call() {
         .unwrap()
         .with_workspace(workspace::bench_obstacles(1.0));
     assert_eq!(allocations(bounded, 1.0), 0, "workspace with obstacles");
+
+    let organ = workspace::mesh_fixtures::icosphere(Point3::new(0.3, -0.5, 2.0), 0.4, 4).unwrap();
+    let ring =
+        workspace::mesh_fixtures::torus(Point3::new(0.0, 1.0, 3.0), 0.5, 0.15, (64, 32)).unwrap();
+    let tissue = workspace::mesh_fixtures::icosphere(Point3::new(0.0, 0.0, 2.9), 3.0, 4).unwrap();
+    let meshes = Controller::new(ControllerConfig::default())
+        .unwrap()
+        .with_workspace(
+            workspace::Workspace::unbounded()
+                .with_region(std::sync::Arc::new(tissue))
+                .with_obstacle(std::sync::Arc::new(organ))
+                .with_obstacle(std::sync::Arc::new(ring)),
+        );
+    assert_eq!(allocations(meshes, 1.0), 0, "mesh region and obstacles");
 
     let lag = Controller::new(ControllerConfig {
         lag_compensation: true,
