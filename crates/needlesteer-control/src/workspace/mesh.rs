@@ -18,6 +18,22 @@
 //!
 //! **Orientation.** The triangles must be consistently oriented; a mesh whose triangles
 //! all face inward (negative enclosed volume) is flipped to face outward, not refused.
+//!
+//! **Regions.** A needle inside a mesh region must start inside it by more than the
+//! mesh's slack (`10⁻⁹` of its size plus its largest coordinate), not on its surface
+//! (the box bounds, by contrast, admit a start on a face).
+//!
+//! ```
+//! use nalgebra::Point3;
+//! use needlesteer_control::workspace::{mesh_fixtures::icosphere, paper_box, Shape};
+//! use std::sync::Arc;
+//!
+//! // A meshed ball of radius 0.5 r at (0, -1, 3) r, in the Table I box.
+//! let organ = Arc::new(icosphere(Point3::new(0.0, -1.0, 3.0), 0.5, 3).unwrap());
+//! let ws = paper_box(1.0).with_obstacle(organ.clone());
+//! assert!(organ.clearance(&Point3::new(0.0, -1.0, 3.0)) < -0.49);
+//! assert!(!ws.admits(&Point3::new(0.0, -1.2, 3.0)) && ws.admits(&Point3::origin()));
+//! ```
 
 use super::mesh_check::check_mesh;
 use super::shapes::Shape;
@@ -68,7 +84,7 @@ fn from_parry(v: Vector) -> Point3<f64> {
 impl MeshSolid {
     /// The solid bounded by `triangles` (indices into `vertices`, counter-clockwise seen
     /// from outside; a mesh wound the other way throughout is flipped). Refused with an
-    /// error naming the first offence: a non-finite vertex ([`ControlError::MeshVertex`]),
+    /// error naming the first offence (in vertex or triangle order): a non-finite vertex ([`ControlError::MeshVertex`]),
     /// fewer than [`MIN_TRIANGLES`] or more than [`MAX_TRIANGLES`] triangles, an index out
     /// of range or a degenerate triangle ([`ControlError::MeshTriangle`]), an edge not
     /// shared by exactly two triangles in opposite directions ([`ControlError::MeshEdge`],
