@@ -227,3 +227,20 @@ fn bad_files_are_refused_naming_the_file() {
     let e = read_mesh(&d.join("mesh.ply")).unwrap_err();
     assert!(matches!(e, ExperimentError::MeshRead { .. }) && e.to_string().contains("mesh.ply"));
 }
+
+/// OBJ quads are triangulated: a unit cube of six quads (as two objects sharing
+/// vertices by position) is one solid of 12 triangles and volume 1.
+#[test]
+fn obj_quads_are_triangulated_and_objects_joined() {
+    let corners = "v 0 0 0\nv 1 0 0\nv 1 1 0\nv 0 1 0\nv 0 0 1\nv 1 0 1\nv 1 1 1\nv 0 1 1\n";
+    let obj = format!(
+        "{corners}o bottom_and_sides\nf 1 4 3 2\nf 1 2 6 5\nf 2 3 7 6\no top_and_rest\nf 3 4 8 7\nf 4 1 5 8\nf 5 6 7 8\n"
+    );
+    let path = dir().join("cube.obj");
+    std::fs::write(&path, obj).unwrap();
+    let cube = read_obj(&path).unwrap();
+    assert_eq!((cube.triangle_count(), cube.vertex_count()), (12, 8));
+    assert!((cube.volume() - 1.0).abs() < 1e-15);
+    assert!((cube.clearance(&Point3::new(0.5, 0.5, 0.25)) + 0.25).abs() < 1e-15);
+    assert!((cube.clearance(&Point3::new(2.0, 0.5, 0.5)) - 1.0).abs() < 1e-15);
+}
