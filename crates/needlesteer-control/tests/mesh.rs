@@ -4,7 +4,7 @@
 //! obstacles and inside a mesh region against dense sampling of the admitted paths.
 
 use nalgebra::{Point3, Vector3};
-use needlesteer_control::workspace::mesh_fixtures::{icosphere, torus};
+use needlesteer_control::workspace::mesh_fixtures::{icosphere, torus, winding_number};
 use needlesteer_control::workspace::{MeshSolid, Shape, Truncation, Workspace};
 use needlesteer_math::{Aabb, Helix, Pose};
 use proptest::prelude::*;
@@ -63,20 +63,9 @@ fn brute_distance(tris: &[[Point3<f64>; 3]], p: &Point3<f64>) -> f64 {
         .fold(f64::INFINITY, f64::min)
 }
 
-/// The winding number of the surface about `p` (solid angles, Van Oosterom and
-/// Strackee): 1 inside a closed outward mesh, 0 outside.
+/// The winding number of the surface about `p` ([`winding_number`]).
 fn winding(tris: &[[Point3<f64>; 3]], p: &Point3<f64>) -> f64 {
-    let sum: f64 = tris
-        .iter()
-        .map(|[a, b, c]| {
-            let (a, b, c) = (a - p, b - p, c - p);
-            let (la, lb, lc) = (a.norm(), b.norm(), c.norm());
-            let num = a.dot(&b.cross(&c));
-            let den = la * lb * lc + a.dot(&b) * lc + b.dot(&c) * la + c.dot(&a) * lb;
-            2.0 * num.atan2(den)
-        })
-        .sum();
-    sum / (4.0 * std::f64::consts::PI)
+    winding_number(tris.iter().copied(), p)
 }
 
 fn inside_by_winding(tris: &[[Point3<f64>; 3]], p: &Point3<f64>) -> bool {

@@ -4,7 +4,9 @@
 //! own inside test).
 
 use nalgebra::Point3;
-use needlesteer_control::workspace::mesh_fixtures::{icosphere, torus};
+use needlesteer_control::workspace::mesh_fixtures::{
+    icosphere, torus, triangle_points, winding_number,
+};
 use needlesteer_control::workspace::MeshSolid;
 use needlesteer_control::{Controller, ControllerConfig, Workspace};
 use needlesteer_math::Pose;
@@ -29,16 +31,7 @@ fn trial(ws: &Workspace, target: Point3<f64>, index: u64) -> TrialResult {
 
 /// The winding number of the mesh about `p`: 1 inside, 0 outside.
 fn winding(m: &MeshSolid, p: &Point3<f64>) -> f64 {
-    let sum: f64 = (0..m.triangle_count())
-        .map(|i| {
-            let [a, b, c] = m.triangle(i).map(|k| m.vertex(k as usize) - p);
-            let (la, lb, lc) = (a.norm(), b.norm(), c.norm());
-            let num = a.dot(&b.cross(&c));
-            let den = la * lb * lc + a.dot(&b) * lc + b.dot(&c) * la + c.dot(&a) * lb;
-            2.0 * num.atan2(den)
-        })
-        .sum();
-    sum / (4.0 * std::f64::consts::PI)
+    winding_number(triangle_points(m), p)
 }
 
 fn trace_points(r: &TrialResult) -> impl Iterator<Item = Point3<f64>> + '_ {

@@ -113,3 +113,30 @@ pub fn torus(
     }
     MeshSolid::new(v, f)
 }
+
+/// The winding number of the closed surface `triangles` about `p`, from the triangles'
+/// solid angles (Van Oosterom and Strackee, 1983):
+/// `w = (1/4π) Σ 2 atan2(a·(b×c), |a||b||c| + (a·b)|c| + (b·c)|a| + (c·a)|b|)`, with
+/// `a, b, c` the vertices relative to `p`. It is 1 inside a closed outward mesh and 0
+/// outside: a check of a mesh's inside test that shares nothing with it.
+pub fn winding_number(
+    triangles: impl IntoIterator<Item = [Point3<f64>; 3]>,
+    p: &Point3<f64>,
+) -> f64 {
+    let sum: f64 = triangles
+        .into_iter()
+        .map(|[a, b, c]| {
+            let (a, b, c) = (a - p, b - p, c - p);
+            let (la, lb, lc) = (a.norm(), b.norm(), c.norm());
+            let num = a.dot(&b.cross(&c));
+            let den = la * lb * lc + a.dot(&b) * lc + b.dot(&c) * la + c.dot(&a) * lb;
+            2.0 * num.atan2(den)
+        })
+        .sum();
+    sum / (4.0 * std::f64::consts::PI)
+}
+
+/// The triangles of `mesh` as vertex positions, in triangle order.
+pub fn triangle_points(mesh: &MeshSolid) -> impl Iterator<Item = [Point3<f64>; 3]> + '_ {
+    (0..mesh.triangle_count()).map(|i| mesh.triangle(i).map(|k| mesh.vertex(k as usize)))
+}
