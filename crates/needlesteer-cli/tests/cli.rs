@@ -23,6 +23,23 @@ fn tmp_dir(name: &str) -> std::path::PathBuf {
     d
 }
 
+/// The shipped Figure 8 scene with the line `from` replaced by `to`, written to the
+/// temporary file `name`.
+fn fig8_scene_with(name: &str, from: &str, to: &str) -> std::path::PathBuf {
+    let text = std::fs::read_to_string(concat!(
+        env!("CARGO_MANIFEST_DIR"),
+        "/../../scenarios/tissue-fig8.toml"
+    ))
+    .unwrap();
+    assert!(
+        text.contains(from),
+        "the Figure 8 scene has no line {from:?}"
+    );
+    let path = tmp(name);
+    std::fs::write(&path, text.replace(from, to)).unwrap();
+    path
+}
+
 fn tmp(name: &str) -> std::path::PathBuf {
     let dir = std::env::temp_dir().join(format!("needlesteer-cli-{}", std::process::id()));
     std::fs::create_dir_all(&dir).unwrap();
@@ -769,14 +786,11 @@ fn fig9_writes_its_outputs() {
 /// Bad deformable-tissue input exits 2 with one line naming the value.
 #[test]
 fn bad_tissue_input_exits_2_with_one_line() {
-    let bad = tmp("bad-scene.toml");
-    let text = std::fs::read_to_string(concat!(
-        env!("CARGO_MANIFEST_DIR"),
-        "/../../scenarios/tissue-fig8.toml"
-    ))
-    .unwrap()
-    .replace("poisson_ratio = 0.45", "poisson_ratio = 0.7");
-    std::fs::write(&bad, text).unwrap();
+    let bad = fig8_scene_with(
+        "bad-scene.toml",
+        "poisson_ratio = 0.45",
+        "poisson_ratio = 0.7",
+    );
     let missing = tmp("no-such-scene.toml");
     let cases: Vec<(Vec<&str>, &str)> = vec![
         (vec!["tissue", "--scenario", "fig99"], "fig99"),
@@ -906,14 +920,7 @@ fn extreme_inputs_get_a_result_or_a_named_limit() {
 /// Each now gives a one-line error naming the value with exit 2.
 #[test]
 fn overflowing_inputs_are_named_not_printed_as_null() {
-    let slow = tmp("slow-scene.toml");
-    let text = std::fs::read_to_string(concat!(
-        env!("CARGO_MANIFEST_DIR"),
-        "/../../scenarios/tissue-fig8.toml"
-    ))
-    .unwrap()
-    .replace("speed_cm_s = 1.0", "speed_cm_s = 1e-300");
-    std::fs::write(&slow, text).unwrap();
+    let slow = fig8_scene_with("slow-scene.toml", "speed_cm_s = 1.0", "speed_cm_s = 1e-300");
     let mut all = cases(&[
         (
             "helix --twist 1e300 --distance 1e300 --json",
